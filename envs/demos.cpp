@@ -1,0 +1,49 @@
+#include "envs/demos.hpp"
+
+#include "core/rng.hpp"
+#include "envs/layout.hpp"
+
+namespace plga::envs {
+
+std::vector<Scene> demo_scenes(const Scenario& scenario, std::uint64_t seed) {
+  const Rng root = Rng(seed).fork("demos");
+  std::vector<Scene> scenes;
+  for (const auto& context : scenario.train)
+    for (int i = 0; i < scenario.demos_per_context; ++i) {
+      Rng rng = root.fork(context.name).fork(static_cast<std::uint64_t>(i));
+      scenes.push_back(sample_scene(scenario, context, rng));
+    }
+  return scenes;
+}
+
+std::vector<Scene> test_scenes(const Scenario& scenario, std::uint64_t seed) {
+  const Rng root = Rng(seed).fork("test");
+  std::vector<Scene> scenes;
+  for (int i = 0; i < scenario.test_states; ++i) {
+    Rng rng = root.fork(static_cast<std::uint64_t>(i));
+    const ContextSpec& context = scenario.test[rng.index(scenario.test.size())];
+    scenes.push_back(sample_scene(scenario, context, rng));
+  }
+  return scenes;
+}
+
+std::vector<Demo> make_demos(const Scenario& scenario, const Env& env, std::uint64_t seed) {
+  std::vector<Demo> demos;
+  int index = 0;
+  for (Scene& scene : demo_scenes(scenario, seed)) {
+    Demo d;
+    d.index = index++;
+    d.language = scenario.command;
+    d.action = env.oracle(scene);
+    Episode e = env.execute(scene, d.action);
+    d.scene = std::move(scene);
+    d.trajectory = std::move(e.trajectory);
+    d.final_poses = std::move(e.final_poses);
+    d.success = e.success;
+    d.outcome = e.outcome;
+    demos.push_back(std::move(d));
+  }
+  return demos;
+}
+
+}  // namespace plga::envs

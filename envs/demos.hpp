@@ -1,0 +1,19 @@
+#pragma once
+// Oracle demonstrations and test states of a scenario, reproducible from one seed. Every demonstration and
+// every test state draws from its own sub-stream, so one never shifts another.
+#include <cstdint>
+#include <vector>
+
+#include "config/scenario.hpp"
+#include "envs/env.hpp"
+
+namespace plga::envs {
+
+/// The demonstration scenes: demos_per_context from each training context, in context order.
+std::vector<Scene> demo_scenes(const Scenario& scenario, std::uint64_t seed);
+/// The test scenes: test_states drawn from the test contexts.
+std::vector<Scene> test_scenes(const Scenario& scenario, std::uint64_t seed);
+/// Run the oracle on every demonstration scene and execute it physically.
+std::vector<Demo> make_demos(const Scenario& scenario, const Env& env, std::uint64_t seed);
+
+}  // namespace plga::envs

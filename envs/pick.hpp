@@ -1,0 +1,26 @@
+#pragma once
+// Pick family: "bring me X". The user suction-picks the object their preference wants (role target) and
+// puts it on the goal (role goal). Success: the target, and no other object, ends within the success
+// radius of the goal's centre, at rest and down on the table or the goal.
+#include "config/catalog.hpp"
+#include "envs/env.hpp"
+
+namespace plga::envs {
+
+class PickEnv : public Env {
+ public:
+  PickEnv(const Scenario& scenario, const Catalog& catalog) : scenario_(scenario), catalog_(catalog) {}
+  void validate(const Scenario& scenario) const override;
+  Action oracle(const Scene& scene) const override;
+  Episode execute(const Scene& scene, const Action& action) const override;
+
+  /// Judge a finished world state (exposed for tests).
+  static bool judge(const Scene& scene, const std::vector<Pose>& final_poses, const std::vector<double>& bottoms,
+                    const std::vector<double>& speeds, double radius, double rest_speed, std::string& outcome);
+
+ private:
+  const Scenario& scenario_;
+  const Catalog& catalog_;
+};
+
+}  // namespace plga::envs

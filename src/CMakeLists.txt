@@ -1,0 +1,16 @@
+plga_module(core SOURCES core/rng.cpp core/error.cpp core/io.cpp core/types.cpp
+            DEPS nlohmann_json::nlohmann_json Eigen3::Eigen)
+target_compile_definitions(plga_core PRIVATE
+  PLGA_GIT_REVISION="${PLGA_GIT_REVISION}" PLGA_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  PLGA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+plga_module(config SOURCES config/yaml_reader.cpp config/catalog.cpp config/scenario.cpp config/settings.cpp
+            DEPS plga::core yaml-cpp)
+plga_module(sim SOURCES sim/world.cpp sim/shapes.cpp sim/suction.cpp
+            DEPS plga::config)
+target_include_directories(plga_sim SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS})
+target_link_libraries(plga_sim PUBLIC ${BULLET_LIBRARIES})
+plga_module(render SOURCES render/gl_context.cpp render/mesh.cpp render/renderer.cpp render/textures.cpp render/image_io.cpp render/sheets.cpp
+            DEPS plga::config opencv_core opencv_imgproc opencv_imgcodecs PkgConfig::OSMESA)
+plga_module(perception SOURCES perception/captioner.cpp perception/mask.cpp
+            DEPS plga::render)
+add_subdirectory(cli)

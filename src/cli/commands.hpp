@@ -1,0 +1,24 @@
+#pragma once
+// The plga-bench subcommands. Each returns the process exit status; UserErrors propagate to main.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "config/scenario.hpp"
+#include "core/types.hpp"
+
+namespace plga::cli {
+
+int render_command(const std::vector<std::string>& argv);
+int demos_command(const std::vector<std::string>& argv);
+
+/// The effective-config block saved with every output: command, scenario with defaults, seed, build.
+nlohmann::json output_context(const std::string& command, const Scenario& scenario, std::uint64_t seed,
+                              const std::string& renderer);
+
+/// Parse "type:texture,type:texture"; every name must be in the catalog.
+FeatureSet parse_features(const std::string& text, const Catalog& catalog);
+
+}  // namespace plga::cli

@@ -1,0 +1,227 @@
+#include "config/scenario.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <numbers>
+
+#include "config/yaml_reader.hpp"
+
+namespace plga {
+
+const std::vector<std::string>& known_families() {
+  static const std::vector<std::string> families = {"pick"};
+  return families;
+}
+
+const std::vector<std::string>& known_roles() {
+  static const std::vector<std::string> roles = {"target", "goal", "other", "distractor"};
+  return roles;
+}
+
+bool RelevantFeatures::matches(const std::string& type, const std::string& texture) const {
+  const bool type_ok = std::find(types.begin(), types.end(), type) != types.end();
+  const bool texture_ok = all_textures || std::find(textures.begin(), textures.end(), texture) != textures.end();
+  return type_ok && texture_ok;
+}
+
+namespace {
+
+std::vector<std::string> names_in(const YamlView& v, const Catalog& catalog, bool types) {
+  std::vector<std::string> out = v.as_strings();
+  if (out.empty()) v.fail("expected at least one name");
+  for (const auto& name : out) {
+    const bool ok = types ? catalog.has_type(name) : catalog.has_texture(name);
+    if (ok) continue;
+    const auto allowed = types ? catalog.type_names() : catalog.texture_names();
+    const std::string hint = closest_match(name, allowed);
+    v.fail(std::string(types ? "object type" : "texture") + " '" + name + "' is not in the catalog" +
+           (hint.empty() ? "" : " (did you mean '" + hint + "'?)") + "; allowed: " + join_allowed(allowed));
+  }
+  return out;
+}
+
+// can every object get its own slot? (backtracking over at most a handful of slots)
+bool assignable(const std::vector<ObjectRule>& rules, std::size_t i, std::vector<bool>& used) {
+  if (i == rules.size()) return true;
+  for (int s : rules[i].slots) {
+    if (used[s - 1]) continue;
+    used[s - 1] = true;
+    const bool ok = assignable(rules, i + 1, used);
+    used[s - 1] = false;
+    if (ok) return true;
+  }
+  return false;
+}
+
+// footprint radius of the largest type a rule may draw
+double max_radius(const ObjectRule& rule, const Catalog& catalog) {
+  double r = 0.0;
+  for (const auto& t : rule.types) r = std::max(r, 0.5 * catalog.type(t).extent.head<2>().norm());
+  return r;
+}
+
+ContextSpec load_context(const YamlView& v, const Catalog& catalog, const Scenario& s) {
+  v.expect_keys({"context", "objects"});
+  ContextSpec c;
+  c.name = v["context"].as_string();
+  c.where = v.where();
+  const int n_slots = static_cast<int>(s.settings.workspace.locations.size());
+  for (const auto& item : v["objects"].items()) {
+    item.expect_keys({"role", "type", "texture", "slots"});
+    ObjectRule r;
+    r.where = item.where();
+    r.role = item["role"].as_choice(known_roles());
+    r.types = names_in(item["type"], catalog, true);
+    r.textures = names_in(item["texture"], catalog, false);
+    const YamlView slots = item["slots"];
+    if (slots.is_scalar() && slots.as_string() == "any") {
+      for (int i = 1; i <= n_slots; ++i) r.slots.push_back(i);
+    } else {
+      if (!slots.is_sequence()) slots.fail("expected a list of slot numbers or 'any'");
+      for (const auto& slot : slots.items()) {
+        const int k = slot.as_int();
+        if (k < 1 || k > n_slots)
+          slot.fail("slot " + std::to_string(k) + " does not exist; slots are 1.." + std::to_string(n_slots));
+        r.slots.push_back(k);
+      }
+      if (r.slots.empty()) slots.fail("expected at least one slot");
+    }
+    c.objects.push_back(std::move(r));
+  }
+  if (c.objects.empty()) v["objects"].fail("a context needs at least one object");
+
+  // impossible layouts are refused here rather than when a scene is drawn
+  std::vector<bool> used(n_slots, false);
+  if (!assignable(c.objects, 0, used)) {
+    std::string who;
+    for (const auto& o : c.objects)
+      if (o.slots.size() == 1) who += (who.empty() ? "" : ", ") + o.role + " (" + o.where + ")";
+    v.fail("context '" + c.name + "': impossible layout, the objects cannot each get a slot of their own" +
+           (who.empty() ? std::string() : "; objects pinned to one slot: " + who));
+  }
+  const auto& loc = s.settings.workspace.locations;
+  for (std::size_t a = 0; a < c.objects.size(); ++a)
+    for (std::size_t b = a + 1; b < c.objects.size(); ++b)
+      for (int sa : c.objects[a].slots)
+        for (int sb : c.objects[b].slots) {
+          if (sa == sb) continue;
+          const double gap = (loc[sa - 1] - loc[sb - 1]).norm();
+          const double need = max_radius(c.objects[a], catalog) + max_radius(c.objects[b], catalog) +
+                              2.0 * std::sqrt(2.0) * s.position_jitter;
+          if (gap < need)
+            v.fail("context '" + c.name + "': the " + c.objects[a].role + " and the " + c.objects[b].role +
+                   " may overlap at slots " + std::to_string(sa) + " and " + std::to_string(sb) + " (" +
+                   std::to_string(gap) + " m apart, " + std::to_string(need) + " m needed)");
+        }
+  return c;
+}
+
+}  // namespace
+
+Scenario Scenario::load(const std::filesystem::path& file, const Catalog& catalog) {
+  const YamlView root = YamlView::load_file(file);
+  root.expect_keys({"name", "family", "command", "preference", "relevant", "train", "test", "counts", "jitter",
+                    "success", "settings"});
+  Scenario s;
+  s.file = file;
+  s.name = root["name"].as_string();
+  s.family = root["family"].as_choice(known_families());
+  s.command = root["command"].as_string();
+  s.preference = root["preference"].as_string();
+  if (auto block = root.get("settings")) apply_settings(s.settings, *block);
+
+  const YamlView rel = root["relevant"];
+  rel.expect_keys({"types", "textures"});
+  s.relevant.types = names_in(rel["types"], catalog, true);
+  const YamlView tex = rel["textures"];
+  if (tex.is_scalar() && tex.as_string() == "all") {
+    s.relevant.all_textures = true;
+  } else {
+    s.relevant.textures = names_in(tex, catalog, false);
+  }
+
+  if (auto counts = root.get("counts")) {
+    counts->expect_keys({"demos_per_context", "test_states"});
+    if (auto d = counts->get("demos_per_context")) {
+      s.demos_per_context = d->as_int();
+      if (s.demos_per_context < 1 || s.demos_per_context > 10000) d->fail("must be in 1..10000");
+    }
+    if (auto t = counts->get("test_states")) {
+      s.test_states = t->as_int();
+      if (s.test_states < 1 || s.test_states > 10000) t->fail("must be in 1..10000");
+    }
+  }
+  if (auto jitter = root.get("jitter")) {
+    jitter->expect_keys({"position", "yaw_deg"});
+    if (auto p = jitter->get("position")) {
+      s.position_jitter = p->as_double();
+      if (s.position_jitter < 0.0 || s.position_jitter > 0.1) p->fail("must be in [0, 0.1] m");
+    }
+    if (auto y = jitter->get("yaw_deg")) {
+      const double deg = y->as_double();
+      if (deg < 0.0 || deg > 180.0) y->fail("must be in [0, 180] degrees");
+      s.yaw_jitter = deg * std::numbers::pi / 180.0;
+    }
+  }
+  if (auto success = root.get("success")) {
+    success->expect_keys({"radius"});
+    s.success_radius = (*success)["radius"].as_double();
+    if (s.success_radius <= 0.0 || s.success_radius > 0.5) (*success)["radius"].fail("must be in (0, 0.5] m");
+  }
+
+  std::vector<std::string> seen;
+  for (auto* split : {&s.train, &s.test}) {
+    const YamlView list = root[split == &s.train ? "train" : "test"];
+    for (const auto& item : list.items()) {
+      ContextSpec c = load_context(item, catalog, s);
+      if (std::find(seen.begin(), seen.end(), c.name) != seen.end())
+        item["context"].fail("context name '" + c.name + "' is used twice");
+      seen.push_back(c.name);
+      split->push_back(std::move(c));
+    }
+    if (split->empty()) list.fail("expected at least one context");
+  }
+  return s;
+}
+
+const ContextSpec& Scenario::context(const std::string& wanted) const {
+  std::vector<std::string> names;
+  for (const auto* split : {&train, &test})
+    for (const auto& c : *split) {
+      if (c.name == wanted) return c;
+      names.push_back(c.name);
+    }
+  const std::string hint = closest_match(wanted, names);
+  throw UserError("scenario '" + file.string() + "' has no context '" + wanted + "'" +
+                  (hint.empty() ? "" : " (did you mean '" + hint + "'?)") + "; contexts: " + join_allowed(names));
+}
+
+nlohmann::json to_json(const Scenario& s) {
+  auto contexts = [](const std::vector<ContextSpec>& list) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& c : list) {
+      nlohmann::json objects = nlohmann::json::array();
+      for (const auto& o : c.objects)
+        objects.push_back({{"role", o.role}, {"type", o.types}, {"texture", o.textures}, {"slots", o.slots}});
+      out.push_back({{"context", c.name}, {"objects", objects}});
+    }
+    return out;
+  };
+  nlohmann::json relevant = {{"types", s.relevant.types}};
+  relevant["textures"] = s.relevant.all_textures ? nlohmann::json("all") : nlohmann::json(s.relevant.textures);
+  return {{"file", s.file.filename().string()},
+          {"name", s.name},
+          {"family", s.family},
+          {"command", s.command},
+          {"preference", s.preference},
+          {"relevant", relevant},
+          {"train", contexts(s.train)},
+          {"test", contexts(s.test)},
+          {"counts", {{"demos_per_context", s.demos_per_context}, {"test_states", s.test_states}}},
+          {"jitter", {{"position", s.position_jitter}, {"yaw_deg", s.yaw_jitter * 180.0 / std::numbers::pi}}},
+          {"success", {{"radius", s.success_radius}}},
+          {"settings", to_json(s.settings)}};
+}
+
+}  // namespace plga

@@ -1,0 +1,154 @@
+#include "config/yaml_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+#include "core/io.hpp"
+
+namespace plga {
+
+YamlView::YamlView(YAML::Node node, std::string file, std::string path)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+
+YamlView YamlView::load_string(const std::string& text, const std::string& name) {
+  try {
+    YAML::Node root = YAML::Load(text);
+    if (!root.IsDefined() || root.IsNull()) throw UserError(name + ": the file is empty");
+    return YamlView(root, name, "");
+  } catch (const YAML::ParserException& e) {
+    throw UserError(name + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                    ": malformed YAML: " + e.msg);
+  }
+}
+
+YamlView YamlView::load_file(const std::filesystem::path& file) {
+  return load_string(read_text_file(file, "YAML file"), file.string());
+}
+
+std::string YamlView::where() const {
+  const YAML::Mark mark = node_.Mark();
+  if (mark.line < 0) return file_;
+  return file_ + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+}
+
+void YamlView::fail(const std::string& message) const {
+  const std::string field = path_.empty() ? std::string() : "field '" + path_ + "': ";
+  throw UserError(where() + ": " + field + message);
+}
+
+bool YamlView::has(const std::string& key) const { return node_.IsMap() && node_[key].IsDefined(); }
+
+void YamlView::expect_map() const {
+  if (!node_.IsMap()) fail("expected a map of key: value entries");
+}
+
+void YamlView::expect_sequence() const {
+  if (!node_.IsSequence()) fail("expected a list");
+}
+
+void YamlView::expect_keys(const std::vector<std::string>& allowed) const {
+  expect_map();
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.as<std::string>();
+    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+    const std::string hint = closest_match(key, allowed);
+    YamlView at(entry.first, file_, path_.empty() ? key : path_ + "." + key);
+    at.fail("unknown key '" + key + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+            "; allowed: " + join_allowed(allowed));
+  }
+}
+
+YamlView YamlView::operator[](const std::string& key) const {
+  auto child = get(key);
+  if (!child) {
+    expect_map();
+    fail("missing required key '" + key + "'");
+  }
+  return *child;
+}
+
+std::optional<YamlView> YamlView::get(const std::string& key) const {
+  if (!node_.IsMap()) return std::nullopt;
+  YAML::Node child = node_[key];
+  if (!child.IsDefined()) return std::nullopt;
+  return YamlView(child, file_, path_.empty() ? key : path_ + "." + key);
+}
+
+std::vector<YamlView> YamlView::items() const {
+  expect_sequence();
+  std::vector<YamlView> out;
+  std::size_t i = 0;
+  for (const auto& child : node_) out.emplace_back(child, file_, path_ + "[" + std::to_string(i++) + "]");
+  return out;
+}
+
+std::vector<std::pair<std::string, YamlView>> YamlView::entries() const {
+  expect_map();
+  std::vector<std::pair<std::string, YamlView>> out;
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.as<std::string>();
+    out.emplace_back(key, YamlView(entry.second, file_, path_.empty() ? key : path_ + "." + key));
+  }
+  return out;
+}
+
+std::string YamlView::as_string() const {
+  if (!node_.IsScalar()) fail("expected a text value");
+  return node_.as<std::string>();
+}
+
+double YamlView::as_double() const {
+  if (!node_.IsScalar()) fail("expected a number");
+  try {
+    const double v = node_.as<double>();
+    if (!std::isfinite(v)) fail("expected a finite number, got '" + node_.Scalar() + "'");
+    return v;
+  } catch (const YAML::BadConversion&) {
+    fail("expected a number, got '" + node_.Scalar() + "'");
+  }
+}
+
+int YamlView::as_int() const {
+  if (!node_.IsScalar()) fail("expected an integer");
+  try {
+    return node_.as<int>();
+  } catch (const YAML::BadConversion&) {
+    fail("expected an integer, got '" + node_.Scalar() + "'");
+  }
+}
+
+bool YamlView::as_bool() const {
+  if (!node_.IsScalar()) fail("expected true or false");
+  try {
+    return node_.as<bool>();
+  } catch (const YAML::BadConversion&) {
+    fail("expected true or false, got '" + node_.Scalar() + "'");
+  }
+}
+
+std::vector<double> YamlView::as_doubles(std::size_t expected_size) const {
+  std::vector<double> out;
+  if (!node_.IsSequence()) fail("expected a list of numbers");
+  for (const auto& item : items()) out.push_back(item.as_double());
+  if (expected_size && out.size() != expected_size)
+    fail("expected " + std::to_string(expected_size) + " numbers, got " + std::to_string(out.size()));
+  return out;
+}
+
+std::vector<std::string> YamlView::as_strings() const {
+  if (node_.IsScalar()) return {as_string()};
+  std::vector<std::string> out;
+  for (const auto& item : items()) out.push_back(item.as_string());
+  return out;
+}
+
+std::string YamlView::as_choice(const std::vector<std::string>& allowed) const {
+  const std::string value = as_string();
+  if (std::find(allowed.begin(), allowed.end(), value) != allowed.end()) return value;
+  const std::string hint = closest_match(value, allowed);
+  fail("'" + value + "' is not allowed" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+       "; allowed: " + join_allowed(allowed));
+}
+
+}  // namespace plga

@@ -1,0 +1,59 @@
+#include "core/io.hpp"
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <unistd.h>
+
+#include "core/error.hpp"
+
+namespace plga {
+namespace fs = std::filesystem;
+
+void ensure_output_dir(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw UserError("output directory '" + dir.string() + "' cannot be created: " + ec.message());
+  if (!fs::is_directory(dir)) throw UserError("output path '" + dir.string() + "' exists and is not a directory");
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw UserError("output directory '" + dir.string() + "' is not writable: " + std::strerror(errno));
+}
+
+void write_file_atomic(const fs::path& path, std::string_view bytes) {
+  const fs::path tmp = path.string() + ".tmp" + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw UserError("cannot write '" + tmp.string() + "': " + std::strerror(errno));
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    out.flush();
+    if (!out) throw UserError("writing '" + tmp.string() + "' failed: " + std::strerror(errno));
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw UserError("cannot move '" + tmp.string() + "' into place as '" + path.string() + "'");
+  }
+}
+
+void write_json_atomic(const fs::path& path, const nlohmann::json& value) {
+  write_file_atomic(path, value.dump(2) + "\n");
+}
+
+std::string read_text_file(const fs::path& path, std::string_view what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw UserError(std::string(what) + " '" + path.string() + "' cannot be read: " + std::strerror(errno));
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+nlohmann::json build_info() {
+  return {{"git_revision", PLGA_GIT_REVISION}, {"build_type", PLGA_BUILD_TYPE}, {"version", "0.1.0"}};
+}
+
+fs::path assets_dir() {
+  if (const char* env = std::getenv("PLGA_ASSETS"); env && *env) return env;
+  return fs::path(PLGA_SOURCE_DIR) / "assets";
+}
+
+}  // namespace plga

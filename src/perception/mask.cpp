@@ -1,0 +1,28 @@
+#include "perception/mask.hpp"
+
+#include <algorithm>
+#include <array>
+
+#include <opencv2/imgproc.hpp>
+
+#include "core/error.hpp"
+
+namespace plga::perception {
+
+Mask instantiate(const cv::Mat& segmentation, const Scene& scene, const FeatureSet& relevant) {
+  PLGA_CHECK(segmentation.type() == CV_8UC1, "segmentation must be CV_8UC1");
+  const FeatureSet wanted = normalized(relevant);
+  std::array<unsigned char, 256> lookup{};
+  for (const auto& o : scene.objects)
+    if (std::binary_search(wanted.begin(), wanted.end(), Feature{o.type, o.texture}))
+      lookup[static_cast<std::size_t>(o.id)] = 255;
+  Mask mask;
+  cv::LUT(segmentation, cv::Mat(1, 256, CV_8UC1, lookup.data()), mask.full);
+  // area averaging then a half threshold: deterministic and keeps small objects visible
+  cv::Mat area;
+  cv::resize(mask.full, area, cv::Size(kMaskCols, kMaskRows), 0, 0, cv::INTER_AREA);
+  cv::threshold(area, mask.small, 127, 255, cv::THRESH_BINARY);
+  return mask;
+}
+
+}  // namespace plga::perception
