@@ -1,1 +1,25 @@
+find_package(Catch2 REQUIRED)
+include(Catch)
 
+add_library(plga_test_main STATIC main.cpp)
+target_link_libraries(plga_test_main PUBLIC Catch2::Catch2)
+
+# plga_test(name SOURCES... DEPS...): one test executable, its Catch2 cases registered with ctest
+function(plga_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE plga_test_main ${T_DEPS} plga_options)
+  target_compile_definitions(${name} PRIVATE PLGA_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                             PLGA_CLI="$<TARGET_FILE:plga-bench>")
+  catch_discover_tests(${name} PROPERTIES ENVIRONMENT "LP_NUM_THREADS=0")
+endfunction()
+
+plga_test(test_core SOURCES core/test_rng.cpp DEPS plga::core)
+plga_test(test_config SOURCES config/test_catalog.cpp config/test_scenario.cpp DEPS plga::config)
+plga_test(test_sim SOURCES sim/test_suction.cpp DEPS plga::sim)
+plga_test(test_render SOURCES render/test_textures.cpp render/test_renderer.cpp DEPS plga::render)
+plga_test(test_perception SOURCES perception/test_captioner.cpp DEPS plga::perception plga::envs)
+plga_test(test_envs SOURCES envs/test_pick.cpp DEPS plga::envs)
+plga_test(test_cli SOURCES cli/test_cli.cpp DEPS plga::render)
+add_dependencies(test_cli plga-bench)

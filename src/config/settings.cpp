@@ -15,9 +15,12 @@ void visit(SimSettings& s, V&& v) {
   v("linear_damping", s.linear_damping, 0.0, 1.0);
   v("angular_damping", s.angular_damping, 0.0, 1.0);
   v("descend_speed", s.descend_speed, 0.01, 10.0);
+  v("touch_speed", s.touch_speed, 0.001, 10.0);
+  v("approach_gap", s.approach_gap, 0.0, 0.2);
   v("lift_speed", s.lift_speed, 0.01, 10.0);
   v("move_speed", s.move_speed, 0.01, 10.0);
   v("turn_speed", s.turn_speed, 0.01, 100.0);
+  v("acceleration", s.acceleration, 0.01, 100.0);
   v("carry_height", s.carry_height, 0.05, 0.3);
   v("lowest_tip", s.lowest_tip, 0.0, 0.1);
   v("settle_steps", s.settle_steps, 0, 100000);

@@ -27,9 +27,12 @@ struct SimSettings {
   double linear_damping = 0.05;   ///< fraction of linear velocity lost per second
   double angular_damping = 0.3;   ///< fraction of angular velocity lost per second (rocking fruit settles)
   double descend_speed = 0.5;     ///< m/s, effector going down to a grasp or a placement
+  double touch_speed = 0.05;      ///< m/s, the last approach_gap before touching anything
+  double approach_gap = 0.015;    ///< m, above the highest surface below, where the slow approach starts
   double lift_speed = 0.6;        ///< m/s, effector going up
   double move_speed = 1.2;        ///< m/s, effector moving across the table
   double turn_speed = 3.0;        ///< rad/s, effector turning about z
+  double acceleration = 4.0;      ///< m/s^2, effector speeding up and slowing down
   double carry_height = 0.16;     ///< m, effector height while moving across
   double lowest_tip = 0.002;      ///< m, effector tip never goes below this height
   int settle_steps = 720;         ///< at most this many steps after release for bodies to come to rest

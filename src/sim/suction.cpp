@@ -52,6 +52,11 @@ void Suction::attach(int body) {
   btTransform identity;
   identity.setIdentity();
   parts_->grip = std::make_unique<btFixedConstraint>(*parts_->body, *object, frame_in_tip, identity);
+  // a stiff hold: the default error reduction lets a carried body lag and swing behind the tip
+  for (int axis = 0; axis < 6; ++axis) {
+    parts_->grip->setParam(BT_CONSTRAINT_STOP_ERP, 0.9f, axis);
+    parts_->grip->setParam(BT_CONSTRAINT_STOP_CFM, 0.0f, axis);
+  }
   world_.bullet().addConstraint(parts_->grip.get(), true);
   held_ = body;
 }
@@ -67,13 +72,16 @@ template <class Touched>
 Suction::Stop Suction::move(const Eigen::Vector3d& target, double yaw, double speed, Touched touched,
                             Trajectory& path) {
   const auto& s = world_.settings();
-  const double step_length = speed * s.timestep;
-  const double step_turn = s.turn_speed * s.timestep;
+  const double dt = s.timestep;
+  double v = 0.0;  // speed along the path: ramps up and down so a held body does not swing
   for (int i = 0; i < s.max_phase_steps; ++i) {
     const Eigen::Vector3d gap = target - tip_;
-    double turn = std::remainder(yaw - yaw_, 2.0 * std::numbers::pi);
+    const double turn = std::remainder(yaw - yaw_, 2.0 * std::numbers::pi);
     if (gap.norm() < 1e-9 && std::abs(turn) < 1e-9) return Stop::reached;
+    v = std::min({speed, v + s.acceleration * dt, std::sqrt(2.0 * s.acceleration * gap.norm()) + s.acceleration * dt});
+    const double step_length = v * dt;
     tip_ += gap.norm() <= step_length ? gap : Eigen::Vector3d(gap.normalized() * step_length);
+    const double step_turn = s.turn_speed * dt;
     yaw_ += std::clamp(turn, -step_turn, step_turn);
     place_body();
     world_.step();
@@ -82,6 +90,17 @@ Suction::Stop Suction::move(const Eigen::Vector3d& target, double yaw, double sp
     if (touched()) return Stop::touched;
   }
   return Stop::budget;
+}
+
+void Suction::hold_still(Trajectory& path) {
+  const auto& s = world_.settings();
+  for (int i = 0; i < s.settle_steps; ++i) {
+    const btRigidBody* body = world_.rigid_body(held_);
+    if (body->getAngularVelocity().length() < 0.05 && body->getLinearVelocity().length() < s.rest_speed) return;
+    world_.step();
+    ++path.steps;
+    if (path.steps % s.sample_every == 0) path.effector.push_back(tip_);
+  }
 }
 
 PickPlaceResult Suction::pick_and_place(const PlanarPose& pick, const PlanarPose& place) {
@@ -111,7 +130,11 @@ PickPlaceResult Suction::pick_and_place(const PlanarPose& pick, const PlanarPose
       }
     return false;
   };
-  const Stop down = move({pick.x, pick.y, s.lowest_tip}, pick.yaw, s.descend_speed, tip_touches, path);
+  // fast to just above the highest surface under the tip, then slowly until touching
+  const Eigen::Vector2d at(pick.x, pick.y);
+  const double above = world_.surface_below(at, at) + s.approach_gap;
+  Stop down = move({pick.x, pick.y, std::max(above, s.lowest_tip)}, pick.yaw, s.descend_speed, tip_touches, path);
+  if (down != Stop::touched) down = move({pick.x, pick.y, s.lowest_tip}, pick.yaw, s.touch_speed, tip_touches, path);
   if (down != Stop::touched) {
     move({pick.x, pick.y, s.carry_height}, pick.yaw, s.lift_speed, never, path);
     return finish("nothing graspable under the pick pose");
@@ -124,13 +147,19 @@ PickPlaceResult Suction::pick_and_place(const PlanarPose& pick, const PlanarPose
   if (move({place.x, place.y, s.carry_height}, place.yaw, s.move_speed, never, path) == Stop::budget)
     return finish("could not reach the place pose");
 
+  hold_still(path);
+
   // lower until the held body touches anything but the tip
   auto held_touches = [&] {
     for (int b : world_.contacts_of(held_))
       if (b != -2) return true;
     return false;
   };
-  move({place.x, place.y, s.lowest_tip}, place.yaw, s.descend_speed, held_touches, path);
+  const auto [lo, hi] = world_.footprint_box(held_);
+  const double hang = tip_.z() - world_.bottom_height(held_);  // tip height above the held body's bottom
+  const double landing = world_.surface_below(lo, hi, held_) + s.approach_gap + hang;
+  Stop landed = move({place.x, place.y, landing}, place.yaw, s.descend_speed, held_touches, path);
+  if (landed != Stop::touched) move({place.x, place.y, s.lowest_tip}, place.yaw, s.touch_speed, held_touches, path);
   release();
   result.released = true;
   move({place.x, place.y, s.carry_height}, place.yaw, s.lift_speed, never, path);

@@ -40,6 +40,8 @@ class Suction {
   /// returns true.
   template <class Touched>
   Stop move(const Eigen::Vector3d& target, double yaw, double speed, Touched touched, Trajectory& path);
+  /// Keep the tip still until the held body stops swinging (bounded by settle_steps).
+  void hold_still(Trajectory& path);
   void place_body();
   void attach(int body);
   void release();

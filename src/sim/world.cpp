@@ -1,5 +1,6 @@
 #include "sim/world.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 #include <btBulletDynamicsCommon.h>
@@ -149,6 +150,23 @@ std::vector<int> World::contacts_of(const btRigidBody* body) const {
 }
 
 std::vector<int> World::contacts_of(int body) const { return contacts_of(rigid_body(body)); }
+
+double World::surface_below(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, int ignore) const {
+  double top = 0.0;
+  for (int i = 0; i < body_count(); ++i) {
+    if (i == ignore) continue;
+    btVector3 a, b;
+    bt_->bodies[i].body->getAabb(a, b);
+    if (a.x() <= hi.x() && b.x() >= lo.x() && a.y() <= hi.y() && b.y() >= lo.y()) top = std::max(top, double(b.z()));
+  }
+  return top;
+}
+
+std::pair<Eigen::Vector2d, Eigen::Vector2d> World::footprint_box(int body) const {
+  btVector3 a, b;
+  bt_->bodies.at(body).body->getAabb(a, b);
+  return {{a.x(), a.y()}, {b.x(), b.y()}};
+}
 
 bool World::at_rest(double speed) const {
   for (const auto& b : bt_->bodies)

@@ -44,6 +44,12 @@ class World {
   std::vector<int> contacts_of(const btRigidBody* body) const;
   std::vector<int> contacts_of(int body) const;
 
+  /// Height of the highest top surface whose bounding box overlaps the xy rectangle [lo, hi], the table
+  /// counting as 0; `ignore` is left out (the held body). Used to slow down before touching.
+  double surface_below(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, int ignore = -1) const;
+  /// The xy bounding rectangle of a body.
+  std::pair<Eigen::Vector2d, Eigen::Vector2d> footprint_box(int body) const;
+
   /// True when every dynamic body moves slower than `speed`.
   bool at_rest(double speed) const;
 

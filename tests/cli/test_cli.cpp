@@ -1,0 +1,161 @@
+// The plga-bench executable end to end: outputs, determinism across runs and LP_NUM_THREADS, bad input.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <sys/wait.h>
+
+#include <nlohmann/json.hpp>
+
+#include "core/rng.hpp"
+#include "render/image_io.hpp"
+#include "support.hpp"
+
+using Catch::Matchers::Contains;
+using Catch::Matchers::StartsWith;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+  int status = -1;
+  std::string output;  // stdout and stderr
+};
+
+Run run(const std::string& args, const std::string& env = "") {
+  const std::string command = env + " " + PLGA_CLI + " " + args + " 2>&1";
+  Run r;
+  FILE* pipe = popen(command.c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  char buffer[4096];
+  while (std::size_t n = std::fread(buffer, 1, sizeof(buffer), pipe)) r.output.append(buffer, n);
+  const int raw = pclose(pipe);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return r;
+}
+
+std::uint64_t file_hash(const fs::path& p) { return plga::fnv1a64(plga::test::read_file(p)); }
+
+std::string ripe() { return plga::test::ripe_yaml().string(); }
+
+}  // namespace
+
+TEST_CASE("render writes the image, segmentation, caption, masks and config") {
+  const auto out = plga::test::temp_dir("render");
+  const Run r = run("render " + ripe() + " --seed 3 --out " + out.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  for (const char* name : {"rgb.png", "segmentation.png", "segmentation_view.png", "mask.png", "mask_36x72.png",
+                           "caption.json", "scene.json", "config.json"})
+    REQUIRE(fs::exists(out / name));
+  const cv::Mat rgb = plga::render::read_png(out / "rgb.png");
+  REQUIRE(rgb.rows == 128);
+  REQUIRE(rgb.cols == 256);
+  REQUIRE(plga::render::read_png(out / "mask_36x72.png").cols == 72);
+  const auto caption = nlohmann::json::parse(plga::test::read_file(out / "caption.json"));
+  REQUIRE(caption["objects"].size() == 4);
+  const auto config = nlohmann::json::parse(plga::test::read_file(out / "config.json"));
+  REQUIRE(config["seed"] == 3);
+  REQUIRE_THAT(config["renderer"].get<std::string>(), Contains("llvmpipe"));
+  REQUIRE(config["scenario"]["settings"]["sim"]["timestep"].get<double>() > 0);
+  // the default mask shows the ground-truth features present: here the ripe tomato only
+  const auto scene = nlohmann::json::parse(plga::test::read_file(out / "scene.json"));
+  REQUIRE(scene["mask_features"] == nlohmann::json::parse(R"([["tomato","red"]])"));
+}
+
+TEST_CASE("render takes a feature set for the mask") {
+  const auto out = plga::test::temp_dir("render-features");
+  const Run r = run("render " + ripe() + " --seed 3 --features tomato:red,tomato:green,square:blue --out " + out.string());
+  REQUIRE(r.status == 0);
+  const auto scene = nlohmann::json::parse(plga::test::read_file(out / "scene.json"));
+  REQUIRE(scene["mask_features"].size() == 3);
+  const Run bad = run("render " + ripe() + " --features tomato:redd --out " + out.string());
+  REQUIRE(bad.status == 2);
+  REQUIRE_THAT(bad.output, Contains("texture 'redd' is not in the catalog (did you mean 'red'?)"));
+}
+
+TEST_CASE("images are byte-identical across runs and LP_NUM_THREADS settings") {
+  const auto a = plga::test::temp_dir("lp0"), b = plga::test::temp_dir("lp4");
+  REQUIRE(run("render " + ripe() + " --seed 5 --context 'dark red anywhere' --out " + a.string(), "LP_NUM_THREADS=0").status == 0);
+  REQUIRE(run("render " + ripe() + " --seed 5 --context 'dark red anywhere' --out " + b.string(), "LP_NUM_THREADS=4").status == 0);
+  for (const char* name : {"rgb.png", "segmentation.png", "mask.png", "mask_36x72.png", "caption.json"}) {
+    INFO(name);
+    REQUIRE(file_hash(a / name) == file_hash(b / name));
+  }
+}
+
+TEST_CASE("demos writes 20 records and a contact sheet, identically twice") {
+  const auto a = plga::test::temp_dir("demos-a"), b = plga::test::temp_dir("demos-b");
+  const Run r = run("demos " + ripe() + " --out " + a.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  REQUIRE_THAT(r.output, Contains("20/20 succeeded"));
+  REQUIRE(run("demos " + ripe() + " --out " + b.string(), "LP_NUM_THREADS=3").status == 0);
+  const std::string records = plga::test::read_file(a / "demos.jsonl");
+  REQUIRE(std::count(records.begin(), records.end(), '\n') == 20);
+  const auto first = nlohmann::json::parse(records.substr(0, records.find('\n')));
+  REQUIRE(first["success"] == true);
+  REQUIRE(first["trajectory"]["effector_xyz"].size() > 50);
+  REQUIRE(first["action"]["waypoints_xy_yaw"].size() == 2);
+  REQUIRE(file_hash(a / "demos.jsonl") == file_hash(b / "demos.jsonl"));
+  REQUIRE(file_hash(a / "contact_sheet.png") == file_hash(b / "contact_sheet.png"));
+  const cv::Mat sheet = plga::render::read_png(a / "contact_sheet.png");
+  REQUIRE(sheet.cols > 5 * 512);
+}
+
+TEST_CASE("bad input ends with one clear line and exit status 2") {
+  const auto dir = plga::test::temp_dir("bad");
+  auto one_line = [](const Run& r) {
+    INFO(r.output);
+    REQUIRE(r.status == 2);
+    REQUIRE(std::count(r.output.begin(), r.output.end(), '\n') == 1);
+    REQUIRE_THAT(r.output, StartsWith("plga-bench: "));
+  };
+  SECTION("missing scenario file") {
+    const Run r = run("demos /nonexistent.yaml --out " + (dir / "o").string());
+    one_line(r);
+    REQUIRE_THAT(r.output, Contains("YAML file '/nonexistent.yaml' cannot be read"));
+  }
+  SECTION("malformed YAML") {
+    plga::test::write_file(dir / "broken.yaml", "name: ripe\nfamily: [pick\n");
+    const Run r = run("render " + (dir / "broken.yaml").string() + " --out " + (dir / "o").string());
+    one_line(r);
+    REQUIRE_THAT(r.output, Contains("broken.yaml:") && Contains("malformed YAML"));
+  }
+  SECTION("unknown texture in the scenario, and nothing written") {
+    std::string text = plga::test::read_file(plga::test::ripe_yaml());
+    text.replace(text.find("texture: green,"), 15, "texture: grene,");
+    plga::test::write_file(dir / "typo.yaml", text);
+    const Run r = run("demos " + (dir / "typo.yaml").string() + " --out " + (dir / "typo-out").string());
+    one_line(r);
+    REQUIRE_THAT(r.output, Contains("typo.yaml:18:") && Contains("texture 'grene' is not in the catalog") &&
+                               Contains("did you mean 'green'?"));
+    REQUIRE_FALSE(fs::exists(dir / "typo-out"));
+  }
+  SECTION("impossible layout") {
+    std::string text = plga::test::read_file(plga::test::ripe_yaml());
+    text.replace(text.find("slots: [3, 4]}"), 14, "slots: [5]}");
+    plga::test::write_file(dir / "crowded.yaml", text);
+    const Run r = run("demos " + (dir / "crowded.yaml").string() + " --out " + (dir / "o").string());
+    one_line(r);
+    REQUIRE_THAT(r.output, Contains("impossible layout"));
+  }
+  SECTION("unwritable output directory") {
+    plga::test::write_file(dir / "a-file", "x");
+    const Run r = run("demos " + ripe() + " --out " + (dir / "a-file" / "sub").string());
+    one_line(r);
+    REQUIRE_THAT(r.output, Contains("output directory '" + (dir / "a-file" / "sub").string() + "' cannot be created"));
+  }
+  SECTION("unknown option and bad seed") {
+    const Run r = run("render " + ripe() + " --sed 3 --out " + (dir / "o").string());
+    one_line(r);
+    REQUIRE_THAT(r.output, Contains("unknown option --sed (did you mean --seed?)"));
+    const Run s = run("render " + ripe() + " --seed -1 --out " + (dir / "o").string());
+    one_line(s);
+    REQUIRE_THAT(s.output, Contains("--seed must be a non-negative integer, got '-1'"));
+  }
+  SECTION("unknown command") {
+    const Run r = run("juggle");
+    one_line(r);
+    REQUIRE_THAT(r.output, Contains("unknown command 'juggle'"));
+  }
+}

@@ -1,0 +1,110 @@
+#include <catch2/catch.hpp>
+
+#include <regex>
+
+#include "config/scenario.hpp"
+#include "core/error.hpp"
+#include "support.hpp"
+
+using plga::Catalog;
+using plga::Scenario;
+using Catch::Matchers::Contains;
+
+namespace {
+
+// a valid scenario, with `replace` substituted for `find` to make one thing wrong
+std::string ripe_with(const std::string& find, const std::string& replace) {
+  std::string text = plga::test::read_file(plga::test::ripe_yaml());
+  const auto at = text.find(find);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, find.size(), replace);
+}
+
+Scenario load_text(const std::string& text) {
+  const auto dir = plga::test::temp_dir("scenario");
+  return Scenario::load(plga::test::write_file(dir / "bad.yaml", text), Catalog::standard());
+}
+
+}  // namespace
+
+TEST_CASE("ripe loads with its contexts, counts and ground truth") {
+  const Scenario s = Scenario::load(plga::test::ripe_yaml(), Catalog::standard());
+  REQUIRE(s.family == "pick");
+  REQUIRE(s.command == "bring me a tomato");
+  REQUIRE(s.train.size() == 2);
+  REQUIRE(s.test.size() == 1);
+  REQUIRE(s.demos_per_context == 10);
+  REQUIRE(s.test_states == 5);
+  REQUIRE(s.relevant.matches("tomato", "red"));
+  REQUIRE(s.relevant.matches("tomato", "dark red"));
+  REQUIRE_FALSE(s.relevant.matches("tomato", "green"));
+  REQUIRE(s.train[0].objects[3].types.size() == 4);
+  REQUIRE(s.train[0].objects[3].slots == std::vector<int>{1, 2, 3, 4, 5});
+}
+
+TEST_CASE("scenario errors name file, line, column, field and what is allowed") {
+  SECTION("unknown key, with a suggestion") {
+    REQUIRE_THROWS_WITH(load_text(ripe_with("counts:", "cuonts:")),
+                        Contains("bad.yaml:37:1: field 'cuonts': unknown key 'cuonts' (did you mean 'counts'?)") &&
+                            Contains("allowed: name, family"));
+  }
+  SECTION("wrong type") {
+    REQUIRE_THROWS_WITH(load_text(ripe_with("demos_per_context: 10", "demos_per_context: ten")),
+                        Contains("bad.yaml:37:29: field 'counts.demos_per_context': expected an integer, got 'ten'"));
+  }
+  SECTION("unknown texture") {
+    REQUIRE_THROWS_WITH(load_text(ripe_with("texture: red,", "texture: redd,")),
+                        Contains("bad.yaml:17:") && Contains("texture 'redd' is not in the catalog") &&
+                            Contains("did you mean 'red'?"));
+  }
+  SECTION("unknown object type") {
+    REQUIRE_THROWS_WITH(load_text(ripe_with("type: [star,", "type: [stars,")),
+                        Contains("field 'train[0].objects[3].type'") && Contains("object type 'stars'") &&
+                            Contains("did you mean 'star'?"));
+  }
+  SECTION("unknown family and role") {
+    REQUIRE_THROWS_WITH(load_text(ripe_with("family: pick", "family: juggle")),
+                        Contains("field 'family': 'juggle' is not allowed; allowed: pick"));
+    REQUIRE_THROWS_WITH(load_text(ripe_with("role: other,", "role: bystander,")),
+                        Contains("'bystander' is not allowed") && Contains("target, goal, other, distractor"));
+  }
+  SECTION("impossible layout: two objects pinned to one slot") {
+    REQUIRE_THROWS_WITH(load_text(ripe_with("texture: green, slots: [3, 4]", "texture: green, slots: [5]")),
+                        Contains("context 'ripe near': impossible layout") && Contains("bad.yaml:15:5: field 'train[0]'") && Contains("objects pinned to one slot: other (") && Contains("bad.yaml:19:9)"));
+  }
+  SECTION("slot out of range") {
+    REQUIRE_THROWS_WITH(load_text(ripe_with("slots: [1, 2]}", "slots: [1, 9]}")),
+                        Contains("slot 9 does not exist; slots are 1..5"));
+  }
+  SECTION("malformed YAML gives the line") {
+    REQUIRE_THROWS_WITH(load_text(ripe_with("name: ripe", "name: [ripe")), Contains("bad.yaml:") &&
+                                                                             Contains("malformed YAML"));
+  }
+  SECTION("missing required key") {
+    REQUIRE_THROWS_WITH(load_text(ripe_with("command: bring me a tomato\n", "")),
+                        Contains("missing required key 'command'"));
+  }
+  SECTION("missing file") {
+    REQUIRE_THROWS_WITH(Scenario::load("/nonexistent/ripe.yaml", Catalog::standard()),
+                        Contains("YAML file '/nonexistent/ripe.yaml' cannot be read"));
+  }
+  SECTION("settings overrides are strict too") {
+    REQUIRE_THROWS_WITH(load_text(ripe_with("success:", "settings: {sim: {timestep: 0.004, gravty: 9}}\nsuccess:")),
+                        Contains("field 'settings.sim.gravty': unknown key 'gravty' (did you mean 'gravity'?)"));
+    REQUIRE_THROWS_WITH(load_text(ripe_with("success:", "settings: {render: {width: 0}}\nsuccess:")),
+                        Contains("field 'settings.render.width': value 0") && Contains("outside [16"));
+  }
+}
+
+TEST_CASE("defaults live in one place and are saved with the scenario") {
+  const Scenario plain = Scenario::load(plga::test::ripe_yaml(), Catalog::standard());
+  const auto saved = plga::to_json(plain);
+  REQUIRE(saved["settings"]["sim"]["timestep"].get<double>() == Approx(1.0 / 240.0));
+  REQUIRE(saved["settings"]["render"]["width"] == 256);
+  REQUIRE(saved["settings"]["workspace"]["locations"].size() == 5);
+  REQUIRE(saved["success"]["radius"].get<double>() == Approx(0.10));
+
+  const Scenario tuned = load_text(ripe_with("success:", "settings: {sim: {move_speed: 0.8}}\nsuccess:"));
+  REQUIRE(tuned.settings.sim.move_speed == 0.8);
+  REQUIRE(plga::to_json(tuned)["settings"]["sim"]["move_speed"] == 0.8);
+}
