@@ -150,7 +150,8 @@ types:
   cup:     {mass: 0.15, parts: [{cylinder: [0.03, 0.075]}]}
   bowl:
     mass: 0.25
-    parts: [{cylinder: [0.036, 0.01]}, {ring: {outer: 0.052, inner: 0.04, height: 0.04, segments: 14}}]
+    # the wall stands 2 mm up on the foot: only the foot touches the table
+    parts: [{cylinder: [0.036, 0.01]}, {ring: {outer: 0.052, inner: 0.04, height: 0.04, segments: 14}, at: [0, 0, 0.022]}]
   pan:
     mass: 0.60
     parts: [{cylinder: [0.055, 0.02]}, {box: [0.016, 0.06, 0.012], at: [0.0, -0.08, 0.01]}]

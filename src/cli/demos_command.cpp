@@ -1,5 +1,6 @@
 // plga-bench demos SCENARIO [--seed N] --out DIR
 #include <iostream>
+#include <sstream>
 
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
@@ -30,7 +31,9 @@ int demos_command(const std::vector<std::string>& argv) {
     records += to_json(d).dump() + "\n";
     const render::Frame frame = renderer.render(d.scene);
     tiles.push_back(render::draw_action(frame.rgb, renderer.camera(), d.action, &d.trajectory, 2));
-    captions.push_back("#" + std::to_string(d.index) + " " + d.scene.context + (d.success ? "  ok" : "  FAILED"));
+    std::ostringstream caption;  // not "#" + to_string(): GCC 12 warns falsely on it (-Wrestrict, PR 105329)
+    caption << "#" << d.index << " " << d.scene.context << (d.success ? "  ok" : "  FAILED");
+    captions.push_back(caption.str());
     succeeded += d.success;
     if (!d.success) std::cerr << "demo " << d.index << " failed: " << d.outcome << "\n";
   }

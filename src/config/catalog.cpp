@@ -136,11 +136,13 @@ std::vector<PartSpec> load_part(const YamlView& v) {
       p.offset = {x, y, z};
       parts.push_back(p);
     };
+    // walls stand on the floor, so only the floor touches the table (fewer contacts to solve)
+    const double wall = s[2] - t, mid = t + wall / 2;
     add(s[0], s[1], t, 0, 0, t / 2);
-    add(t, s[1], s[2], (s[0] - t) / 2, 0, s[2] / 2);
-    add(t, s[1], s[2], -(s[0] - t) / 2, 0, s[2] / 2);
-    add(s[0] - 2 * t, t, s[2], 0, (s[1] - t) / 2, s[2] / 2);
-    add(s[0] - 2 * t, t, s[2], 0, -(s[1] - t) / 2, s[2] / 2);
+    add(t, s[1], wall, (s[0] - t) / 2, 0, mid);
+    add(t, s[1], wall, -(s[0] - t) / 2, 0, mid);
+    add(s[0] - 2 * t, t, wall, 0, (s[1] - t) / 2, mid);
+    add(s[0] - 2 * t, t, wall, 0, -(s[1] - t) / 2, mid);
   } else if (kind == "star") {
     // a convex core polygon with one triangle per point
     spec.expect_keys({"points", "outer", "inner", "height"});

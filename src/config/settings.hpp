@@ -21,7 +21,7 @@ struct Workspace {
 
 struct SimSettings {
   double timestep = 1.0 / 240.0;  ///< s, one physics step (VIMA-Bench runs at 240 Hz)
-  int solver_iterations = 20;     ///< constraint solver iterations per step
+  int solver_iterations = 10;     ///< constraint solver iterations per step (Bullet's default)
   double gravity = 9.81;          ///< m/s^2, pulling down
   double rolling_friction = 0.002;  ///< m, stops round bodies rolling for ever
   double linear_damping = 0.05;   ///< fraction of linear velocity lost per second
