@@ -15,6 +15,8 @@ usage:
       top-down RGB, segmentation, caption (feature set) and mask of one sampled scene
   plga-bench demos SCENARIO [--seed N] --out DIR
       oracle demonstrations executed in Bullet: demos.jsonl and contact_sheet.png
+  plga-bench catalog --out DIR
+      every object type and texture as the camera sees them (types.png, textures.png)
 )";
 
 }  // namespace
@@ -30,7 +32,8 @@ int main(int argc, char** argv) {
   try {
     if (command == "render") return plga::cli::render_command(rest);
     if (command == "demos") return plga::cli::demos_command(rest);
-    throw plga::UserError("unknown command '" + command + "'; commands: render, demos (see plga-bench --help)");
+    if (command == "catalog") return plga::cli::catalog_command(rest);
+    throw plga::UserError("unknown command '" + command + "'; commands: render, demos, catalog (see plga-bench --help)");
   } catch (const plga::UserError& e) {
     std::cerr << "plga-bench: " << e.what() << "\n";
     return 2;

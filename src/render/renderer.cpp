@@ -39,7 +39,7 @@ out vec3 world_normal;
 out vec2 uv;
 void main() {
   world_normal = mat3(model) * normal;
-  uv = position.xy / tile_size;  // texture fixed to the body, projected from above
+  uv = -position.yx / tile_size;  // fixed to the body, projected from above, upright in the image
   gl_Position = view_projection * model * vec4(position, 1.0);
 }
 )";
