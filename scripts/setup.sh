@@ -13,6 +13,8 @@ packages=(
   catch2                   # tests
   libcurl4-openssl-dev     # HTTP client for language-model backends
   nlohmann-json3-dev       # records and caches
+  libssl-dev               # SHA-256 for cache keys and checksums
+  wordnet-base             # lexical knowledge of the offline language model
   libbenchmark-dev         # bench/perf microbenchmarks
 )
 

@@ -1,5 +1,5 @@
-plga_module(core SOURCES core/rng.cpp core/error.cpp core/io.cpp core/types.cpp
-            DEPS nlohmann_json::nlohmann_json Eigen3::Eigen)
+plga_module(core SOURCES core/rng.cpp core/error.cpp core/io.cpp core/types.cpp core/hash.cpp
+            DEPS nlohmann_json::nlohmann_json Eigen3::Eigen OpenSSL::Crypto)
 target_compile_definitions(plga_core PRIVATE
   PLGA_GIT_REVISION="${PLGA_GIT_REVISION}" PLGA_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   PLGA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -13,4 +13,7 @@ plga_module(render SOURCES render/gl_context.cpp render/mesh.cpp render/renderer
             DEPS plga::config opencv_core opencv_imgproc opencv_imgcodecs PkgConfig::OSMESA)
 plga_module(perception SOURCES perception/captioner.cpp perception/mask.cpp
             DEPS plga::render)
+# the language-model module: every .cpp in lm/ (backends, prompts, parsers, cache)
+file(GLOB PLGA_LM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lm/*.cpp)
+plga_module(lm SOURCES ${PLGA_LM_SOURCES} DEPS plga::config CURL::libcurl)
 add_subdirectory(cli)

@@ -23,3 +23,5 @@ plga_test(test_perception SOURCES perception/test_captioner.cpp DEPS plga::perce
 plga_test(test_envs SOURCES envs/test_pick.cpp DEPS plga::envs)
 plga_test(test_cli SOURCES cli/test_cli.cpp DEPS plga::render)
 add_dependencies(test_cli plga-bench)
+file(GLOB PLGA_LM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lm/*.cpp)
+plga_test(test_lm SOURCES ${PLGA_LM_TESTS} DEPS plga::lm)

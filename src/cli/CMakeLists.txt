@@ -1,2 +1,3 @@
-add_executable(plga-bench main.cpp args.cpp render_command.cpp demos_command.cpp catalog_command.cpp)
-target_link_libraries(plga-bench PRIVATE plga::perception plga::envs plga_options)
+file(GLOB PLGA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(plga-bench ${PLGA_CLI_SOURCES})
+target_link_libraries(plga-bench PRIVATE plga::perception plga::envs plga::lm plga_options)
