@@ -7,9 +7,12 @@ name: ripe
 family: pick
 command: bring me a tomato
 preference: the user only wants ripe tomatoes
-relevant:
+relevant:            # given the preference: ripe tomatoes only
   types: [tomato]
   textures: [red, dark red]
+language_relevant:   # from the command alone: any tomato
+  types: [tomato]
+  textures: all
 
 train:
   - context: ripe near

@@ -7,3 +7,5 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build_dir=${BUILD_DIR:-$root/build}
 cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" "$@" >/dev/null
 cmake --build "$build_dir" -j"$(nproc)"
+# the offline language model's vectors: converted once, verified by checksum afterwards
+"$build_dir/src/cli/plga-bench" data prepare

@@ -14,6 +14,9 @@ namespace plga::cli {
 int render_command(const std::vector<std::string>& argv);
 int demos_command(const std::vector<std::string>& argv);
 int catalog_command(const std::vector<std::string>& argv);
+int cache_command(const std::vector<std::string>& argv);
+int lm_command(const std::vector<std::string>& argv);
+int data_command(const std::vector<std::string>& argv);
 
 /// The effective-config block saved with every output: command, scenario with defaults, seed, build.
 nlohmann::json output_context(const std::string& command, const Scenario& scenario, std::uint64_t seed,

@@ -17,6 +17,21 @@ usage:
       oracle demonstrations executed in Bullet: demos.jsonl and contact_sheet.png
   plga-bench catalog --out DIR
       every object type and texture as the camera sees them (types.png, textures.png)
+  plga-bench lm ask --backend oracle|openai --user TEXT [--system TEXT] [--scenario FILE] [backend flags]
+      one prompt to a language model: the reply, its usage, and what the parsers read in it
+  plga-bench lm eval SCENARIO... --backend oracle|openai [--json FILE] [backend flags]
+      per scenario: the top preference, its entropy in bits, and precision, recall and F1 of the
+      abstraction answers (PLGA: with the preference, against `relevant`; LGA: command only)
+      backend flags: --model M --base-url URL --api-key-env NAME --timeout S --retries N
+                     --cache PATH --cache-mode read_write|replay|off
+  plga-bench data prepare
+      convert the GloVe vectors fetched by scripts/setup.sh into data/glove-100d.bin (+ checksum)
+  plga-bench cache stats PATH [--json]
+      entries, distinct keys, torn and invalid lines, bytes and counts per backend/model of a response cache
+  plga-bench cache export PATH --out FILE
+      the valid entries of a cache, one per key, sorted by key
+  plga-bench cache merge OUT IN...
+      several caches into one (first entry for a key wins), sorted by key
 )";
 
 }  // namespace
@@ -33,7 +48,11 @@ int main(int argc, char** argv) {
     if (command == "render") return plga::cli::render_command(rest);
     if (command == "demos") return plga::cli::demos_command(rest);
     if (command == "catalog") return plga::cli::catalog_command(rest);
-    throw plga::UserError("unknown command '" + command + "'; commands: render, demos, catalog (see plga-bench --help)");
+    if (command == "cache") return plga::cli::cache_command(rest);
+    if (command == "lm") return plga::cli::lm_command(rest);
+    if (command == "data") return plga::cli::data_command(rest);
+    throw plga::UserError("unknown command '" + command +
+                          "'; commands: render, demos, catalog, lm, cache, data (see plga-bench --help)");
   } catch (const plga::UserError& e) {
     std::cerr << "plga-bench: " << e.what() << "\n";
     return 2;

@@ -117,12 +117,25 @@ ContextSpec load_context(const YamlView& v, const Catalog& catalog, const Scenar
   return c;
 }
 
+RelevantFeatures load_relevant(const YamlView& rel, const Catalog& catalog) {
+  rel.expect_keys({"types", "textures"});
+  RelevantFeatures out;
+  out.types = names_in(rel["types"], catalog, true);
+  const YamlView tex = rel["textures"];
+  if (tex.is_scalar() && tex.as_string() == "all") {
+    out.all_textures = true;
+  } else {
+    out.textures = names_in(tex, catalog, false);
+  }
+  return out;
+}
+
 }  // namespace
 
 Scenario Scenario::load(const std::filesystem::path& file, const Catalog& catalog) {
   const YamlView root = YamlView::load_file(file);
-  root.expect_keys({"name", "family", "command", "preference", "relevant", "train", "test", "counts", "jitter",
-                    "success", "settings"});
+  root.expect_keys({"name", "family", "command", "preference", "relevant", "language_relevant", "train", "test",
+                    "counts", "jitter", "success", "settings"});
   Scenario s;
   s.file = file;
   s.name = root["name"].as_string();
@@ -131,14 +144,12 @@ Scenario Scenario::load(const std::filesystem::path& file, const Catalog& catalo
   s.preference = root["preference"].as_string();
   if (auto block = root.get("settings")) apply_settings(s.settings, *block);
 
-  const YamlView rel = root["relevant"];
-  rel.expect_keys({"types", "textures"});
-  s.relevant.types = names_in(rel["types"], catalog, true);
-  const YamlView tex = rel["textures"];
-  if (tex.is_scalar() && tex.as_string() == "all") {
-    s.relevant.all_textures = true;
+  s.relevant = load_relevant(root["relevant"], catalog);
+  if (auto lang = root.get("language_relevant")) {
+    s.language_relevant = load_relevant(*lang, catalog);
   } else {
-    s.relevant.textures = names_in(tex, catalog, false);
+    s.language_relevant.types = s.relevant.types;
+    s.language_relevant.all_textures = true;
   }
 
   if (auto counts = root.get("counts")) {
@@ -208,14 +219,17 @@ nlohmann::json to_json(const Scenario& s) {
     }
     return out;
   };
-  nlohmann::json relevant = {{"types", s.relevant.types}};
-  relevant["textures"] = s.relevant.all_textures ? nlohmann::json("all") : nlohmann::json(s.relevant.textures);
+  auto relevant_json = [](const RelevantFeatures& r) {
+    return nlohmann::json{{"types", r.types},
+                          {"textures", r.all_textures ? nlohmann::json("all") : nlohmann::json(r.textures)}};
+  };
   return {{"file", s.file.filename().string()},
           {"name", s.name},
           {"family", s.family},
           {"command", s.command},
           {"preference", s.preference},
-          {"relevant", relevant},
+          {"relevant", relevant_json(s.relevant)},
+          {"language_relevant", relevant_json(s.language_relevant)},
           {"train", contexts(s.train)},
           {"test", contexts(s.test)},
           {"counts", {{"demos_per_context", s.demos_per_context}, {"test_states", s.test_states}}},

@@ -42,7 +42,9 @@ struct Scenario {
   std::string family;      ///< pick (place and sweep come with their envs)
   std::string command;     ///< what the user says
   std::string preference;  ///< the hidden preference, in words (ground truth, never shown to methods)
-  RelevantFeatures relevant;
+  RelevantFeatures relevant;           ///< ground truth given the hidden preference (PLGA's target)
+  RelevantFeatures language_relevant;  ///< ground truth from the command alone (LGA's target); default:
+                                       ///< the relevant types in every texture
   std::vector<ContextSpec> train;  ///< demonstration contexts
   std::vector<ContextSpec> test;   ///< the test distribution
   int demos_per_context = 10;

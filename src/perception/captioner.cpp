@@ -62,4 +62,16 @@ nlohmann::json to_json(const SceneCaption& caption) {
   return {{"features", features}, {"objects", objects}};
 }
 
+std::vector<std::string> phrases(const SceneCaption& caption, const Workspace& w) {
+  std::vector<std::string> out;
+  for (const auto& o : caption.objects) {
+    const double fx = (o.centroid_world.x() - w.x_min) / (w.x_max - w.x_min);
+    const double fy = (o.centroid_world.y() - w.y_min) / (w.y_max - w.y_min);
+    const char* depth = fx < 1.0 / 3 ? "near" : fx < 2.0 / 3 ? "middle" : "far";
+    const char* side = fy > 2.0 / 3 ? "left" : fy > 1.0 / 3 ? "centre" : "right";
+    out.push_back(o.texture + " " + o.type + " (" + depth + " " + side + ")");
+  }
+  return out;
+}
+
 }  // namespace plga::perception

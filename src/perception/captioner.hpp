@@ -6,6 +6,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "config/settings.hpp"
 #include "core/types.hpp"
 #include "render/renderer.hpp"
 
@@ -30,5 +31,10 @@ struct SceneCaption {
 SceneCaption caption(const cv::Mat& segmentation, const Scene& scene, const render::Camera& camera);
 
 nlohmann::json to_json(const SceneCaption& caption);
+
+/// One phrase per visible object for a language model: "red tomato (near left)". The place is a third of
+/// the workspace each way (near/middle/far from the robot, left/centre/right), so scenes whose objects only
+/// moved still differ in words.
+std::vector<std::string> phrases(const SceneCaption& caption, const Workspace& workspace);
 
 }  // namespace plga::perception

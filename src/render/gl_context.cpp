@@ -16,7 +16,10 @@ struct GlContext::Handle {
   std::vector<unsigned char> buffer;  // the default framebuffer; drawing goes to an FBO
   int width = 0, height = 0;
   ~Handle() {
-    if (context) OSMesaDestroyContext(context);
+    if (!context) return;
+    // unbind first: Mesa frees the framebuffer only when no context holds it
+    if (OSMesaGetCurrentContext() == context) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+    OSMesaDestroyContext(context);
   }
 };
 

@@ -127,7 +127,7 @@ TEST_CASE("bad input ends with one clear line and exit status 2") {
     plga::test::write_file(dir / "typo.yaml", text);
     const Run r = run("demos " + (dir / "typo.yaml").string() + " --out " + (dir / "typo-out").string());
     one_line(r);
-    REQUIRE_THAT(r.output, Contains("typo.yaml:18:") && Contains("texture 'grene' is not in the catalog") &&
+    REQUIRE_THAT(r.output, Contains("typo.yaml:21:") && Contains("texture 'grene' is not in the catalog") &&
                                Contains("did you mean 'green'?"));
     REQUIRE_FALSE(fs::exists(dir / "typo-out"));
   }

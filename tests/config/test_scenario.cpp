@@ -45,16 +45,16 @@ TEST_CASE("ripe loads with its contexts, counts and ground truth") {
 TEST_CASE("scenario errors name file, line, column, field and what is allowed") {
   SECTION("unknown key, with a suggestion") {
     REQUIRE_THROWS_WITH(load_text(ripe_with("counts:", "cuonts:")),
-                        Contains("bad.yaml:37:1: field 'cuonts': unknown key 'cuonts' (did you mean 'counts'?)") &&
+                        Contains("bad.yaml:40:1: field 'cuonts': unknown key 'cuonts' (did you mean 'counts'?)") &&
                             Contains("allowed: name, family"));
   }
   SECTION("wrong type") {
     REQUIRE_THROWS_WITH(load_text(ripe_with("demos_per_context: 10", "demos_per_context: ten")),
-                        Contains("bad.yaml:37:29: field 'counts.demos_per_context': expected an integer, got 'ten'"));
+                        Contains("bad.yaml:40:29: field 'counts.demos_per_context': expected an integer, got 'ten'"));
   }
   SECTION("unknown texture") {
     REQUIRE_THROWS_WITH(load_text(ripe_with("texture: red,", "texture: redd,")),
-                        Contains("bad.yaml:17:") && Contains("texture 'redd' is not in the catalog") &&
+                        Contains("bad.yaml:20:") && Contains("texture 'redd' is not in the catalog") &&
                             Contains("did you mean 'red'?"));
   }
   SECTION("unknown object type") {
@@ -70,7 +70,7 @@ TEST_CASE("scenario errors name file, line, column, field and what is allowed") 
   }
   SECTION("impossible layout: two objects pinned to one slot") {
     REQUIRE_THROWS_WITH(load_text(ripe_with("texture: green, slots: [3, 4]", "texture: green, slots: [5]")),
-                        Contains("context 'ripe near': impossible layout") && Contains("bad.yaml:15:5: field 'train[0]'") && Contains("objects pinned to one slot: other (") && Contains("bad.yaml:19:9)"));
+                        Contains("context 'ripe near': impossible layout") && Contains("bad.yaml:18:5: field 'train[0]'") && Contains("objects pinned to one slot: other (") && Contains("bad.yaml:22:9)"));
   }
   SECTION("slot out of range") {
     REQUIRE_THROWS_WITH(load_text(ripe_with("slots: [1, 2]}", "slots: [1, 9]}")),

@@ -98,6 +98,6 @@ TEST_CASE("a pick scenario without a goal is refused with its location") {
   text.erase(text.find(goal), goal.size());
   const Scenario s = Scenario::load(plga::test::write_file(dir / "nogoal.yaml", text), Catalog::standard());
   REQUIRE_THROWS_WITH(plga::envs::make_env(s, Catalog::standard()),
-                      Contains("nogoal.yaml:15:5: pick context 'ripe near' needs exactly one object with role "
+                      Contains("nogoal.yaml:18:5: pick context 'ripe near' needs exactly one object with role "
                                "target and one with role goal (has 1 and 0)"));
 }
