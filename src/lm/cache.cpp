@@ -1,9 +1,9 @@
 #include "lm/cache.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
-#include <set>
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -57,10 +57,12 @@ struct ScanEnd {
   std::uint64_t tail_bytes = 0;
 };
 
-// read [offset, end of file) in large chunks and hand every complete line (without '\n') to on_line
+// read [offset, end of file) in large chunks and hand every complete line (without '\n') to on_line;
+// `expected` (bytes likely to follow offset) sizes the buffer, so catching up on a few lines stays cheap
 template <class OnLine>
-ScanEnd scan_lines(int fd, std::uint64_t offset, const fs::path& path, OnLine&& on_line) {
-  std::vector<char> buffer(kReadChunk);
+ScanEnd scan_lines(int fd, std::uint64_t offset, const fs::path& path, OnLine&& on_line,
+                   std::uint64_t expected = kReadChunk) {
+  std::vector<char> buffer(static_cast<std::size_t>(std::clamp<std::uint64_t>(expected + 1, 4096, kReadChunk)));
   std::string carry;  // a line that straddles chunks
   std::uint64_t pos = offset;
   ScanEnd end{offset, 0};
@@ -264,8 +266,8 @@ class ResponseCache::Fd {
   ::ino_t ino_;
 };
 
-ResponseCache::ResponseCache(const fs::path& path, Access access) : path_(cache_file_path(path)), access_(access) {
-  open_file();
+ResponseCache::ResponseCache(const fs::path& path, Access access)
+    : path_(cache_file_path(path)), access_(access), fd_(open_file()) {
   refresh();
 }
 
@@ -273,7 +275,7 @@ ResponseCache::~ResponseCache() = default;
 ResponseCache::ResponseCache(ResponseCache&&) noexcept = default;
 ResponseCache& ResponseCache::operator=(ResponseCache&&) noexcept = default;
 
-void ResponseCache::open_file() {
+std::unique_ptr<ResponseCache::Fd> ResponseCache::open_file() const {
   int fd = -1;
   if (access_ == Access::read_write) {
     if (path_.has_parent_path()) ensure_output_dir(path_.parent_path());
@@ -290,7 +292,7 @@ void ResponseCache::open_file() {
     ::close(fd);
     throw UserError("cache file '" + path_.string() + "' is not a regular file");
   }
-  fd_ = std::make_unique<Fd>(fd, ::getpid(), st.st_dev, st.st_ino);
+  return std::make_unique<Fd>(fd, ::getpid(), st.st_dev, st.st_ino);
 }
 
 // a forked child reopens (locks are per open file description, so a shared one would not exclude the
@@ -300,8 +302,7 @@ void ResponseCache::reopen_if_stale() {
   const bool replaced = ::stat(path_.c_str(), &st) != 0 || !fd_->same_file(st);
   if (!replaced && fd_->pid() == ::getpid()) return;
   if (replaced && access_ == Access::read_only && ::stat(path_.c_str(), &st) != 0) return;  // keep what we have
-  fd_.reset();
-  open_file();
+  fd_ = open_file();  // the old descriptor stays if this throws
   if (replaced) clear();
 }
 
@@ -314,7 +315,9 @@ void ResponseCache::clear() {
 
 void ResponseCache::read_new_lines(int fd) {
   struct stat st {};
-  if (::fstat(fd, &st) == 0 && static_cast<std::uint64_t>(st.st_size) < offset_) clear();  // truncated
+  if (::fstat(fd, &st) != 0) throw UserError("cannot stat cache file '" + path_.string() + "': " + errno_text());
+  const auto size = static_cast<std::uint64_t>(st.st_size);
+  if (size < offset_) clear();  // truncated
   const ScanEnd end = scan_lines(fd, offset_, path_, [this](std::string_view line) {
     if (line.empty()) return;
     auto parsed = parse_cache_line(line);
@@ -324,7 +327,7 @@ void ResponseCache::read_new_lines(int fd) {
     }
     ++entries_;
     replies_.try_emplace(std::move(parsed->key), std::move(parsed->reply));  // the first entry for a key wins
-  });
+  }, size - offset_);
   offset_ = end.offset;
   tail_bytes_ = end.tail_bytes;
   torn_ = tail_bytes_ > 0 ? 1 : 0;
@@ -417,8 +420,8 @@ std::vector<Outcome> CachedModel::complete_all(const std::vector<Request>& reque
   }
 
   // each missing key is asked once, in order of first appearance
-  std::vector<std::size_t> ask;                         // request index per distinct missing key
-  std::unordered_map<std::string, std::size_t> slot;    // key -> position in ask
+  std::vector<std::size_t> ask;                       // request index per distinct missing key
+  std::unordered_map<std::string, std::size_t> slot;  // key -> position in ask
   for (std::size_t i = 0; i < n; ++i)
     if (!out[i] && slot.try_emplace(keys[i], ask.size()).second) ask.push_back(i);
 

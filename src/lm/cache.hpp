@@ -111,7 +111,7 @@ class ResponseCache {
 
  private:
   class Fd;
-  void open_file();
+  std::unique_ptr<Fd> open_file() const;
   void reopen_if_stale();
   void read_new_lines(int fd);  // caller holds a lock
   void clear();

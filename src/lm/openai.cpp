@@ -246,8 +246,9 @@ struct Attempt {
 // one complete_all: the jobs (distinct requests), the transfers on the wire and the multi handle
 class Driver {
  public:
-  Driver(const OpenAiConfig& config, const std::string& url, const std::string& key, const std::string& no_proxy)
-      : config_(config), url_(url), key_(key), no_proxy_(no_proxy) {}
+  Driver(std::string backend, const OpenAiConfig& config, const std::string& url, const std::string& key,
+         const std::string& no_proxy)
+      : backend_(std::move(backend)), config_(config), url_(url), key_(key), no_proxy_(no_proxy) {}
   Driver(const Driver&) = delete;
   Driver& operator=(const Driver&) = delete;
   ~Driver() { transfers_.clear(); }  // detach every easy handle before the multi handle goes
@@ -263,6 +264,7 @@ class Driver {
   void settle(Job& job, Outcome outcome);
   Failure make_failure(std::string kind, std::string message, int status = 0) const;
 
+  const std::string backend_;
   const OpenAiConfig& config_;
   const std::string& url_;
   const std::string& key_;
@@ -285,7 +287,7 @@ std::vector<Outcome> Driver::run(const std::vector<Request>& requests) {
   for (std::size_t i = 0; i < requests.size(); ++i) {
     std::string key;
     try {
-      key = cache_key("openai", config_.model, requests[i]);
+      key = cache_key(backend_, config_.model, requests[i]);
     } catch (const json::exception& e) {
       out[i] = Outcome::failed(make_failure("request", std::string("the request cannot be encoded: ") + e.what()));
       continue;
@@ -563,7 +565,7 @@ OpenAiModel::OpenAiModel(OpenAiConfig config) : config_(std::move(config)) {
 Outcome OpenAiModel::complete(const Request& request) { return complete_all({request}).front(); }
 
 std::vector<Outcome> OpenAiModel::complete_all(const std::vector<Request>& requests) {
-  Driver driver(config_, url_, api_key_, no_proxy_);
+  Driver driver(backend(), config_, url_, api_key_, no_proxy_);
   return driver.run(requests);
 }
 

@@ -39,6 +39,39 @@ std::string ripe() { return plga::test::ripe_yaml().string(); }
 
 }  // namespace
 
+TEST_CASE("lm eval measures a backend: the oracle upper bound is perfect on ripe") {
+  const auto out = plga::test::temp_dir("lm-eval");
+  const Run r = run("lm eval " + ripe() + " --backend oracle --json " + (out / "eval.json").string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  REQUIRE_THAT(r.output, Contains("the user only wants ripe tomatoes") && Contains("1.00") && Contains("0.00"));
+  const auto report = nlohmann::json::parse(plga::test::read_file(out / "eval.json"));
+  const auto& ripe_result = report["results"][0];
+  REQUIRE(ripe_result["model"] == "ground-truth-upper-bound:ripe");
+  REQUIRE(ripe_result["plga"]["f1"] == 1.0);
+  REQUIRE(ripe_result["lga"]["f1"] == 1.0);
+  REQUIRE(ripe_result["entropy_bits"] == 0.0);
+  // LGA keeps every tomato colour, PLGA only the ripe ones
+  for (const auto& a : ripe_result["answers"])
+    if (a["candidate"] == "green") {
+      REQUIRE(a["lga"]["answer"] == true);
+      REQUIRE(a["plga"]["answer"] == false);
+    }
+}
+
+TEST_CASE("lm ask and lm eval refuse bad backends clearly") {
+  const Run unknown = run("lm eval " + ripe() + " --backend opneai");
+  REQUIRE(unknown.status == 2);
+  REQUIRE_THAT(unknown.output, Contains("--backend 'opneai' is not known (did you mean 'openai'?)"));
+  const Run no_scenario = run("lm ask --backend oracle --user hello");
+  REQUIRE(no_scenario.status == 2);
+  REQUIRE_THAT(no_scenario.output, Contains("give --scenario FILE"));
+  // nothing listens on port 9 of loopback: a recorded connection failure, not a crash
+  const Run refused = run("lm ask --backend openai --base-url http://127.0.0.1:9/v1 --retries 0 --user hello");
+  REQUIRE(refused.status == 1);
+  REQUIRE_THAT(refused.output, Contains("failed (connection)"));
+}
+
 TEST_CASE("render writes the image, segmentation, caption, masks and config") {
   const auto out = plga::test::temp_dir("render");
   const Run r = run("render " + ripe() + " --seed 3 --out " + out.string());

@@ -2,6 +2,7 @@
 // cache CLI (stats, export, merge), batched misses and failures that are never stored.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -261,9 +262,13 @@ TEST_CASE("a writer killed with SIGKILL loses nothing but its torn last line") {
     for (int i = 0;; ++i) model->complete(question("prompt " + std::to_string(i) + " " + std::string(300, 'x')));
     return 0;
   });
-  // wait until it is writing, let it write for ~50 ms, kill it wherever it is
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-  while ((!fs::exists(file) || fs::file_size(file) == 0) && std::chrono::steady_clock::now() < deadline)
+  // wait until it has written a few entries (slow under sanitizers), let it go on ~50 ms, kill it wherever it is
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  auto lines_written = [&] {
+    const std::string text = plga::test::read_file(file);
+    return std::count(text.begin(), text.end(), '\n');
+  };
+  while (lines_written() < 20 && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
   REQUIRE(::kill(child, SIGKILL) == 0);
@@ -287,7 +292,7 @@ TEST_CASE("a writer killed with SIGKILL loses nothing but its torn last line") {
     REQUIRE(parsed.has_value());
     expected.insert(parsed->key);
   }
-  REQUIRE(expected.size() > 10);
+  REQUIRE(expected.size() >= 20);
   {
     const ResponseCache cache(file, ResponseCache::Access::read_only);
     REQUIRE(cache.entries() == complete_lines);
@@ -357,7 +362,8 @@ TEST_CASE("two processes writing at once leave whole lines and every key") {
     REQUIRE(nlohmann::json::accept(line));
     const auto parsed = plga::lm::parse_cache_line(line, true);
     REQUIRE(parsed.has_value());
-    REQUIRE(parsed->key == plga::lm::cache_key("test", "echo-1", question((*parsed->request)["messages"][1]["content"])));
+    const std::string prompt = (*parsed->request)["messages"][1]["content"];
+    REQUIRE(parsed->key == key_of(prompt));  // the key is the request's
     keys.insert(parsed->key);
   }
   // a shared prompt both paid for is still stored once: the second store sees the first under the lock
@@ -454,8 +460,9 @@ TEST_CASE("plga-bench cache stats, export and merge") {
 
   SECTION("bad input: exit status 2 and one line naming the file") {
     const std::string missing = (dir / "missing.jsonl").string();
-    for (const std::string& args : {"cache stats " + missing, "cache export " + missing + " --out " + (dir / "x.jsonl").string(),
-                                    "cache merge " + (dir / "x.jsonl").string() + " " + a.string() + " " + missing}) {
+    const std::string out = (dir / "x.jsonl").string();
+    for (const std::string& args : {"cache stats " + missing, "cache export " + missing + " --out " + out,
+                                    "cache merge " + out + " " + a.string() + " " + missing}) {
       const Run r = run_cli(args);
       INFO(args << "\n" << r.output);
       REQUIRE(r.status == 2);
