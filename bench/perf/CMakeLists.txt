@@ -1,4 +1,4 @@
 find_package(benchmark REQUIRED)
-add_executable(plga-perf perf_foundation.cpp)
-target_link_libraries(plga-perf PRIVATE plga::perception plga::envs benchmark::benchmark_main plga_options)
+add_executable(plga-perf perf_foundation.cpp perf_lm.cpp)
+target_link_libraries(plga-perf PRIVATE plga::perception plga::envs plga::lm benchmark::benchmark_main plga_options)
 target_compile_definitions(plga-perf PRIVATE PLGA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "lm/cache.hpp"
+#include "lm/offline.hpp"
 #include "lm/openai.hpp"
 #include "lm/oracle.hpp"
 
@@ -28,10 +29,12 @@ double positive_number(const Args& args, const std::string& flag, double fallbac
 }  // namespace
 
 std::unique_ptr<lm::LanguageModel> make_backend(const Args& args, const Scenario* scenario) {
-  const std::vector<std::string> backends = {"oracle", "openai"};
-  const std::string backend = args.require("backend");
+  const std::vector<std::string> backends = {"offline", "oracle", "openai"};
+  const std::string backend = args.get("backend").value_or("offline");
   std::unique_ptr<lm::LanguageModel> model;
-  if (backend == "oracle") {
+  if (backend == "offline") {
+    model = std::make_unique<lm::OfflineModel>();
+  } else if (backend == "oracle") {
     if (!scenario) throw UserError("--backend oracle answers from a scenario's ground truth: give --scenario FILE");
     model = std::make_unique<lm::OracleModel>(*scenario);
   } else if (backend == "openai") {

@@ -1,0 +1,96 @@
+// The offline model: deterministic answers to the paper's prompts from WordNet and GloVe alone.
+#include <catch2/catch.hpp>
+
+#include "lm/ask.hpp"
+#include "lm/offline.hpp"
+#include "lm/prompts.hpp"
+
+using plga::lm::AbstractionQuery;
+using plga::lm::OfflineModel;
+using plga::lm::PromptTemplates;
+
+namespace {
+
+OfflineModel& model() {
+  static OfflineModel m;
+  return m;
+}
+
+std::optional<bool> ask(const std::string& rule, std::optional<std::string> preference, bool about_type,
+                        const std::string& candidate) {
+  AbstractionQuery q;
+  q.rule = rule;
+  q.preference = std::move(preference);
+  q.about_type = about_type;
+  q.candidate = candidate;
+  q.object_list = {"tomato", "peach", "star", "laptop", "plate", "bowl", "drying rack"};
+  q.object_colors = {"red", "green", "blue", "yellow", "purple", "dark red"};
+  return plga::lm::ask_yes_no(model(), PromptTemplates::standard().abstraction_request(q)).answer;
+}
+
+}  // namespace
+
+TEST_CASE("offline abstraction answers follow the command, and the preference when there is one") {
+  // LGA: the command alone
+  REQUIRE(ask("bring me a tomato", std::nullopt, true, "tomato") == true);
+  REQUIRE(ask("bring me a tomato", std::nullopt, true, "peach") == false);
+  REQUIRE(ask("bring me a tomato", std::nullopt, true, "star") == false);
+  REQUIRE(ask("bring me a fruit", std::nullopt, true, "tomato") == true);  // WordNet's gloss: "...pulpy fruit"
+  REQUIRE(ask("bring me a tomato", std::nullopt, false, "green") == true);  // any colour: the command says none
+  REQUIRE(ask("pick up the red bowl", std::nullopt, false, "green") == false);
+  REQUIRE(ask("pick up the red bowl", std::nullopt, false, "red") == true);
+
+  // PLGA: a green tomato is not ripe (WordNet: green, "not ripe", antonym of ripe)
+  const std::string ripe = "the user only wants ripe tomatoes";
+  REQUIRE(ask("bring me a tomato", ripe, false, "green") == false);
+  REQUIRE(ask("bring me a tomato", ripe, false, "red") == true);
+  REQUIRE(ask("bring me a tomato", ripe, false, "dark red") == true);
+  REQUIRE(ask("bring me a tomato", ripe, false, "blue") == false);  // not a colour WordNet gives tomatoes
+  REQUIRE(ask("bring me a tomato", ripe, true, "tomato") == true);
+
+  // an electronic device under a preference about electronics
+  REQUIRE(ask("bring me a device", std::string("the user wants electronic devices"), true, "laptop") == true);
+  REQUIRE(ask("bring me a device", std::string("the user avoids electronics"), true, "laptop") == false);
+  // a preference can bring in what the command does not name
+  REQUIRE(ask("bring me a cereal bowl", std::string("the user prefers dry bowls"), true, "drying rack") == true);
+}
+
+TEST_CASE("offline preferences: a confident explanation when WordNet has one, spread when it has none") {
+  const auto& prompts = PromptTemplates::standard();
+  const auto ripe = plga::lm::ask_preferences(
+      model(), prompts.preference_request({"bring me a tomato",
+                                           {"blue square (middle centre)"},
+                                           {"red tomato (near centre)", "green tomato (far right)"},
+                                           {"red tomato (far right)", "green tomato (near centre)"}}));
+  REQUIRE(ripe.list);
+  REQUIRE(ripe.list->items.front().first == "The user prefers ripe tomatoes over green ones");
+  const double h_ripe = plga::lm::entropy_bits(ripe.list->scores());
+  REQUIRE(h_ripe < 1.0);
+
+  // two foods with no quality between them that WordNet knows: several explanations fit about equally
+  const auto favourite = plga::lm::ask_preferences(
+      model(), prompts.preference_request({"bring me my favorite food",
+                                           {"blue square (middle centre)"},
+                                           {"yellow banana (near centre)", "purple apple (far right)"},
+                                           {"yellow banana (far right)", "purple apple (near centre)"}}));
+  REQUIRE(favourite.list);
+  const double h_favourite = plga::lm::entropy_bits(favourite.list->scores());
+  INFO("entropy ripe " << h_ripe << ", favourite " << h_favourite);
+  REQUIRE(h_favourite > 1.0);
+  REQUIRE(h_favourite > h_ripe);
+}
+
+TEST_CASE("the offline model is deterministic and says when it cannot read a prompt") {
+  plga::lm::Request r = PromptTemplates::standard().preference_request({"bring me a tomato", {}, {"red tomato (near left)"}, {"green tomato (near left)"}});
+  const auto a = model().complete(r), b = OfflineModel().complete(r);
+  REQUIRE(a.ok());
+  REQUIRE(a.reply->text == b.reply->text);
+  REQUIRE(model().model() == "offline-wordnet-glove-1");
+
+  plga::lm::Request other;
+  other.messages = {{"user", "What is the capital of France?"}};
+  const auto odd = plga::lm::ask_yes_no(model(), other, 3);
+  REQUIRE_FALSE(odd.answer.has_value());
+  REQUIRE(odd.record.failure == "parse: no readable answer in 3 asks");
+  REQUIRE_THAT(odd.record.last_reply, Catch::Matchers::Contains("reads only the paper's preference and abstraction prompts"));
+}
