@@ -17,9 +17,9 @@ usage:
       oracle demonstrations executed in Bullet: demos.jsonl and contact_sheet.png
   plga-bench catalog --out DIR
       every object type and texture as the camera sees them (types.png, textures.png)
-  plga-bench lm ask --backend oracle|openai --user TEXT [--system TEXT] [--scenario FILE] [backend flags]
+  plga-bench lm ask [--backend offline|oracle|openai] --user TEXT [--system TEXT] [--scenario FILE] [backend flags]
       one prompt to a language model: the reply, its usage, and what the parsers read in it
-  plga-bench lm eval SCENARIO... --backend oracle|openai [--json FILE] [backend flags]
+  plga-bench lm eval SCENARIO... [--backend offline|oracle|openai] [--json FILE] [backend flags]
       per scenario: the top preference, its entropy in bits, and precision, recall and F1 of the
       abstraction answers (PLGA: with the preference, against `relevant`; LGA: command only)
       backend flags: --model M --base-url URL --api-key-env NAME --timeout S --retries N
