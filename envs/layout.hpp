@@ -1,6 +1,7 @@
 #pragma once
-// Drawing a scene from a context: types, textures and slots uniformly from the rule's lists, each object on
-// its own slot, with a small position and yaw jitter. All draws come from the generator passed in.
+// Drawing a scene from a context: each object's type and texture uniformly from its rule's lists, the slots
+// uniformly over every layout that gives each object an allowed slot of its own, then a small position and
+// yaw jitter. All draws come from the generator passed in.
 #include "config/scenario.hpp"
 #include "core/rng.hpp"
 #include "core/types.hpp"

@@ -64,7 +64,8 @@ Action PickEnv::oracle(const Scene& scene) const {
 }
 
 bool PickEnv::judge(const Scene& scene, const std::vector<Pose>& final_poses, const std::vector<double>& bottoms,
-                    const std::vector<double>& speeds, double radius, double rest_speed, std::string& outcome) {
+                    const std::vector<double>& speeds, const std::vector<bool>& fixtures, double radius,
+                    double rest_speed, std::string& outcome) {
   int target = -1, goal = -1;
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     if (scene.objects[i].role == "target") target = static_cast<int>(i);
@@ -88,7 +89,7 @@ bool PickEnv::judge(const Scene& scene, const std::vector<Pose>& final_poses, co
   }
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const int k = static_cast<int>(i);
-    if (k == target || k == goal) continue;
+    if (k == target || k == goal || fixtures[i]) continue;
     if (distance(k) <= radius) {
       outcome = "another object (" + scene.objects[i].texture + " " + scene.objects[i].type + ") is on the goal";
       return false;
@@ -113,15 +114,17 @@ Episode PickEnv::execute(const Scene& scene, const Action& action) const {
   episode.trajectory = std::move(result.trajectory);
 
   std::vector<double> bottoms, speeds;
+  std::vector<bool> fixtures;
   for (int i = 0; i < world.body_count(); ++i) {
+    fixtures.push_back(world.is_fixture(i));
     episode.final_poses.push_back(world.pose(i));
     bottoms.push_back(world.bottom_height(i));
     speeds.push_back(world.linear_velocity(i).norm());
   }
   // a rest threshold twice the settling one: bodies settle to rest_speed, judging allows for jitter
-  episode.success = judge(scene, episode.final_poses, bottoms, speeds, scenario_.success_radius,
+  episode.success = judge(scene, episode.final_poses, bottoms, speeds, fixtures, scenario_.success_radius,
                           2.0 * settings.rest_speed, episode.outcome);
-  if (!episode.success && result.outcome != "ok") episode.outcome = result.outcome + "; " + episode.outcome;
+  if (result.outcome != "ok") episode.outcome = result.outcome + "; " + episode.outcome;
   return episode;
 }
 

@@ -15,8 +15,10 @@ class PickEnv : public Env {
   Episode execute(const Scene& scene, const Action& action) const override;
 
   /// Judge a finished world state (exposed for tests).
+  /// `fixtures[i]`: object i never moves (a sink, a goal pad) and so never counts as put on the goal.
   static bool judge(const Scene& scene, const std::vector<Pose>& final_poses, const std::vector<double>& bottoms,
-                    const std::vector<double>& speeds, double radius, double rest_speed, std::string& outcome);
+                    const std::vector<double>& speeds, const std::vector<bool>& fixtures, double radius,
+                    double rest_speed, std::string& outcome);
 
  private:
   const Scenario& scenario_;

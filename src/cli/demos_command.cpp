@@ -19,6 +19,7 @@ int demos_command(const std::vector<std::string>& argv) {
   const std::uint64_t seed = args.get_u64("seed", 0);
   const std::filesystem::path out = args.require("out");
   ensure_output_dir(out);
+  std::filesystem::remove(out / "config.json");  // written last again: a killed rerun must not look complete
 
   const std::vector<Demo> demos = envs::make_demos(scenario, *env, seed);
 

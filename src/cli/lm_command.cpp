@@ -26,7 +26,10 @@ struct Counts {
     const double p = precision(), r = recall();
     return p + r > 0 ? 2 * p * r / (p + r) : 0.0;
   }
+  bool asked() const { return tp + fp + fn + tn > 0; }
+  /// null when nothing was asked: a failed preference query must not look like a perfect score
   nlohmann::json json() const {
+    if (!asked()) return {{"tp", 0}, {"fp", 0}, {"fn", 0}, {"tn", 0}, {"precision", nullptr}, {"recall", nullptr}, {"f1", nullptr}};
     return {{"tp", tp}, {"fp", fp}, {"fn", fn}, {"tn", tn}, {"precision", precision()}, {"recall", recall()}, {"f1", f1()}};
   }
 };
@@ -64,8 +67,18 @@ std::string fixed(double v, int digits = 2) {
   return s.str();
 }
 
+struct Tally {
+  int failures = 0, asks = 0;
+  lm::Usage usage;
+  void add(const lm::AskRecord& r) {
+    asks += r.asks;
+    usage.prompt_tokens += r.usage.prompt_tokens;
+    usage.completion_tokens += r.usage.completion_tokens;
+  }
+};
+
 nlohmann::json evaluate(const Scenario& scenario, lm::LanguageModel& model, render::Renderer& renderer, Counts& plga,
-                        Counts& lga, int& failures, int& asks) {
+                        Counts& lga, Tally& tally) {
   const auto& prompts = lm::PromptTemplates::standard();
   const Catalog& catalog = Catalog::standard();
   nlohmann::json out = {{"scenario", scenario.name}, {"backend", model.backend()}, {"model", model.model()}};
@@ -83,7 +96,7 @@ nlohmann::json evaluate(const Scenario& scenario, lm::LanguageModel& model, rend
     };
     const auto query = compare(scenario.command, words(a), words(b));
     const auto answer = lm::ask_preferences(model, prompts.preference_request(query));
-    asks += answer.record.asks;
+    tally.add(answer.record);
     nlohmann::json hypotheses = nlohmann::json::array();
     if (answer.list) {
       auto best = answer.list->items.front();
@@ -97,7 +110,7 @@ nlohmann::json evaluate(const Scenario& scenario, lm::LanguageModel& model, rend
       out["entropy_bits"] = lm::entropy_bits(answer.list->scores());
       out["normalised"] = answer.list->normalised;
     } else {
-      ++failures;
+      ++tally.failures;
       out["preference_failure"] = answer.record.failure;
     }
     out["hypotheses"] = hypotheses;
@@ -125,13 +138,15 @@ nlohmann::json evaluate(const Scenario& scenario, lm::LanguageModel& model, rend
                                          : truth.all_textures ||
                                                std::count(truth.textures.begin(), truth.textures.end(), candidate) > 0;
         const auto answer = lm::ask_yes_no(model, prompts.abstraction_request(q));
-        asks += answer.record.asks;
-        if (!answer.answer) ++failures;
+        tally.add(answer.record);
+        if (!answer.answer) ++tally.failures;
         const bool yes = answer.answer.value_or(false);  // no answer counts as "not relevant"
         Counts& c = with_preference ? plga : lga;
         (yes ? (relevant ? c.tp : c.fp) : (relevant ? c.fn : c.tn))++;
         row[with_preference ? "plga" : "lga"] = {{"answer", answer.answer ? nlohmann::json(yes) : nlohmann::json(nullptr)},
-                                                 {"truth", relevant}};
+                                                 {"truth", relevant},
+                                                 {"asks", answer.record.asks},
+                                                 {"failure", answer.record.failure}};
       }
       answers.push_back(row);
     }
@@ -147,26 +162,32 @@ int lm_eval(const std::vector<std::string>& argv) {
   const Catalog& catalog = Catalog::standard();
   std::vector<Scenario> scenarios;
   for (const auto& file : args.positional()) scenarios.push_back(Scenario::load(file, catalog));
-  render::Renderer renderer(catalog, scenarios.front().settings.render, scenarios.front().settings.workspace);
 
   nlohmann::json results = nlohmann::json::array();
+  int total_failures = 0;
   std::cout << std::left << std::setw(16) << "scenario" << std::setw(44) << "top preference" << std::right
-            << std::setw(6) << "p" << std::setw(9) << "H bits" << std::setw(8) << "PLGA F1" << std::setw(8)
-            << "LGA F1" << std::setw(7) << "fails" << std::setw(7) << "asks" << "\n";
+            << std::setw(6) << "p" << std::setw(8) << "H bits" << std::setw(8) << "PLGA P" << std::setw(7) << "R"
+            << std::setw(7) << "F1" << std::setw(8) << "LGA F1" << std::setw(7) << "fails" << std::setw(7) << "asks"
+            << "\n";
   for (const auto& scenario : scenarios) {
     auto model = make_backend(args, &scenario);
+    render::Renderer renderer(catalog, scenario.settings.render, scenario.settings.workspace);  // its own camera
     Counts plga, lga;
-    int failures = 0, asks = 0;
-    nlohmann::json r = evaluate(scenario, *model, renderer, plga, lga, failures, asks);
-    r["failures"] = failures;
-    r["asks"] = asks;
+    Tally tally;
+    nlohmann::json r = evaluate(scenario, *model, renderer, plga, lga, tally);
+    r["failures"] = tally.failures;
+    r["asks"] = tally.asks;
+    r["usage"] = {{"prompt_tokens", tally.usage.prompt_tokens}, {"completion_tokens", tally.usage.completion_tokens}};
     std::string top = r.value("top_preference", std::string("-"));
     if (top.size() > 42) top = top.substr(0, 39) + "...";
     std::cout << std::left << std::setw(16) << scenario.name << std::setw(44) << top << std::right << std::setw(6)
-              << (r.contains("top_score") ? fixed(r["top_score"].get<double>()) : "-") << std::setw(9)
+              << (r.contains("top_score") ? fixed(r["top_score"].get<double>()) : "-") << std::setw(8)
               << (r.contains("entropy_bits") ? fixed(r["entropy_bits"].get<double>()) : "-") << std::setw(8)
-              << fixed(plga.f1()) << std::setw(8) << fixed(lga.f1()) << std::setw(7) << failures << std::setw(7)
-              << asks << "\n";
+              << (plga.asked() ? fixed(plga.precision()) : "-") << std::setw(7)
+              << (plga.asked() ? fixed(plga.recall()) : "-") << std::setw(7) << (plga.asked() ? fixed(plga.f1()) : "-")
+              << std::setw(8) << (lga.asked() ? fixed(lga.f1()) : "-") << std::setw(7) << tally.failures
+              << std::setw(7) << tally.asks << "\n";
+    total_failures += tally.failures;
     results.push_back(r);
   }
   const nlohmann::json report = {{"results", results}, {"prompts", lm::PromptTemplates::standard().version()},
@@ -174,6 +195,11 @@ int lm_eval(const std::vector<std::string>& argv) {
   if (auto path = args.get("json")) {
     write_json_atomic(*path, report);
     std::cout << "lm eval: JSON -> " << *path << "\n";
+  }
+  // failed or unreadable answers count as "no" in the scores; the exit status says they happened
+  if (total_failures) {
+    std::cout << "lm eval: " << total_failures << " question(s) got no answer (see \"failure\" in the JSON)\n";
+    return 1;
   }
   return 0;
 }

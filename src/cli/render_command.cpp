@@ -52,6 +52,7 @@ int render_command(const std::vector<std::string>& argv) {
   const std::filesystem::path out = args.require("out");
   const FeatureSet chosen = args.get("features") ? parse_features(*args.get("features"), catalog) : FeatureSet{};
   ensure_output_dir(out);
+  std::filesystem::remove(out / "config.json");  // written last again: a killed rerun must not look complete
 
   Rng rng = Rng(seed).fork("scene");
   const Scene scene = envs::sample_scene(scenario, context, rng);

@@ -50,7 +50,7 @@ struct Scenario {
   int demos_per_context = 10;
   int test_states = 5;
   double position_jitter = 0.015;  ///< m, uniform in [-j, j] on x and y around a slot
-  double yaw_jitter = 0.5;         ///< rad, uniform in [-j, j]
+  double yaw_jitter = 0.5235987755982988;  ///< rad (30 degrees), uniform in [-j, j]
   double success_radius = 0.10;    ///< m, VIMA-Bench's pick/place tolerance
   Settings settings;
 

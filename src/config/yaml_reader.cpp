@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 
 #include "core/io.hpp"
 
@@ -49,8 +50,13 @@ void YamlView::expect_sequence() const {
 
 void YamlView::expect_keys(const std::vector<std::string>& allowed) const {
   expect_map();
+  std::map<std::string, std::string> seen;  // key -> where it was first given
   for (const auto& entry : node_) {
+    if (!entry.first.IsScalar()) YamlView(entry.first, file_, path_).fail("a key must be plain text");
     const std::string key = entry.first.as<std::string>();
+    YamlView here(entry.first, file_, path_.empty() ? key : path_ + "." + key);
+    if (const auto [it, fresh] = seen.emplace(key, here.where()); !fresh)
+      here.fail("key '" + key + "' is given twice (first at " + it->second + ")");
     if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
     const std::string hint = closest_match(key, allowed);
     YamlView at(entry.first, file_, path_.empty() ? key : path_ + "." + key);
@@ -86,8 +92,13 @@ std::vector<YamlView> YamlView::items() const {
 std::vector<std::pair<std::string, YamlView>> YamlView::entries() const {
   expect_map();
   std::vector<std::pair<std::string, YamlView>> out;
+  std::map<std::string, std::string> seen;
   for (const auto& entry : node_) {
+    if (!entry.first.IsScalar()) YamlView(entry.first, file_, path_).fail("a key must be plain text");
     const std::string key = entry.first.as<std::string>();
+    YamlView here(entry.first, file_, path_.empty() ? key : path_ + "." + key);
+    if (const auto [it, fresh] = seen.emplace(key, here.where()); !fresh)
+      here.fail("'" + key + "' is given twice (first at " + it->second + ")");
     out.emplace_back(key, YamlView(entry.second, file_, path_.empty() ? key : path_ + "." + key));
   }
   return out;

@@ -101,7 +101,9 @@ struct OfflineModel::Knowledge {
   const Embeddings& emb;
   mutable std::map<std::string, double> hub;   // mean similarity of a word to the background
 
-  Knowledge(const WordNet& w, const Embeddings& e) : wn(w), emb(e) {}
+  std::vector<std::string> background_words;  // frequent generic words: what "related to everything" means
+
+  Knowledge(const WordNet& w, const Embeddings& e) : wn(w), emb(e), background_words(make_background(e)) {}
 
   // GloVe cosine minus how similar each word is to everything (colours and common words are "hubs"
   // that look close to every word), so that only specific relatedness remains
@@ -114,14 +116,13 @@ struct OfflineModel::Knowledge {
     if (auto it = hub.find(w); it != hub.end()) return it->second;
     double sum = 0.0;
     int n = 0;
-    for (const auto& r : background()) {
+    for (const auto& r : background_words) {
       if (auto s = emb.similarity(w, r)) sum += *s, ++n;
     }
     return hub[w] = n ? sum / n : 0.0;
   }
-  const std::vector<std::string>& background() const {
-    static const std::vector<std::string> words = [this] {
-      std::vector<std::string> out;
+  static std::vector<std::string> make_background(const Embeddings& emb) {
+    std::vector<std::string> out;
       for (const char* w : {"time", "year", "people", "way", "day", "man", "thing", "woman", "life", "child",
                             "world", "school", "state", "family", "student", "group", "country", "problem", "hand",
                             "part", "place", "case", "week", "company", "system", "program", "question", "work",
@@ -135,10 +136,8 @@ struct OfflineModel::Knowledge {
                             "moment", "air", "teacher", "force", "education", "good", "new", "first", "last", "long",
                             "great", "little", "own", "other", "old", "big", "high", "different", "small", "large",
                             "next", "early", "young", "important", "few", "public", "bad", "same", "able"})
-        if (emb.vector(w)) out.push_back(w);
-      return out;
-    }();
-    return words;
+      if (emb.vector(w)) out.push_back(w);
+    return out;
   }
 
   // is this a kind of (or the same as) one of the command's nouns, by WordNet's hypernyms or by the

@@ -246,9 +246,11 @@ struct Attempt {
 // one complete_all: the jobs (distinct requests), the transfers on the wire and the multi handle
 class Driver {
  public:
-  Driver(std::string backend, const OpenAiConfig& config, const std::string& url, const std::string& key,
+  Driver(std::string backend, const OpenAiConfig& config, const std::string& url, const std::string& shown_url,
+         const std::string& key,
          const std::string& no_proxy)
-      : backend_(std::move(backend)), config_(config), url_(url), key_(key), no_proxy_(no_proxy) {}
+      : backend_(std::move(backend)), config_(config), url_(url), shown_url_(shown_url), key_(key),
+        no_proxy_(no_proxy) {}
   Driver(const Driver&) = delete;
   Driver& operator=(const Driver&) = delete;
   ~Driver() { transfers_.clear(); }  // detach every easy handle before the multi handle goes
@@ -267,6 +269,7 @@ class Driver {
   const std::string backend_;
   const OpenAiConfig& config_;
   const std::string& url_;
+  const std::string& shown_url_;  // url_ without user:password@ or ?query: what messages may show
   const std::string& key_;
   const std::string& no_proxy_;
   MultiHandle multi_;
@@ -453,12 +456,12 @@ Attempt Driver::classify(Transfer& t, CURLcode code) const {
     case CURLE_FILESIZE_EXCEEDED:
     case CURLE_WRITE_ERROR:
       if (code == CURLE_FILESIZE_EXCEEDED || t.too_large)
-        return fail("too_large", "the reply from " + url_ + " is larger than max_reply_bytes = " +
+        return fail("too_large", "the reply from " + shown_url_ + " is larger than max_reply_bytes = " +
                                      std::to_string(config_.max_reply_bytes) + " bytes",
                     false);
-      return fail("connection", "cannot store the reply from " + url_ + ": " + detail, false);
+      return fail("connection", "cannot store the reply from " + shown_url_ + ": " + detail, false);
     case CURLE_OPERATION_TIMEDOUT:
-      return fail("timeout", "no complete reply from " + url_ + " within request_timeout_s = " +
+      return fail("timeout", "no complete reply from " + shown_url_ + " within request_timeout_s = " +
                                  format_seconds(config_.request_timeout_s) + " s (connect_timeout_s = " +
                                  format_seconds(config_.connect_timeout_s) + " s): " + detail,
                   true);
@@ -471,20 +474,20 @@ Attempt Driver::classify(Transfer& t, CURLcode code) const {
     case CURLE_SSL_CONNECT_ERROR:
     case CURLE_HTTP2:
     case CURLE_HTTP2_STREAM:
-      return fail("connection", "cannot reach " + url_ + ": " + detail, true);
+      return fail("connection", "cannot reach " + shown_url_ + ": " + detail, true);
     case CURLE_PARTIAL_FILE:
-      return fail("body", "the reply from " + url_ + " was truncated (" + std::to_string(t.body.size()) +
+      return fail("body", "the reply from " + shown_url_ + " was truncated (" + std::to_string(t.body.size()) +
                               " bytes arrived, fewer than announced): " + detail,
                   false);
     default:
-      return fail("connection", "request to " + url_ + " failed: " + detail, false);
+      return fail("connection", "request to " + shown_url_ + " failed: " + detail, false);
   }
 
   if (status >= 200 && status < 300) return parse_reply(t.body);
   const std::string body = excerpt(scrub(t.body, key_));
   const bool retryable = status == 429 || (status >= 500 && status < 600);
   if (status == 429 || status == 503) a.retry_after = t.retry_after;
-  return fail("http", "HTTP " + std::to_string(status) + " from " + url_ + ": " + (body.empty() ? "(empty body)" : body),
+  return fail("http", "HTTP " + std::to_string(status) + " from " + shown_url_ + ": " + (body.empty() ? "(empty body)" : body),
               retryable);
 }
 
@@ -496,15 +499,15 @@ Attempt Driver::parse_reply(const std::string& body) const {
   };
   const std::string shown = excerpt(scrub(body, key_));
   const json j = json::parse(body, nullptr, false);
-  if (j.is_discarded()) return fail("the reply from " + url_ + " is not JSON: " + (shown.empty() ? "(empty body)" : shown));
+  if (j.is_discarded()) return fail("the reply from " + shown_url_ + " is not JSON: " + (shown.empty() ? "(empty body)" : shown));
   if (!j.is_object() || !j.contains("choices") || !j["choices"].is_array())
-    return fail("the reply from " + url_ + " has no 'choices' list: " + shown);
+    return fail("the reply from " + shown_url_ + " has no 'choices' list: " + shown);
   const json& choices = j["choices"];
-  if (choices.empty()) return fail("the reply from " + url_ + " has an empty 'choices' list: " + shown);
+  if (choices.empty()) return fail("the reply from " + shown_url_ + " has an empty 'choices' list: " + shown);
   const json& first = choices[0];
   if (!first.is_object() || !first.contains("message") || !first["message"].is_object() ||
       !first["message"].contains("content") || !first["message"]["content"].is_string())
-    return fail("the reply from " + url_ + " has no string choices[0].message.content: " + shown);
+    return fail("the reply from " + shown_url_ + " has no string choices[0].message.content: " + shown);
 
   Reply r;
   r.text = scrub(first["message"]["content"].get<std::string>(), key_);
@@ -523,6 +526,17 @@ Attempt Driver::parse_reply(const std::string& body) const {
   return a;
 }
 
+// a URL for messages: credentials (user:password@) and the query (?api-key=...) removed
+std::string display_url(const std::string& url) {
+  std::string out = url.substr(0, url.find_first_of("?#"));
+  const auto scheme = out.find("://");
+  const auto start = scheme == std::string::npos ? 0 : scheme + 3;
+  const auto at = out.find('@', start);
+  const auto slash = out.find('/', start);
+  if (at != std::string::npos && (slash == std::string::npos || at < slash)) out.erase(start, at + 1 - start);
+  return out;
+}
+
 }  // namespace
 
 OpenAiModel::OpenAiModel(OpenAiConfig config) : config_(std::move(config)) {
@@ -537,7 +551,7 @@ OpenAiModel::OpenAiModel(OpenAiConfig config) : config_(std::move(config)) {
   };
   const auto& url = config_.base_url;
   if (url.rfind("http://", 0) != 0 && url.rfind("https://", 0) != 0)
-    bad("base_url", "must start with http:// or https://, got '" + excerpt(url) + "'");
+    bad("base_url", "must start with http:// or https://, got '" + excerpt(display_url(url)) + "'");
   if (config_.model.empty()) bad("model", "must not be empty");
   positive("connect_timeout_s", config_.connect_timeout_s);
   positive("request_timeout_s", config_.request_timeout_s);
@@ -550,6 +564,7 @@ OpenAiModel::OpenAiModel(OpenAiConfig config) : config_(std::move(config)) {
   url_ = url;
   while (!url_.empty() && url_.back() == '/') url_.pop_back();
   url_ += "/chat/completions";
+  shown_url_ = display_url(url_);
 
   if (!config_.api_key_env.empty()) {
     if (const char* value = std::getenv(config_.api_key_env.c_str())) api_key_ = trim(value);
@@ -565,7 +580,7 @@ OpenAiModel::OpenAiModel(OpenAiConfig config) : config_(std::move(config)) {
 Outcome OpenAiModel::complete(const Request& request) { return complete_all({request}).front(); }
 
 std::vector<Outcome> OpenAiModel::complete_all(const std::vector<Request>& requests) {
-  Driver driver(backend(), config_, url_, api_key_, no_proxy_);
+  Driver driver(backend(), config_, url_, shown_url_, api_key_, no_proxy_);
   return driver.run(requests);
 }
 

@@ -49,7 +49,13 @@ WordNet WordNet::load(const std::filesystem::path& dir) {
       fields >> offset >> lex >> type >> count_hex;
       Synset s;
       s.pos = pos;
-      const int words = std::stoi(count_hex, nullptr, 16);
+      int words = 0;
+      try {
+        words = std::stoi(count_hex, nullptr, 16);
+      } catch (const std::exception&) {
+        throw UserError("WordNet file '" + file.string() + "' has a malformed line at byte offset " +
+                        std::to_string(offset) + " (reinstall wordnet-base)");
+      }
       for (int i = 0; i < words; ++i) {
         std::string word, lex_id;
         fields >> word >> lex_id;

@@ -13,9 +13,11 @@ Mask instantiate(const cv::Mat& segmentation, const Scene& scene, const FeatureS
   PLGA_CHECK(segmentation.type() == CV_8UC1, "segmentation must be CV_8UC1");
   const FeatureSet wanted = normalized(relevant);
   std::array<unsigned char, 256> lookup{};
-  for (const auto& o : scene.objects)
+  for (const auto& o : scene.objects) {
+    PLGA_CHECK(o.id > 0 && o.id < 256, "object ids are 1..255, as in segmentation images");
     if (std::binary_search(wanted.begin(), wanted.end(), Feature{o.type, o.texture}))
       lookup[static_cast<std::size_t>(o.id)] = 255;
+  }
   Mask mask;
   cv::LUT(segmentation, cv::Mat(1, 256, CV_8UC1, lookup.data()), mask.full);
   // area averaging then a half threshold: deterministic and keeps small objects visible

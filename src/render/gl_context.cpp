@@ -30,7 +30,7 @@ GlContext::GlContext(int width, int height) : handle_(std::make_unique<Handle>()
                             3,                    OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
   handle_->context = OSMesaCreateContextAttribs(attributes, nullptr);
   if (!handle_->context)
-    throw std::runtime_error("OSMesa could not create an OpenGL 3.3 core context (is libosmesa6 installed?)");
+    throw UserError("OSMesa could not create an OpenGL 3.3 core context (install libosmesa6, or run scripts/setup.sh)");
   handle_->width = width;
   handle_->height = height;
   handle_->buffer.resize(static_cast<std::size_t>(width) * height * 4);

@@ -59,6 +59,20 @@ TEST_CASE("lm eval measures a backend: the oracle upper bound is perfect on ripe
     }
 }
 
+TEST_CASE("lm eval with a backend that never answers scores nothing as perfect and exits non-zero") {
+  const auto out = plga::test::temp_dir("lm-eval-down");
+  const Run r = run("lm eval " + ripe() + " --backend openai --base-url http://127.0.0.1:9/v1 --retries 0 --json " +
+                    (out / "eval.json").string());
+  INFO(r.output);
+  REQUIRE(r.status == 1);
+  REQUIRE_THAT(r.output, Contains("question(s) got no answer"));
+  const auto result = nlohmann::json::parse(plga::test::read_file(out / "eval.json"))["results"][0];
+  REQUIRE(result["plga"]["f1"].is_null());  // no preference found, so no PLGA question was asked
+  REQUIRE(result["lga"]["f1"] == 0.0);
+  REQUIRE_THAT(result["preference_failure"].get<std::string>(), Contains("connection"));
+  REQUIRE_THAT(result["answers"][0]["lga"]["failure"].get<std::string>(), Contains("connection"));
+}
+
 TEST_CASE("lm ask and lm eval refuse bad backends clearly") {
   const Run unknown = run("lm eval " + ripe() + " --backend opneai");
   REQUIRE(unknown.status == 2);

@@ -108,3 +108,9 @@ TEST_CASE("defaults live in one place and are saved with the scenario") {
   REQUIRE(tuned.settings.sim.move_speed == 0.8);
   REQUIRE(plga::to_json(tuned)["settings"]["sim"]["move_speed"] == 0.8);
 }
+
+TEST_CASE("a key given twice is refused, naming both places") {
+  REQUIRE_THROWS_WITH(load_text(ripe_with("success:", "counts: {test_states: 3}\nsuccess:")),
+                      Contains("bad.yaml:42:1: field 'counts': key 'counts' is given twice (first at") &&
+                          Contains("bad.yaml:40:1)"));
+}

@@ -221,7 +221,7 @@ TEST_CASE("openai: client errors fail at once with the status and a short excerp
 
 TEST_CASE("openai: a reply slower than request_timeout_s times out promptly") {
   HttpServer server;
-  server.set_default(HttpResponse{200, {}, completion("too late"), 2.0});
+  server.set_default(HttpResponse{200, {}, completion("too late"), 5.0});
   auto c = local_config(server);
   c.request_timeout_s = 0.3;
   c.max_retries = 0;
@@ -234,7 +234,7 @@ TEST_CASE("openai: a reply slower than request_timeout_s times out promptly") {
   CHECK(out.failure.attempts == 1);
   CHECK_THAT(out.failure.message, Catch::Contains("request_timeout_s = 0.3 s"));
   CHECK(elapsed >= 0.25);
-  CHECK(elapsed < 1.5);
+  CHECK(elapsed < 3.0);  // far below the server's 5 s: the timeout cut it
 }
 
 TEST_CASE("openai: malformed, empty and truncated bodies are body failures") {
@@ -367,7 +367,7 @@ TEST_CASE("openai: the API key goes only into the Authorization header") {
 TEST_CASE("openai: complete_all overlaps requests, sends duplicates once and keeps the order") {
   HttpServer server;
   server.set_handler([](const HttpRequest& r) {
-    return HttpResponse{200, {}, completion("answer to " + last_user_text(r)), 0.3};
+    return HttpResponse{200, {}, completion("answer to " + last_user_text(r)), 0.6};
   });
   auto c = local_config(server);
   c.max_in_flight = 2;
@@ -387,9 +387,9 @@ TEST_CASE("openai: complete_all overlaps requests, sends duplicates once and kee
   }
   CHECK(server.request_count() == 4);
   CHECK(server.max_concurrent() == 2);
-  // four distinct requests two at a time: two rounds of 0.3 s, not four
-  CHECK(elapsed >= 0.55);
-  CHECK(elapsed < 1.0);
+  // four distinct requests two at a time: two rounds of 0.6 s, not four (2.4 s); max_concurrent shows the overlap
+  CHECK(elapsed >= 1.15);
+  CHECK(elapsed < 2.2);
 }
 
 TEST_CASE("openai: a retry waiting inside complete_all does not hold up the other requests") {
@@ -442,4 +442,19 @@ TEST_CASE("openai: retry delays grow, are capped, honour Retry-After and are det
   CHECK(plga::lm::retry_delay_s(c, 0, rng, 5.0) >= 5.0);
   CHECK(plga::lm::retry_delay_s(c, 0, rng, 100.0) == 60.0);  // Retry-After capped at backoff_max_s
   CHECK(plga::lm::retry_delay_s(c, 2000, rng, std::nullopt) <= 60.0);
+}
+
+TEST_CASE("openai: credentials in the base URL never reach a message") {
+  // nothing listens on port 9 of loopback: the failure message names the URL, without user:password or query
+  plga::lm::OpenAiConfig c;
+  c.base_url = "http://alice:hunter2@127.0.0.1:9/v1?api-key=sk-url-secret";
+  c.max_retries = 0;
+  c.connect_timeout_s = 2;
+  plga::lm::OpenAiModel lm(c);
+  const auto out = lm.complete(question("q"));
+  REQUIRE_FALSE(out.ok());
+  CHECK(out.failure.kind == "connection");
+  CHECK_THAT(out.failure.message, Catch::Contains("cannot reach http://127.0.0.1:9/v1"));
+  CHECK(out.failure.message.find("hunter2") == std::string::npos);
+  CHECK(out.failure.message.find("sk-url-secret") == std::string::npos);
 }
