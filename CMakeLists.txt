@@ -45,12 +45,12 @@ find_package(CURL REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
-# the git revision is recorded with every output
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE PLGA_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT PLGA_GIT_REVISION)
-  set(PLGA_GIT_REVISION unknown)
-endif()
+# the git revision is recorded with every output, read at every build (cmake/build_info.cmake)
+set(PLGA_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+add_custom_target(plga_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${PLGA_GENERATED_DIR}/plga_build_info.hpp
+          -P ${CMAKE_SOURCE_DIR}/cmake/build_info.cmake
+  BYPRODUCTS ${PLGA_GENERATED_DIR}/plga_build_info.hpp)
 
 # plga_module(name SOURCES... DEPS...): one static library per module, aliased plga::name
 function(plga_module name)

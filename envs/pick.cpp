@@ -64,8 +64,8 @@ Action PickEnv::oracle(const Scene& scene) const {
 }
 
 bool PickEnv::judge(const Scene& scene, const std::vector<Pose>& final_poses, const std::vector<double>& bottoms,
-                    const std::vector<double>& speeds, const std::vector<bool>& fixtures, double radius,
-                    double rest_speed, std::string& outcome) {
+                    const std::vector<double>& speeds, const std::vector<bool>& fixtures, double goal_top,
+                    double radius, double rest_speed, std::string& outcome) {
   int target = -1, goal = -1;
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     if (scene.objects[i].role == "target") target = static_cast<int>(i);
@@ -83,8 +83,8 @@ bool PickEnv::judge(const Scene& scene, const std::vector<Pose>& final_poses, co
     outcome = "the target is still moving (" + fmt(speeds[target]) + " m/s)";
     return false;
   }
-  if (bottoms[target] > 0.03) {
-    outcome = "the target is not down on the table (" + fmt(bottoms[target]) + " m up)";
+  if (bottoms[target] > std::max(0.0, goal_top) + 0.03) {
+    outcome = "the target is not down on the table or the goal (" + fmt(bottoms[target]) + " m up)";
     return false;
   }
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
@@ -122,7 +122,10 @@ Episode PickEnv::execute(const Scene& scene, const Action& action) const {
     speeds.push_back(world.linear_velocity(i).norm());
   }
   // a rest threshold twice the settling one: bodies settle to rest_speed, judging allows for jitter
-  episode.success = judge(scene, episode.final_poses, bottoms, speeds, fixtures, scenario_.success_radius,
+  const ObjectSpec* goal = scene.find_role("goal");
+  const int goal_index = static_cast<int>(goal - scene.objects.data());
+  const double goal_top = world.bottom_height(goal_index) + catalog_.type(goal->type).extent.z();
+  episode.success = judge(scene, episode.final_poses, bottoms, speeds, fixtures, goal_top, scenario_.success_radius,
                           2.0 * settings.rest_speed, episode.outcome);
   if (result.outcome != "ok") episode.outcome = result.outcome + "; " + episode.outcome;
   return episode;

@@ -16,9 +16,10 @@ class PickEnv : public Env {
 
   /// Judge a finished world state (exposed for tests).
   /// `fixtures[i]`: object i never moves (a sink, a goal pad) and so never counts as put on the goal.
+  /// `goal_top`: height of the goal's top, m; the target is "down" within 3 cm of it or of the table.
   static bool judge(const Scene& scene, const std::vector<Pose>& final_poses, const std::vector<double>& bottoms,
-                    const std::vector<double>& speeds, const std::vector<bool>& fixtures, double radius,
-                    double rest_speed, std::string& outcome);
+                    const std::vector<double>& speeds, const std::vector<bool>& fixtures, double goal_top,
+                    double radius, double rest_speed, std::string& outcome);
 
  private:
   const Scenario& scenario_;

@@ -1,8 +1,9 @@
 plga_module(core SOURCES core/rng.cpp core/error.cpp core/io.cpp core/types.cpp core/hash.cpp
             DEPS nlohmann_json::nlohmann_json Eigen3::Eigen OpenSSL::Crypto)
 target_compile_definitions(plga_core PRIVATE
-  PLGA_GIT_REVISION="${PLGA_GIT_REVISION}" PLGA_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
-  PLGA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  PLGA_BUILD_TYPE="${CMAKE_BUILD_TYPE}" PLGA_SOURCE_DIR="${CMAKE_SOURCE_DIR}" PLGA_VERSION="${PROJECT_VERSION}")
+target_include_directories(plga_core PRIVATE ${PLGA_GENERATED_DIR})
+add_dependencies(plga_core plga_build_info)
 plga_module(config SOURCES config/yaml_reader.cpp config/catalog.cpp config/scenario.cpp config/settings.cpp
             DEPS plga::core yaml-cpp)
 plga_module(sim SOURCES sim/world.cpp sim/shapes.cpp sim/suction.cpp

@@ -40,6 +40,7 @@ int catalog_command(const std::vector<std::string>& argv) {
   if (!args.positional().empty()) throw UserError("catalog: takes no positional arguments, only --out DIR");
   const std::filesystem::path out = args.require("out");
   ensure_output_dir(out);
+  std::filesystem::remove(out / "config.json");  // written last: its presence marks a complete output
   const Catalog& catalog = Catalog::standard();
   render::Renderer renderer(catalog, RenderSettings{}, Workspace{});
 
@@ -59,6 +60,12 @@ int catalog_command(const std::vector<std::string>& argv) {
     captions.push_back(t.name);
   }
   render::write_png(out / "textures.png", render::contact_sheet(tiles, captions, 8));
+  write_json_atomic(out / "config.json", {{"command", "catalog"},
+                                          {"catalog", {{"file", catalog.file().filename().string()},
+                                                       {"sha256", file_sha256(catalog.file())}}},
+                                          {"render", to_json(Settings{})["render"]},
+                                          {"renderer", renderer.gl_description()},
+                                          {"build", build_info()}});
   std::cout << "catalog: " << catalog.types().size() << " types, " << catalog.textures().size()
             << " textures -> " << out.string() << " (" << renderer.gl_description() << ")\n";
   return 0;

@@ -19,7 +19,9 @@ nlohmann::json output_context(const std::string& command, const Scenario& scenar
   return {{"command", command},
           {"seed", seed},
           {"scenario", to_json(scenario)},
-          {"catalog", Catalog::standard().file().filename().string()},
+          {"catalog", {{"file", Catalog::standard().file().filename().string()},
+                       {"sha256", file_sha256(Catalog::standard().file())}}},
+          {"scenario_sha256", file_sha256(scenario.file)},
           {"renderer", renderer},
           {"build", build_info()}};
 }

@@ -7,6 +7,8 @@
 #include <unistd.h>
 
 #include "core/error.hpp"
+#include "core/hash.hpp"
+#include "plga_build_info.hpp"  // generated at build time: PLGA_GIT_REVISION
 
 namespace plga {
 namespace fs = std::filesystem;
@@ -48,8 +50,10 @@ std::string read_text_file(const fs::path& path, std::string_view what) {
 }
 
 nlohmann::json build_info() {
-  return {{"git_revision", PLGA_GIT_REVISION}, {"build_type", PLGA_BUILD_TYPE}, {"version", "0.1.0"}};
+  return {{"git_revision", PLGA_GIT_REVISION}, {"build_type", PLGA_BUILD_TYPE}, {"version", PLGA_VERSION}};
 }
+
+std::string file_sha256(const fs::path& path) { return sha256_hex(read_text_file(path, "file")); }
 
 fs::path assets_dir() {
   if (const char* env = std::getenv("PLGA_ASSETS"); env && *env) return env;

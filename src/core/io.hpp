@@ -23,6 +23,9 @@ std::string read_text_file(const std::filesystem::path& path, std::string_view w
 /// Build facts recorded with every output: git revision, build type, source directory.
 nlohmann::json build_info();
 
+/// SHA-256 of a file's bytes: identifies the exact assets an output was made with.
+std::string file_sha256(const std::filesystem::path& path);
+
 /// Where assets/ lives: $PLGA_ASSETS if set, else the source tree's assets/.
 std::filesystem::path assets_dir();
 

@@ -82,11 +82,11 @@ TEST_CASE("the success rule refuses a second object on the goal") {
   const std::vector<double> zeros(scene.objects.size(), 0.0);
   std::vector<bool> fixtures(scene.objects.size(), false);
   std::string outcome;
-  REQUIRE_FALSE(plga::envs::PickEnv::judge(scene, poses, zeros, zeros, fixtures, 0.1, 0.04, outcome));
+  REQUIRE_FALSE(plga::envs::PickEnv::judge(scene, poses, zeros, zeros, fixtures, 0.004, 0.1, 0.04, outcome));
   REQUIRE(outcome == "another object (green tomato) is on the goal");
   // a fixture beside the goal (a sink, say) is not something the user put there
   for (std::size_t i = 0; i < scene.objects.size(); ++i) fixtures[i] = scene.objects[i].role == "other";
-  REQUIRE(plga::envs::PickEnv::judge(scene, poses, zeros, zeros, fixtures, 0.1, 0.04, outcome));
+  REQUIRE(plga::envs::PickEnv::judge(scene, poses, zeros, zeros, fixtures, 0.004, 0.1, 0.04, outcome));
   REQUIRE(outcome == "ok");
 }
 
