@@ -3,35 +3,11 @@
 #include "core/error.hpp"
 
 namespace plga::envs {
-namespace {
-
-// every injective slot assignment the rules allow, in a fixed order
-void assignments(const std::vector<ObjectRule>& rules, std::size_t i, std::vector<int>& current,
-                 std::vector<bool>& used, std::vector<std::vector<int>>& out) {
-  if (i == rules.size()) {
-    out.push_back(current);
-    return;
-  }
-  for (int s : rules[i].slots) {
-    if (used[s - 1]) continue;
-    used[s - 1] = true;
-    current.push_back(s);
-    assignments(rules, i + 1, current, used, out);
-    current.pop_back();
-    used[s - 1] = false;
-  }
-}
-
-}  // namespace
 
 Scene sample_scene(const Scenario& scenario, const ContextSpec& context, Rng& rng) {
   const auto& locations = scenario.settings.workspace.locations;
-  std::vector<std::vector<int>> layouts;
-  std::vector<int> current;
-  std::vector<bool> used(locations.size(), false);
-  assignments(context.objects, 0, current, used, layouts);
-  PLGA_CHECK(!layouts.empty(), "the loader refuses contexts without a layout");
-  const std::vector<int>& slots = layouts[rng.index(layouts.size())];
+  PLGA_CHECK(!context.layouts.empty(), "the loader refuses contexts without a layout");
+  const std::vector<int>& slots = context.layouts[rng.index(context.layouts.size())];
 
   Scene scene;
   scene.context = context.name;

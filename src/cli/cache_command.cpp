@@ -93,7 +93,7 @@ int cache_command(const std::vector<std::string>& argv) {
   if (sub == "export") return export_cache(rest);
   if (sub == "merge") return merge(rest);
   const std::string hint = closest_match(sub, subcommands);
-  throw UserError("cache: unknown subcommand '" + sub + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+  throw UserError("cache: unknown subcommand '" + sub + "'" + did_you_mean(hint) +
                   "; allowed: " + join_allowed(subcommands));
 }
 

@@ -47,7 +47,7 @@ std::unique_ptr<lm::LanguageModel> make_backend(const Args& args, const Scenario
     model = std::make_unique<lm::OpenAiModel>(config);
   } else {
     const std::string hint = closest_match(backend, backends);
-    throw UserError("--backend '" + backend + "' is not known" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+    throw UserError("--backend '" + backend + "' is not known" + did_you_mean(hint) +
                     "; allowed: " + join_allowed(backends));
   }
   if (auto cache = args.get("cache"))

@@ -291,7 +291,7 @@ int lookup(const Map& index, const std::string& name, const char* what, const st
   if (it != index.end()) return it->second;
   const std::string hint = closest_match(name, names);
   throw UserError(std::string(what) + " '" + name + "' is not in the catalog" +
-                  (hint.empty() ? "" : " (did you mean '" + hint + "'?)") + "; allowed: " + join_allowed(names));
+                  did_you_mean(hint) + "; allowed: " + join_allowed(names));
 }
 }  // namespace
 

@@ -31,27 +31,30 @@ std::vector<std::string> names_in(const YamlView& v, const Catalog& catalog, boo
   std::vector<std::string> out = v.as_strings();
   if (out.empty()) v.fail("expected at least one name");
   for (const auto& name : out) {
-    const bool ok = types ? catalog.has_type(name) : catalog.has_texture(name);
-    if (ok) continue;
-    const auto allowed = types ? catalog.type_names() : catalog.texture_names();
-    const std::string hint = closest_match(name, allowed);
-    v.fail(std::string(types ? "object type" : "texture") + " '" + name + "' is not in the catalog" +
-           (hint.empty() ? "" : " (did you mean '" + hint + "'?)") + "; allowed: " + join_allowed(allowed));
+    try {
+      types ? catalog.type_index(name) : catalog.texture_index(name);  // the catalog's own message
+    } catch (const UserError& e) {
+      v.fail(e.what());
+    }
   }
   return out;
 }
 
-// can every object get its own slot? (backtracking over at most a handful of slots)
-bool assignable(const std::vector<ObjectRule>& rules, std::size_t i, std::vector<bool>& used) {
-  if (i == rules.size()) return true;
+// every injective slot assignment the rules allow, in a fixed order (a handful of slots: backtracking)
+void enumerate_layouts(const std::vector<ObjectRule>& rules, std::size_t i, std::vector<int>& current,
+                       std::vector<bool>& used, std::vector<std::vector<int>>& out) {
+  if (i == rules.size()) {
+    out.push_back(current);
+    return;
+  }
   for (int s : rules[i].slots) {
     if (used[s - 1]) continue;
     used[s - 1] = true;
-    const bool ok = assignable(rules, i + 1, used);
+    current.push_back(s);
+    enumerate_layouts(rules, i + 1, current, used, out);
+    current.pop_back();
     used[s - 1] = false;
-    if (ok) return true;
   }
-  return false;
 }
 
 // footprint radius of the largest type a rule may draw
@@ -93,7 +96,9 @@ ContextSpec load_context(const YamlView& v, const Catalog& catalog, const Scenar
 
   // impossible layouts are refused here rather than when a scene is drawn
   std::vector<bool> used(n_slots, false);
-  if (!assignable(c.objects, 0, used)) {
+  std::vector<int> current;
+  enumerate_layouts(c.objects, 0, current, used, c.layouts);
+  if (c.layouts.empty()) {
     std::string who;
     for (const auto& o : c.objects)
       if (o.slots.size() == 1) who += (who.empty() ? "" : ", ") + o.role + " (" + o.where + ")";
@@ -205,7 +210,7 @@ const ContextSpec& Scenario::context(const std::string& wanted) const {
     }
   const std::string hint = closest_match(wanted, names);
   throw UserError("scenario '" + file.string() + "' has no context '" + wanted + "'" +
-                  (hint.empty() ? "" : " (did you mean '" + hint + "'?)") + "; contexts: " + join_allowed(names));
+                  did_you_mean(hint) + "; contexts: " + join_allowed(names));
 }
 
 nlohmann::json to_json(const Scenario& s) {

@@ -26,6 +26,9 @@ struct ContextSpec {
   std::string name;
   std::vector<ObjectRule> objects;
   std::string where;
+  /// Every way to give each object an allowed slot of its own (slot numbers, in object order), enumerated
+  /// once at load; never empty for a loaded scenario.
+  std::vector<std::vector<int>> layouts;
 };
 
 /// The ground-truth abstraction: relevant types and textures ("all" = every texture counts).

@@ -60,7 +60,7 @@ void YamlView::expect_keys(const std::vector<std::string>& allowed) const {
     if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
     const std::string hint = closest_match(key, allowed);
     YamlView at(entry.first, file_, path_.empty() ? key : path_ + "." + key);
-    at.fail("unknown key '" + key + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+    at.fail("unknown key '" + key + "'" + did_you_mean(hint) +
             "; allowed: " + join_allowed(allowed));
   }
 }
@@ -158,7 +158,7 @@ std::string YamlView::as_choice(const std::vector<std::string>& allowed) const {
   const std::string value = as_string();
   if (std::find(allowed.begin(), allowed.end(), value) != allowed.end()) return value;
   const std::string hint = closest_match(value, allowed);
-  fail("'" + value + "' is not allowed" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+  fail("'" + value + "' is not allowed" + did_you_mean(hint) +
        "; allowed: " + join_allowed(allowed));
 }
 

@@ -47,6 +47,8 @@ std::string closest_match(std::string_view word, const std::vector<std::string>&
   return best;
 }
 
+std::string did_you_mean(const std::string& hint) { return hint.empty() ? "" : " (did you mean '" + hint + "'?)"; }
+
 std::string join_allowed(const std::vector<std::string>& allowed, std::size_t max_shown) {
   std::string out;
   for (std::size_t i = 0; i < allowed.size() && i < max_shown; ++i) {

@@ -26,6 +26,9 @@ class InternalError : public std::logic_error {
 /// The closest candidate to `word` by edit distance, or "" when none is close enough to suggest.
 std::string closest_match(std::string_view word, const std::vector<std::string>& candidates);
 
+/// " (did you mean 'x'?)" for a closest match `hint` from closest_match(), "" when there is none.
+std::string did_you_mean(const std::string& hint);
+
 /// "a, b, c" for a list of allowed values; long lists are cut with a count of the rest.
 std::string join_allowed(const std::vector<std::string>& allowed, std::size_t max_shown = 60);
 

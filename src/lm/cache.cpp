@@ -174,7 +174,7 @@ CacheMode parse_cache_mode(const std::string& text) {
   if (text == "off") return CacheMode::off;
   const std::vector<std::string> allowed = {"read_write", "replay", "off"};
   const std::string hint = closest_match(text, allowed);
-  throw UserError("cache mode '" + text + "' is not known" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+  throw UserError("cache mode '" + text + "' is not known" + did_you_mean(hint) +
                   "; allowed: " + join_allowed(allowed));
 }
 

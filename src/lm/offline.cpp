@@ -1,9 +1,10 @@
 #include "lm/offline.hpp"
 
+#include "lm/prompts.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -229,14 +230,11 @@ Outcome OfflineModel::complete(const Request& request) {
 
   // the abstraction query: "The command is "R". [The user has the following preference: "P".] ... could the
   // target object have object type|color "C"?"
-  static const std::regex command(R"re(The command is "([^"]*)")re");
-  static const std::regex preference(R"re(following preference: "([^"]*)")re");
-  static const std::regex question(R"re(have object (type|color) "([^"]*)"\?)re");
-  std::smatch mc, mq, mp;
-  if (std::regex_search(user, mc, command) && std::regex_search(user, mq, question)) {
-    const std::string rule = mc[1].str(), candidate = mq[2].str();
-    const bool about_type = mq[1].str() == "type";
-    const bool with_preference = std::regex_search(user, mp, preference);
+  if (const auto q = read_abstraction_question(user)) {
+    const std::string& rule = q->rule;
+    const std::string& candidate = q->candidate;
+    const bool about_type = q->about_type;
+    const bool with_preference = q->preference.has_value();
     const std::vector<std::string> palette = split_list(between(system, "Object colors:\n", "\n\n") + "");
     std::vector<std::string> rule_words = k.content(rule);
     std::vector<std::string> nouns;  // the command's object nouns: every content word after the verb
@@ -245,8 +243,8 @@ Outcome OfflineModel::complete(const Request& request) {
     std::vector<std::string> concepts;
     bool against = false;
     if (with_preference) {
-      for (const auto& w : words_of(mp[1].str())) against |= negations().count(w) > 0;
-      for (const auto& w : k.content(mp[1].str()))
+      for (const auto& w : words_of(*q->preference)) against |= negations().count(w) > 0;
+      for (const auto& w : k.content(*q->preference))
         if (std::find(nouns.begin(), nouns.end(), w) == nouns.end() && std::find(rule_words.begin(), rule_words.end(), w) == rule_words.end())
           concepts.push_back(w);
     }

@@ -1,7 +1,8 @@
 #include "lm/oracle.hpp"
 
+#include "lm/prompts.hpp"
+
 #include <algorithm>
-#include <regex>
 
 namespace plga::lm {
 namespace {
@@ -33,12 +34,10 @@ Outcome OracleModel::complete(const Request& request) {
     return Outcome::failed({"request", "the oracle answers only the paper's two prompts (template version '" +
                                            version + "')", 0, 1});
 
-  static const std::regex question(R"re(have object (type|color) "([^"]*)"\?)re");
-  std::smatch m;
-  if (!std::regex_search(user, m, question))
-    return Outcome::failed({"request", "no 'could the target object have ...' question in the prompt", 0, 1});
-  const bool about_type = m[1].str() == "type";
-  const std::string candidate = m[2].str();
+  const auto q = read_abstraction_question(user);
+  if (!q) return Outcome::failed({"request", "no 'could the target object have ...' question in the prompt", 0, 1});
+  const bool about_type = q->about_type;
+  const std::string& candidate = q->candidate;
   const RelevantFeatures& truth = with_preference ? scenario_.relevant : scenario_.language_relevant;
   const auto& list = about_type ? truth.types : truth.textures;
   const bool yes = (!about_type && truth.all_textures) || std::find(list.begin(), list.end(), candidate) != list.end();

@@ -57,6 +57,20 @@ std::string fill_slots(const std::string& text, const std::map<std::string, std:
   return out;
 }
 
+std::optional<AbstractionQuestion> read_abstraction_question(const std::string& user_text) {
+  static const std::regex command(R"re(The command is "([^"]*)")re");
+  static const std::regex preference(R"re(following preference: "([^"]*)")re");
+  static const std::regex question(R"re(have object (type|color) "([^"]*)"\?)re");
+  std::smatch mc, mq, mp;
+  if (!std::regex_search(user_text, mc, command) || !std::regex_search(user_text, mq, question)) return std::nullopt;
+  AbstractionQuestion q;
+  q.rule = mc[1].str();
+  q.about_type = mq[1].str() == "type";
+  q.candidate = mq[2].str();
+  if (std::regex_search(user_text, mp, preference)) q.preference = mp[1].str();
+  return q;
+}
+
 std::string list_text(const std::vector<std::string>& items) {
   if (items.empty()) return "(none)";
   std::string out;

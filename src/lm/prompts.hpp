@@ -42,6 +42,16 @@ class PromptTemplates {
   std::map<std::string, std::string> text_;  // "preference.system", "abstraction.user", ...
 };
 
+/// What an abstraction prompt asks, read back from its user message (the paper's wording). Backends that
+/// answer from the text (offline, oracle) share this one reader.
+struct AbstractionQuestion {
+  std::string rule;
+  std::optional<std::string> preference;
+  bool about_type = true;
+  std::string candidate;
+};
+std::optional<AbstractionQuestion> read_abstraction_question(const std::string& user_text);
+
 /// Replace every {slot} of `text`; a slot without a value is an InternalError (the code fills them all).
 std::string fill_slots(const std::string& text, const std::map<std::string, std::string>& values);
 
