@@ -12,8 +12,7 @@ function(plga_test name)
   target_link_libraries(${name} PRIVATE plga_test_main ${T_DEPS} plga_options)
   target_compile_definitions(${name} PRIVATE PLGA_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                              PLGA_CLI="$<TARGET_FILE:plga-bench>")
-  catch_discover_tests(${name} PROPERTIES ENVIRONMENT
-                       "LP_NUM_THREADS=0;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+  catch_discover_tests(${name} PROPERTIES ENVIRONMENT "LP_NUM_THREADS=0")
 endfunction()
 
 plga_test(test_core SOURCES core/test_rng.cpp DEPS plga::core)

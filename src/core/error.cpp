@@ -60,3 +60,9 @@ std::string join_allowed(const std::vector<std::string>& allowed, std::size_t ma
 }
 
 }  // namespace plga
+
+#if defined(__SANITIZE_ADDRESS__)
+// LeakSanitizer's default suppressions, for -DPLGA_SANITIZE=ON builds: Mesa allocates per-context state in
+// OSMesaMakeCurrent that it never frees; that is not ours to fix. (error.cpp is linked into every binary.)
+extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
+#endif

@@ -4,7 +4,8 @@
 #include <cctype>
 #include <cstdlib>
 #include <fstream>
-#include <sstream>
+#include <charconv>
+#include <optional>
 #include <unordered_set>
 
 #include "core/error.hpp"
@@ -14,6 +15,49 @@ namespace {
 
 using Key = std::uint64_t;  // (pos, byte offset in the data file)
 Key key_of(WordNet::Pos pos, std::uint32_t offset) { return (Key(pos == WordNet::Pos::adjective) << 32) | offset; }
+
+// the space-separated fields of one line, in order, without copies (istringstream made loading 4x slower)
+class Fields {
+ public:
+  explicit Fields(std::string_view line) : rest_(line) {}
+  std::string_view next() {
+    const auto start = rest_.find_first_not_of(' ');
+    if (start == std::string_view::npos) return rest_ = {}, std::string_view();
+    const auto end = std::min(rest_.find(' ', start), rest_.size());
+    const std::string_view field = rest_.substr(start, end - start);
+    rest_.remove_prefix(end);
+    return field;
+  }
+  /// the next field as a number; nullopt when it is not one
+  std::optional<std::uint32_t> number(int base = 10) {
+    const std::string_view f = next();
+    std::uint32_t v = 0;
+    const auto [end, error] = std::from_chars(f.data(), f.data() + f.size(), v, base);
+    if (error != std::errc() || end != f.data() + f.size() || f.empty()) return std::nullopt;
+    return v;
+  }
+
+ private:
+  std::string_view rest_;
+};
+
+std::string read_all(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw UserError("WordNet file '" + file.string() + "' cannot be read (install wordnet-base)");
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// calls `line` for every line of the file that is not the licence header
+template <class F>
+void for_each_line(const std::string& text, F line) {
+  std::size_t at = 0;
+  while (at < text.size()) {
+    const std::size_t end = std::min(text.find('\n', at), text.size());
+    const std::string_view l(text.data() + at, end - at);
+    if (!l.empty() && l[0] != ' ') line(l);
+    at = end + 1;
+  }
+}
 
 }  // namespace
 
@@ -37,51 +81,43 @@ WordNet WordNet::load(const std::filesystem::path& dir) {
 
   for (const auto pos : {Pos::noun, Pos::adjective}) {
     const auto file = dir / (pos == Pos::noun ? "data.noun" : "data.adj");
-    std::ifstream in(file);
-    if (!in) throw UserError("WordNet file '" + file.string() + "' cannot be read (install wordnet-base)");
-    std::string line;
-    while (std::getline(in, line)) {
-      if (line.empty() || line[0] == ' ') continue;  // licence header
+    const std::string text = read_all(file);
+    for_each_line(text, [&](std::string_view line) {
       const std::size_t bar = line.find(" | ");
-      std::istringstream fields(line.substr(0, bar));
-      std::uint32_t offset = 0;
-      std::string lex, type, count_hex;
-      fields >> offset >> lex >> type >> count_hex;
+      Fields fields(line.substr(0, bar));
+      const auto offset = fields.number();
+      fields.next();  // lexicographer file
+      fields.next();  // synset type
+      const auto words = fields.number(16);
+      if (!offset || !words)
+        throw UserError("WordNet file '" + file.string() + "' has a malformed line: '" +
+                        std::string(line.substr(0, 40)) + "' (reinstall wordnet-base)");
       Synset s;
       s.pos = pos;
-      int words = 0;
-      try {
-        words = std::stoi(count_hex, nullptr, 16);
-      } catch (const std::exception&) {
-        throw UserError("WordNet file '" + file.string() + "' has a malformed line at byte offset " +
-                        std::to_string(offset) + " (reinstall wordnet-base)");
+      for (std::uint32_t i = 0; i < *words; ++i) {
+        s.words.push_back(normal_lemma(fields.next()));
+        fields.next();  // lex id
       }
-      for (int i = 0; i < words; ++i) {
-        std::string word, lex_id;
-        fields >> word >> lex_id;
-        s.words.push_back(normal_lemma(word));
-      }
-      int pointers = 0;
-      fields >> pointers;
+      const std::uint32_t pointers = fields.number().value_or(0);
       Pending p{static_cast<std::uint32_t>(wn.synsets_.size()), {}};
-      for (int i = 0; i < pointers; ++i) {
-        std::string symbol, target_pos, source_target;
-        std::uint32_t target = 0;
-        fields >> symbol >> target >> target_pos >> source_target;
+      for (std::uint32_t i = 0; i < pointers; ++i) {
+        const std::string_view symbol = fields.next();
+        const std::uint32_t target = fields.number().value_or(0);
+        const std::string_view target_pos = fields.next();
+        fields.next();  // source/target word numbers
+        if (target_pos != "n" && target_pos != "a" && target_pos != "s") continue;
         const Pos tp = target_pos == "n" ? Pos::noun : Pos::adjective;
-        const bool known_pos = target_pos == "n" || target_pos == "a" || target_pos == "s";
-        if (!known_pos) continue;
         if (symbol == "@" || symbol == "@i") p.links.emplace_back('@', key_of(tp, target));
         else if (symbol == "&") p.links.emplace_back('&', key_of(tp, target));
         else if (symbol == "!") p.links.emplace_back('!', key_of(tp, target));
         else if (symbol == "=") p.links.emplace_back('=', key_of(tp, target));
       }
-      if (bar != std::string::npos) s.gloss = line.substr(bar + 3);
+      if (bar != std::string_view::npos) s.gloss = std::string(line.substr(bar + 3));
       while (!s.gloss.empty() && s.gloss.back() == ' ') s.gloss.pop_back();
-      id_of[key_of(pos, offset)] = p.id;
+      id_of[key_of(pos, *offset)] = p.id;
       wn.synsets_.push_back(std::move(s));
       pending.push_back(std::move(p));
-    }
+    });
   }
   for (const auto& p : pending)
     for (const auto& [symbol, key] : p.links) {
@@ -94,27 +130,24 @@ WordNet WordNet::load(const std::filesystem::path& dir) {
 
   // sense order from the index files (most frequent first)
   for (const auto pos : {Pos::noun, Pos::adjective}) {
-    const auto file = dir / (pos == Pos::noun ? "index.noun" : "index.adj");
-    std::ifstream in(file);
-    if (!in) throw UserError("WordNet file '" + file.string() + "' cannot be read (install wordnet-base)");
-    std::string line;
-    while (std::getline(in, line)) {
-      if (line.empty() || line[0] == ' ') continue;
-      std::istringstream fields(line);
-      std::string lemma, p;
-      int synsets = 0, pointers = 0;
-      fields >> lemma >> p >> synsets >> pointers;
-      for (int i = 0; i < pointers; ++i) fields >> p;
-      int sense_count = 0, tagged = 0;
-      fields >> sense_count >> tagged;
-      auto& senses = wn.index_[pos == Pos::adjective][normal_lemma(lemma)];
-      for (int i = 0; i < synsets; ++i) {
-        std::uint32_t offset = 0;
-        fields >> offset;
-        const auto it = id_of.find(key_of(pos, offset));
+    const std::string text = read_all(dir / (pos == Pos::noun ? "index.noun" : "index.adj"));
+    for_each_line(text, [&](std::string_view line) {
+      Fields fields(line);
+      const std::string lemma = normal_lemma(fields.next());
+      fields.next();  // part of speech
+      const std::uint32_t synsets = fields.number().value_or(0);
+      const std::uint32_t pointers = fields.number().value_or(0);
+      for (std::uint32_t i = 0; i < pointers; ++i) fields.next();
+      fields.next();  // sense count
+      fields.next();  // tagged sense count
+      auto& senses = wn.index_[pos == Pos::adjective][lemma];
+      for (std::uint32_t i = 0; i < synsets; ++i) {
+        const auto offset = fields.number();
+        if (!offset) break;
+        const auto it = id_of.find(key_of(pos, *offset));
         if (it != id_of.end()) senses.push_back(it->second);
       }
-    }
+    });
   }
   return wn;
 }
