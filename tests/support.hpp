@@ -1,10 +1,12 @@
 #pragma once
 // Shared test helpers: temporary directories, files, and paths of the source tree.
 #include <atomic>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace plga::test {
@@ -30,6 +32,25 @@ inline std::filesystem::path write_file(const std::filesystem::path& path, const
 inline std::string read_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+/// What running the plga-bench executable produced.
+struct CliRun {
+  int status = -1;     ///< exit status, -1 if it did not exit normally
+  std::string output;  ///< stdout and stderr
+};
+
+/// Run `plga-bench ARGS` (the build's binary) with `env` assignments prefixed, e.g. "LP_NUM_THREADS=2".
+inline CliRun run_cli(const std::string& args, const std::string& env = "") {
+  const std::string command = env + " " + PLGA_CLI + " " + args + " 2>&1";
+  CliRun r;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return r;
+  char buffer[4096];
+  while (std::size_t n = std::fread(buffer, 1, sizeof(buffer), pipe)) r.output.append(buffer, n);
+  const int raw = pclose(pipe);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return r;
 }
 
 }  // namespace plga::test

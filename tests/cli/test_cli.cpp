@@ -1,9 +1,6 @@
 // The plga-bench executable end to end: outputs, determinism across runs and LP_NUM_THREADS, bad input.
 #include <catch2/catch.hpp>
 
-#include <cstdio>
-#include <sys/wait.h>
-
 #include <nlohmann/json.hpp>
 
 #include "core/rng.hpp"
@@ -16,22 +13,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
-  int status = -1;
-  std::string output;  // stdout and stderr
-};
+using Run = plga::test::CliRun;
 
-Run run(const std::string& args, const std::string& env = "") {
-  const std::string command = env + " " + PLGA_CLI + " " + args + " 2>&1";
-  Run r;
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  char buffer[4096];
-  while (std::size_t n = std::fread(buffer, 1, sizeof(buffer), pipe)) r.output.append(buffer, n);
-  const int raw = pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return r;
-}
+Run run(const std::string& args, const std::string& env = "") { return plga::test::run_cli(args, env); }
 
 std::uint64_t file_hash(const fs::path& p) { return plga::fnv1a64(plga::test::read_file(p)); }
 
