@@ -61,8 +61,7 @@ int catalog_command(const std::vector<std::string>& argv) {
   }
   render::write_png(out / "textures.png", render::contact_sheet(tiles, captions, 8));
   write_json_atomic(out / "config.json", {{"command", "catalog"},
-                                          {"catalog", {{"file", catalog.file().filename().string()},
-                                                       {"sha256", file_sha256(catalog.file())}}},
+                                          {"catalog", file_identity(catalog.file())},
                                           {"render", to_json(Settings{})["render"]},
                                           {"renderer", renderer.gl_description()},
                                           {"build", build_info()}});

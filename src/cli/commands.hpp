@@ -22,6 +22,9 @@ int data_command(const std::vector<std::string>& argv);
 nlohmann::json output_context(const std::string& command, const Scenario& scenario, std::uint64_t seed,
                               const std::string& renderer);
 
+/// {"file": name, "sha256": digest}: which asset file an output was made with, exactly.
+nlohmann::json file_identity(const std::filesystem::path& file);
+
 /// Parse "type:texture,type:texture"; every name must be in the catalog.
 FeatureSet parse_features(const std::string& text, const Catalog& catalog);
 

@@ -14,13 +14,16 @@
 
 namespace plga::cli {
 
+nlohmann::json file_identity(const std::filesystem::path& file) {
+  return {{"file", file.filename().string()}, {"sha256", file_sha256(file)}};
+}
+
 nlohmann::json output_context(const std::string& command, const Scenario& scenario, std::uint64_t seed,
                               const std::string& renderer) {
   return {{"command", command},
           {"seed", seed},
           {"scenario", to_json(scenario)},
-          {"catalog", {{"file", Catalog::standard().file().filename().string()},
-                       {"sha256", file_sha256(Catalog::standard().file())}}},
+          {"catalog", file_identity(Catalog::standard().file())},
           {"scenario_sha256", file_sha256(scenario.file)},
           {"renderer", renderer},
           {"build", build_info()}};

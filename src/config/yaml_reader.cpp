@@ -48,20 +48,29 @@ void YamlView::expect_sequence() const {
   if (!node_.IsSequence()) fail("expected a list");
 }
 
-void YamlView::expect_keys(const std::vector<std::string>& allowed) const {
+std::string YamlView::child_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+std::vector<std::pair<std::string, YAML::Node>> YamlView::unique_entries() const {
   expect_map();
+  std::vector<std::pair<std::string, YAML::Node>> out;
   std::map<std::string, std::string> seen;  // key -> where it was first given
   for (const auto& entry : node_) {
     if (!entry.first.IsScalar()) YamlView(entry.first, file_, path_).fail("a key must be plain text");
     const std::string key = entry.first.as<std::string>();
-    YamlView here(entry.first, file_, path_.empty() ? key : path_ + "." + key);
+    const YamlView here(entry.first, file_, child_path(key));
     if (const auto [it, fresh] = seen.emplace(key, here.where()); !fresh)
       here.fail("key '" + key + "' is given twice (first at " + it->second + ")");
+    out.emplace_back(key, entry.first);
+  }
+  return out;
+}
+
+void YamlView::expect_keys(const std::vector<std::string>& allowed) const {
+  for (const auto& [key, key_node] : unique_entries()) {
     if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-    const std::string hint = closest_match(key, allowed);
-    YamlView at(entry.first, file_, path_.empty() ? key : path_ + "." + key);
-    at.fail("unknown key '" + key + "'" + did_you_mean(hint) +
-            "; allowed: " + join_allowed(allowed));
+    YamlView(key_node, file_, child_path(key))
+        .fail("unknown key '" + key + "'" + did_you_mean(closest_match(key, allowed)) +
+              "; allowed: " + join_allowed(allowed));
   }
 }
 
@@ -78,7 +87,7 @@ std::optional<YamlView> YamlView::get(const std::string& key) const {
   if (!node_.IsMap()) return std::nullopt;
   YAML::Node child = node_[key];
   if (!child.IsDefined()) return std::nullopt;
-  return YamlView(child, file_, path_.empty() ? key : path_ + "." + key);
+  return YamlView(child, file_, child_path(key));
 }
 
 std::vector<YamlView> YamlView::items() const {
@@ -90,17 +99,8 @@ std::vector<YamlView> YamlView::items() const {
 }
 
 std::vector<std::pair<std::string, YamlView>> YamlView::entries() const {
-  expect_map();
   std::vector<std::pair<std::string, YamlView>> out;
-  std::map<std::string, std::string> seen;
-  for (const auto& entry : node_) {
-    if (!entry.first.IsScalar()) YamlView(entry.first, file_, path_).fail("a key must be plain text");
-    const std::string key = entry.first.as<std::string>();
-    YamlView here(entry.first, file_, path_.empty() ? key : path_ + "." + key);
-    if (const auto [it, fresh] = seen.emplace(key, here.where()); !fresh)
-      here.fail("'" + key + "' is given twice (first at " + it->second + ")");
-    out.emplace_back(key, YamlView(entry.second, file_, path_.empty() ? key : path_ + "." + key));
-  }
+  for (const auto& [key, key_node] : unique_entries()) out.emplace_back(key, YamlView(node_[key], file_, child_path(key)));
   return out;
 }
 

@@ -54,6 +54,10 @@ class YamlView {
   std::string as_choice(const std::vector<std::string>& allowed) const;
 
  private:
+  std::string child_path(const std::string& key) const;
+  /// The keys of a map in file order; a non-text or repeated key fails with both places.
+  std::vector<std::pair<std::string, YAML::Node>> unique_entries() const;
+
   YAML::Node node_;
   std::string file_;
   std::string path_;
