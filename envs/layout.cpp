@@ -13,20 +13,25 @@ Scene sample_scene(const Scenario& scenario, const ContextSpec& context, Rng& rn
   scene.context = context.name;
   for (std::size_t i = 0; i < context.objects.size(); ++i) {
     const ObjectRule& rule = context.objects[i];
-    ObjectSpec o;
-    o.id = static_cast<int>(i) + 1;
-    o.role = rule.role;
-    o.type = rule.types[rng.index(rule.types.size())];
-    o.texture = rule.textures[rng.index(rule.textures.size())];
-    o.slot = slots[i];
-    const Eigen::Vector2d& at = locations[static_cast<std::size_t>(o.slot - 1)];
+    PLGA_CHECK(rule.personal.empty() || !rule.pairs.empty(), "personal rules are resolved by for_participant");
+    const std::vector<Feature> drawn = candidates(rule);
+    const Eigen::Vector2d& at = locations[static_cast<std::size_t>(slots[i] - 1)];
     const double j = scenario.position_jitter;
-    const double x = at.x() + rng.uniform(-j, j);
-    const double y = at.y() + rng.uniform(-j, j);
-    const double yaw = rng.uniform(-scenario.yaw_jitter, scenario.yaw_jitter);
-    o.pose.position = {x, y, 0.0};
-    o.pose.orientation = quat_from_yaw(yaw);
-    scene.objects.push_back(o);
+    const Eigen::Vector2d centre(at.x() + rng.uniform(-j, j), at.y() + rng.uniform(-j, j));
+    // a cluster (dust) shares one feature; each body gets its own yaw
+    const Feature& feature = drawn[rng.index(drawn.size())];
+    for (const Eigen::Vector2d& offset : cluster_offsets(rule.count, rule.body_radius)) {
+      ObjectSpec o;
+      o.id = static_cast<int>(scene.objects.size()) + 1;
+      o.role = rule.role;
+      o.type = feature.type;
+      o.texture = feature.texture;
+      o.slot = slots[i];
+      const double yaw = rng.uniform(-scenario.yaw_jitter, scenario.yaw_jitter);
+      o.pose.position = {centre.x() + offset.x(), centre.y() + offset.y(), 0.0};
+      o.pose.orientation = quat_from_yaw(yaw);
+      scene.objects.push_back(o);
+    }
   }
   return scene;
 }

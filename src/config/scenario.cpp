@@ -10,12 +10,12 @@
 namespace plga {
 
 const std::vector<std::string>& known_families() {
-  static const std::vector<std::string> families = {"pick"};
+  static const std::vector<std::string> families = {"pick", "place", "sweep"};
   return families;
 }
 
 const std::vector<std::string>& known_roles() {
-  static const std::vector<std::string> roles = {"target", "goal", "other", "distractor"};
+  static const std::vector<std::string> roles = {"target", "goal", "other", "distractor", "held", "avoid"};
   return roles;
 }
 
@@ -23,6 +23,35 @@ bool RelevantFeatures::matches(const std::string& type, const std::string& textu
   const bool type_ok = std::find(types.begin(), types.end(), type) != types.end();
   const bool texture_ok = all_textures || std::find(textures.begin(), textures.end(), texture) != textures.end();
   return type_ok && texture_ok;
+}
+
+bool RelevantFeatures::has_type(const std::string& type) const {
+  return std::find(types.begin(), types.end(), type) != types.end();
+}
+
+bool RelevantFeatures::has_texture(const std::string& texture) const {
+  return all_textures || std::find(textures.begin(), textures.end(), texture) != textures.end();
+}
+
+std::vector<Feature> candidates(const ObjectRule& rule) {
+  if (!rule.pairs.empty()) return rule.pairs;
+  std::vector<Feature> out;
+  for (const auto& t : rule.types)
+    for (const auto& x : rule.textures) out.push_back({t, x});
+  return out;
+}
+
+std::vector<Eigen::Vector2d> cluster_offsets(int count, double body_radius) {
+  if (count <= 1) return {Eigen::Vector2d::Zero()};
+  // bodies on a ring, a few millimetres apart
+  const double gap = 2.0 * body_radius + 0.004;
+  const double ring = gap / (2.0 * std::sin(std::numbers::pi / count));
+  std::vector<Eigen::Vector2d> out;
+  for (int i = 0; i < count; ++i) {
+    const double a = 2.0 * std::numbers::pi * i / count;
+    out.emplace_back(ring * std::cos(a), ring * std::sin(a));
+  }
+  return out;
 }
 
 namespace {
@@ -57,11 +86,15 @@ void enumerate_layouts(const std::vector<ObjectRule>& rules, std::size_t i, std:
   }
 }
 
-// footprint radius of the largest type a rule may draw
-double max_radius(const ObjectRule& rule, const Catalog& catalog) {
+double body_radius(const ObjectRule& rule, const Catalog& catalog) {
   double r = 0.0;
   for (const auto& t : rule.types) r = std::max(r, 0.5 * catalog.type(t).extent.head<2>().norm());
   return r;
+}
+
+// footprint radius of everything a rule may draw: the largest type, on its cluster ring
+double max_radius(const ObjectRule& rule) {
+  return rule.body_radius + cluster_offsets(rule.count, rule.body_radius).front().norm();
 }
 
 ContextSpec load_context(const YamlView& v, const Catalog& catalog, const Scenario& s) {
@@ -71,12 +104,26 @@ ContextSpec load_context(const YamlView& v, const Catalog& catalog, const Scenar
   c.where = v.where();
   const int n_slots = static_cast<int>(s.settings.workspace.locations.size());
   for (const auto& item : v["objects"].items()) {
-    item.expect_keys({"role", "type", "texture", "slots"});
+    item.expect_keys({"role", "type", "texture", "slots", "count"});
     ObjectRule r;
     r.where = item.where();
     r.role = item["role"].as_choice(known_roles());
-    r.types = names_in(item["type"], catalog, true);
-    r.textures = names_in(item["texture"], catalog, false);
+    const YamlView type = item["type"];
+    if (type.is_scalar() && (type.as_string() == "preferred" || type.as_string() == "unpreferred")) {
+      if (!s.personal) type.fail("'" + type.as_string() + "' needs a personalised scenario (personal: true and a pool)");
+      if (item.get("texture")) item["texture"].fail("a " + type.as_string() + " object draws its texture from the pool; remove 'texture'");
+      r.personal = type.as_string();
+      r.types = s.pool.types;  // for the overlap check; the pairs come with the participant
+      r.textures = s.pool.textures;
+    } else {
+      r.types = names_in(type, catalog, true);
+      r.textures = names_in(item["texture"], catalog, false);
+    }
+    if (auto count = item.get("count")) {
+      r.count = count->as_int();
+      if (r.count < 1 || r.count > 12) count->fail("must be in 1..12");
+    }
+    r.body_radius = body_radius(r, catalog);
     const YamlView slots = item["slots"];
     if (slots.is_scalar() && slots.as_string() == "any") {
       for (int i = 1; i <= n_slots; ++i) r.slots.push_back(i);
@@ -112,7 +159,7 @@ ContextSpec load_context(const YamlView& v, const Catalog& catalog, const Scenar
         for (int sb : c.objects[b].slots) {
           if (sa == sb) continue;
           const double gap = (loc[sa - 1] - loc[sb - 1]).norm();
-          const double need = max_radius(c.objects[a], catalog) + max_radius(c.objects[b], catalog) +
+          const double need = max_radius(c.objects[a]) + max_radius(c.objects[b]) +
                               2.0 * std::sqrt(2.0) * s.position_jitter;
           if (gap < need)
             v.fail("context '" + c.name + "': the " + c.objects[a].role + " and the " + c.objects[b].role +
@@ -122,10 +169,21 @@ ContextSpec load_context(const YamlView& v, const Catalog& catalog, const Scenar
   return c;
 }
 
+}  // namespace
+
 RelevantFeatures load_relevant(const YamlView& rel, const Catalog& catalog) {
-  rel.expect_keys({"types", "textures"});
+  rel.expect_keys({"types", "textures", "except"});
   RelevantFeatures out;
-  out.types = names_in(rel["types"], catalog, true);
+  const YamlView types = rel["types"];
+  if (types.is_scalar() && types.as_string() == "all") {
+    std::vector<std::string> except;
+    if (auto e = rel.get("except")) except = names_in(*e, catalog, true);
+    for (const auto& t : catalog.types())
+      if (std::find(except.begin(), except.end(), t.name) == except.end()) out.types.push_back(t.name);
+  } else {
+    if (rel.get("except")) rel["except"].fail("'except' goes with 'types: all'");
+    out.types = names_in(types, catalog, true);
+  }
   const YamlView tex = rel["textures"];
   if (tex.is_scalar() && tex.as_string() == "all") {
     out.all_textures = true;
@@ -135,12 +193,26 @@ RelevantFeatures load_relevant(const YamlView& rel, const Catalog& catalog) {
   return out;
 }
 
+namespace {
+
+// a test distribution that shows nothing training did not is no test of generalisation
+bool same_objects(const ContextSpec& a, const ContextSpec& b) {
+  if (a.objects.size() != b.objects.size()) return false;
+  for (std::size_t i = 0; i < a.objects.size(); ++i) {
+    const ObjectRule &x = a.objects[i], &y = b.objects[i];
+    if (x.role != y.role || x.types != y.types || x.textures != y.textures || x.personal != y.personal ||
+        x.slots != y.slots || x.count != y.count)
+      return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 Scenario Scenario::load(const std::filesystem::path& file, const Catalog& catalog) {
   const YamlView root = YamlView::load_file(file);
-  root.expect_keys({"name", "family", "command", "preference", "relevant", "language_relevant", "train", "test",
-                    "counts", "jitter", "success", "settings"});
+  root.expect_keys({"name", "family", "command", "preference", "personal", "pool", "relevant",
+                    "language_relevant", "train", "test", "counts", "jitter", "success", "settings"});
   Scenario s;
   s.file = file;
   s.name = root["name"].as_string();
@@ -149,12 +221,22 @@ Scenario Scenario::load(const std::filesystem::path& file, const Catalog& catalo
   s.preference = root["preference"].as_string();
   if (auto block = root.get("settings")) apply_settings(s.settings, *block);
 
-  s.relevant = load_relevant(root["relevant"], catalog);
-  if (auto lang = root.get("language_relevant")) {
-    s.language_relevant = load_relevant(*lang, catalog);
+  if (auto personal = root.get("personal")) s.personal = personal->as_bool();
+  if (s.personal) {
+    // the ground truth is each participant's own (assets/participants/)
+    if (root.get("relevant")) root["relevant"].fail("a personalised scenario takes 'relevant' from each participant; remove it");
+    s.pool = load_relevant(root["pool"], catalog);
+    if (s.pool.all_textures) root["pool"]["textures"].fail("a pool lists its textures");
+    s.language_relevant = load_relevant(root["language_relevant"], catalog);
   } else {
-    s.language_relevant.types = s.relevant.types;
-    s.language_relevant.all_textures = true;
+    if (root.get("pool")) root["pool"].fail("'pool' belongs to personalised scenarios (personal: true)");
+    s.relevant = load_relevant(root["relevant"], catalog);
+    if (auto lang = root.get("language_relevant")) {
+      s.language_relevant = load_relevant(*lang, catalog);
+    } else {
+      s.language_relevant.types = s.relevant.types;
+      s.language_relevant.all_textures = true;
+    }
   }
 
   if (auto counts = root.get("counts")) {
@@ -181,9 +263,16 @@ Scenario Scenario::load(const std::filesystem::path& file, const Catalog& catalo
     }
   }
   if (auto success = root.get("success")) {
-    success->expect_keys({"radius"});
-    s.success_radius = (*success)["radius"].as_double();
-    if (s.success_radius <= 0.0 || s.success_radius > 0.5) (*success)["radius"].fail("must be in (0, 0.5] m");
+    success->expect_keys({"radius", "path_ratio"});
+    if (auto r = success->get("radius")) {
+      s.success_radius = r->as_double();
+      if (s.success_radius <= 0.0 || s.success_radius > 0.5) r->fail("must be in (0, 0.5] m");
+    }
+    if (auto r = success->get("path_ratio")) {
+      if (s.family != "sweep") r->fail("path_ratio is a sweep rule; family is " + s.family);
+      s.path_ratio = r->as_double();
+      if (s.path_ratio < 1.0 || s.path_ratio > 10.0) r->fail("must be in [1, 10]");
+    }
   }
 
   std::vector<std::string> seen;
@@ -198,6 +287,33 @@ Scenario Scenario::load(const std::filesystem::path& file, const Catalog& catalo
     }
     if (split->empty()) list.fail("expected at least one context");
   }
+  const bool shown = std::all_of(s.test.begin(), s.test.end(), [&](const ContextSpec& t) {
+    return std::any_of(s.train.begin(), s.train.end(), [&](const ContextSpec& c) { return same_objects(t, c); });
+  });
+  if (shown)
+    root["test"].fail("the test distribution equals the training distribution: every test context repeats a "
+                      "training context; give the test features or places training never showed");
+  return s;
+}
+
+Scenario Scenario::for_participant(const std::string& who, const ParticipantPreference& theirs) const {
+  PLGA_CHECK(personal, "for_participant is for personalised scenarios");
+  Scenario s = *this;
+  s.participant = who;
+  s.relevant = theirs.features;
+  std::vector<Feature> preferred, unpreferred;
+  for (const auto& t : pool.types)
+    for (const auto& x : pool.textures) (theirs.features.matches(t, x) ? preferred : unpreferred).push_back({t, x});
+  for (auto* split : {&s.train, &s.test})
+    for (auto& context : *split)
+      for (auto& rule : context.objects) {
+        if (rule.personal.empty()) continue;
+        rule.pairs = rule.personal == "preferred" ? preferred : unpreferred;
+        if (rule.pairs.empty())
+          throw UserError(theirs.where + ": participant '" + who + "' leaves no " + rule.personal +
+                          " object in the pool of " + file.string() + " (context '" + context.name + "', " +
+                          rule.where + "); their features must match some of the pool and not all of it");
+      }
   return s;
 }
 
@@ -218,8 +334,17 @@ nlohmann::json to_json(const Scenario& s) {
     nlohmann::json out = nlohmann::json::array();
     for (const auto& c : list) {
       nlohmann::json objects = nlohmann::json::array();
-      for (const auto& o : c.objects)
-        objects.push_back({{"role", o.role}, {"type", o.types}, {"texture", o.textures}, {"slots", o.slots}});
+      for (const auto& o : c.objects) {
+        nlohmann::json rule = {{"role", o.role}, {"slots", o.slots}, {"count", o.count}};
+        if (o.personal.empty()) {
+          rule["type"] = o.types;
+          rule["texture"] = o.textures;
+        } else {
+          rule["type"] = o.personal;
+          for (const auto& f : o.pairs) rule["pairs"].push_back({f.type, f.texture});
+        }
+        objects.push_back(rule);
+      }
       out.push_back({{"context", c.name}, {"objects", objects}});
     }
     return out;
@@ -228,19 +353,27 @@ nlohmann::json to_json(const Scenario& s) {
     return nlohmann::json{{"types", r.types},
                           {"textures", r.all_textures ? nlohmann::json("all") : nlohmann::json(r.textures)}};
   };
-  return {{"file", s.file.filename().string()},
-          {"name", s.name},
-          {"family", s.family},
-          {"command", s.command},
-          {"preference", s.preference},
-          {"relevant", relevant_json(s.relevant)},
-          {"language_relevant", relevant_json(s.language_relevant)},
-          {"train", contexts(s.train)},
-          {"test", contexts(s.test)},
-          {"counts", {{"demos_per_context", s.demos_per_context}, {"test_states", s.test_states}}},
-          {"jitter", {{"position", s.position_jitter}, {"yaw_deg", s.yaw_jitter * 180.0 / std::numbers::pi}}},
-          {"success", {{"radius", s.success_radius}}},
-          {"settings", to_json(s.settings)}};
+  nlohmann::json out = {
+      {"file", s.file.filename().string()},
+      {"name", s.name},
+      {"family", s.family},
+      {"command", s.command},
+      {"preference", s.preference},
+      {"relevant", relevant_json(s.relevant)},
+      {"language_relevant", relevant_json(s.language_relevant)},
+      {"train", contexts(s.train)},
+      {"test", contexts(s.test)},
+      {"counts", {{"demos_per_context", s.demos_per_context}, {"test_states", s.test_states}}},
+      {"jitter", {{"position", s.position_jitter}, {"yaw_deg", s.yaw_jitter * 180.0 / std::numbers::pi}}},
+      {"success", {{"radius", s.success_radius}}},
+      {"settings", to_json(s.settings)}};
+  if (s.family == "sweep") out["success"]["path_ratio"] = s.path_ratio;
+  if (s.personal) {
+    out["personal"] = true;
+    out["pool"] = relevant_json(s.pool);
+    out["participant"] = s.participant;
+  }
+  return out;
 }
 
 }  // namespace plga

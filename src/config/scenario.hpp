@@ -10,15 +10,22 @@
 
 #include "config/catalog.hpp"
 #include "config/settings.hpp"
+#include "core/types.hpp"
 
 namespace plga {
 
 /// How one object of a context is drawn: a type, a texture and a slot, each uniformly from its list.
+/// In a personalised scenario a rule may instead say `type: preferred` or `type: unpreferred`: the
+/// (type, texture) pair is then drawn from the scenario's pool, split by the participant's preference.
 struct ObjectRule {
-  std::string role;                   ///< target, goal, other or distractor
+  std::string role;                   ///< see known_roles(); what each means is the family's business
   std::vector<std::string> types;     ///< at least one, all in the catalog
   std::vector<std::string> textures;  ///< at least one, all in the catalog
+  std::string personal;               ///< "", "preferred" or "unpreferred" (resolved by for_participant)
+  std::vector<Feature> pairs;         ///< when not empty, drawn instead of types x textures
   std::vector<int> slots;             ///< allowed discrete locations, 1-based
+  int count = 1;                      ///< bodies drawn around the slot (a few grains of dust)
+  double body_radius = 0.0;           ///< m, footprint radius of the largest type: the cluster spacing
   std::string where;                  ///< file:line:col of the rule, for later messages
 };
 
@@ -31,18 +38,29 @@ struct ContextSpec {
   std::vector<std::vector<int>> layouts;
 };
 
-/// The ground-truth abstraction: relevant types and textures ("all" = every texture counts).
+/// The ground-truth abstraction: relevant types and textures, as the paper lists them and as LGA asks the
+/// language model (one question per type, one per texture); a feature is relevant when both are
+/// ("all" textures = every texture counts).
 struct RelevantFeatures {
   std::vector<std::string> types;
   std::vector<std::string> textures;
   bool all_textures = false;
   bool matches(const std::string& type, const std::string& texture) const;
+  bool has_type(const std::string& type) const;
+  bool has_texture(const std::string& texture) const;
+};
+
+/// One simulated participant's side of a personalised scenario (assets/participants/).
+struct ParticipantPreference {
+  std::string answer;         ///< the preference in their own words (what active PLGA is told)
+  RelevantFeatures features;  ///< what they tick as relevant (active LGA; their ground truth)
+  std::string where;
 };
 
 struct Scenario {
   std::filesystem::path file;
   std::string name;
-  std::string family;      ///< pick (place and sweep come with their envs)
+  std::string family;      ///< pick, place or sweep
   std::string command;     ///< what the user says
   std::string preference;  ///< the hidden preference, in words (ground truth, never shown to methods)
   RelevantFeatures relevant;           ///< ground truth given the hidden preference (PLGA's target)
@@ -55,7 +73,16 @@ struct Scenario {
   double position_jitter = 0.015;  ///< m, uniform in [-j, j] on x and y around a slot
   double yaw_jitter = 0.5235987755982988;  ///< rad (30 degrees), uniform in [-j, j]
   double success_radius = 0.10;    ///< m, VIMA-Bench's pick/place tolerance
+  double path_ratio = 1.25;        ///< sweep: longest allowed path over the shortest one that respects the preference
   Settings settings;
+  /// Personalised: the preference comes from a participant; `pool` is what their choice is drawn from.
+  bool personal = false;
+  RelevantFeatures pool;
+  std::string participant;  ///< set by for_participant
+
+  /// This personalised scenario as one participant sees it: their features become the ground truth and
+  /// preferred/unpreferred rules become pairs of the pool. UserError if a context cannot be drawn for them.
+  Scenario for_participant(const std::string& who, const ParticipantPreference& theirs) const;
 
   /// Strictly load a scenario; every problem is a UserError with file:line:col and what is allowed.
   static Scenario load(const std::filesystem::path& file, const Catalog& catalog);
@@ -65,6 +92,16 @@ struct Scenario {
 /// Families with an env. Shared by the loader and the env factory.
 const std::vector<std::string>& known_families();
 const std::vector<std::string>& known_roles();
+
+class YamlView;
+/// A {types, textures} block (types may be `all` with `except: [...]`; textures may be `all`).
+RelevantFeatures load_relevant(const YamlView& block, const Catalog& catalog);
+
+/// Bodies of a cluster rule around its slot: offsets on a ring for `count` bodies of `body_radius`.
+std::vector<Eigen::Vector2d> cluster_offsets(int count, double body_radius);
+
+/// Every (type, texture) a rule can draw.
+std::vector<Feature> candidates(const ObjectRule& rule);
 
 /// The effective scenario, defaults included, as saved with outputs.
 nlohmann::json to_json(const Scenario& scenario);
