@@ -17,7 +17,9 @@ Scene sample_scene(const Scenario& scenario, const ContextSpec& context, Rng& rn
     const std::vector<Feature> drawn = candidates(rule);
     const Eigen::Vector2d& at = locations[static_cast<std::size_t>(slots[i] - 1)];
     const double j = scenario.position_jitter;
-    const Eigen::Vector2d centre(at.x() + rng.uniform(-j, j), at.y() + rng.uniform(-j, j));
+    Eigen::Vector2d centre(at.x() + rng.uniform(-j, j), at.y() + rng.uniform(-j, j));
+    const int support = rule.on_previous ? scene.objects.back().id : 0;
+    if (support != 0) centre = scene.objects.back().pose.position.head<2>();
     // a cluster (dust) shares one feature; each body gets its own yaw
     const Feature& feature = drawn[rng.index(drawn.size())];
     for (const Eigen::Vector2d& offset : cluster_offsets(rule.count, rule.body_radius)) {
@@ -27,6 +29,7 @@ Scene sample_scene(const Scenario& scenario, const ContextSpec& context, Rng& rn
       o.type = feature.type;
       o.texture = feature.texture;
       o.slot = slots[i];
+      o.on = support;
       const double yaw = rng.uniform(-scenario.yaw_jitter, scenario.yaw_jitter);
       o.pose.position = {centre.x() + offset.x(), centre.y() + offset.y(), 0.0};
       o.pose.orientation = quat_from_yaw(yaw);

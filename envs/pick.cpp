@@ -2,54 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
-#include "config/yaml_reader.hpp"
+#include "envs/common.hpp"
 #include "core/error.hpp"
 #include "sim/suction.hpp"
 #include "sim/world.hpp"
 
 namespace plga::envs {
-namespace {
-
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(3);
-  s << std::fixed << v;
-  return s.str();
-}
-
-// where suction can hold a body: the centre of its highest part (a ring or a tray has no top in the middle)
-Eigen::Vector2d grasp_point(const TypeSpec& type, const Pose& pose) {
-  const PartSpec* best = &type.parts.front();
-  auto top = [](const PartSpec& p) { return p.offset.z() + p.size.z() / 2; };
-  for (const auto& p : type.parts) {
-    const double dt = top(p) - top(*best);
-    if (dt > 1e-6 || (dt > -1e-6 && p.offset.head<2>().norm() < best->offset.head<2>().norm())) best = &p;
-  }
-  const Eigen::Vector3d world = pose.orientation * Eigen::Vector3d(best->offset.x(), best->offset.y(), 0.0);
-  return pose.position.head<2>() + world.head<2>();
-}
-
-}  // namespace
 
 void PickEnv::validate(const Scenario& scenario) const {
-  for (const auto* split : {&scenario.train, &scenario.test})
-    for (const auto& context : *split) {
-      int targets = 0, goals = 0;
-      for (const auto& rule : context.objects) {
-        targets += rule.role == "target";
-        goals += rule.role == "goal";
-        if (rule.role == "target")
-          for (const auto& t : rule.types)
-            if (catalog_.type(t).is_fixture())
-              throw UserError(rule.where + ": the target type '" + t + "' is a fixture (mass 0) and cannot be picked");
-      }
-      if (targets != 1 || goals != 1)
-        throw UserError(context.where + ": pick context '" + context.name +
-                        "' needs exactly one object with role target and one with role goal (has " +
-                        std::to_string(targets) + " and " + std::to_string(goals) + ")");
-    }
+  check_roles(scenario, catalog_,
+              {{"target", 1, 1, true}, {"goal", 1, 1}, {"other", 0, 1000}, {"distractor", 0, 1000}});
 }
 
 Action PickEnv::oracle(const Scene& scene) const {
@@ -76,15 +39,15 @@ bool PickEnv::judge(const Scene& scene, const std::vector<Pose>& final_poses, co
   auto distance = [&](int i) { return (final_poses[i].position.head<2>() - goal_xy).norm(); };
   const double d = distance(target);
   if (d > radius) {
-    outcome = "the target ended " + fmt(d) + " m from the goal (allowed " + fmt(radius) + " m)";
+    outcome = "the target ended " + metres(d) + " m from the goal (allowed " + metres(radius) + " m)";
     return false;
   }
   if (speeds[target] > rest_speed) {
-    outcome = "the target is still moving (" + fmt(speeds[target]) + " m/s)";
+    outcome = "the target is still moving (" + metres(speeds[target]) + " m/s)";
     return false;
   }
   if (bottoms[target] > std::max(0.0, goal_top) + 0.03) {
-    outcome = "the target is not down on the table or the goal (" + fmt(bottoms[target]) + " m up)";
+    outcome = "the target is not down on the table or the goal (" + metres(bottoms[target]) + " m up)";
     return false;
   }
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {

@@ -4,9 +4,9 @@ target_compile_definitions(plga_core PRIVATE
   PLGA_BUILD_TYPE="${CMAKE_BUILD_TYPE}" PLGA_SOURCE_DIR="${CMAKE_SOURCE_DIR}" PLGA_VERSION="${PROJECT_VERSION}")
 target_include_directories(plga_core PRIVATE ${PLGA_GENERATED_DIR})
 add_dependencies(plga_core plga_build_info)
-plga_module(config SOURCES config/yaml_reader.cpp config/catalog.cpp config/scenario.cpp config/settings.cpp
+plga_module(config SOURCES config/yaml_reader.cpp config/catalog.cpp config/scenario.cpp config/settings.cpp config/participants.cpp
             DEPS plga::core yaml-cpp)
-plga_module(sim SOURCES sim/world.cpp sim/shapes.cpp sim/suction.cpp
+plga_module(sim SOURCES sim/world.cpp sim/shapes.cpp sim/suction.cpp sim/spatula.cpp
             DEPS plga::config)
 target_include_directories(plga_sim SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS})
 target_link_libraries(plga_sim PUBLIC ${BULLET_LIBRARIES})

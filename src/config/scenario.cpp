@@ -76,6 +76,12 @@ void enumerate_layouts(const std::vector<ObjectRule>& rules, std::size_t i, std:
     out.push_back(current);
     return;
   }
+  if (rules[i].on_previous) {  // shares the slot of the object it stands on
+    current.push_back(current.back());
+    enumerate_layouts(rules, i + 1, current, used, out);
+    current.pop_back();
+    return;
+  }
   for (int s : rules[i].slots) {
     if (used[s - 1]) continue;
     used[s - 1] = true;
@@ -104,7 +110,7 @@ ContextSpec load_context(const YamlView& v, const Catalog& catalog, const Scenar
   c.where = v.where();
   const int n_slots = static_cast<int>(s.settings.workspace.locations.size());
   for (const auto& item : v["objects"].items()) {
-    item.expect_keys({"role", "type", "texture", "slots", "count"});
+    item.expect_keys({"role", "type", "texture", "slots", "count", "on"});
     ObjectRule r;
     r.where = item.where();
     r.role = item["role"].as_choice(known_roles());
@@ -124,6 +130,16 @@ ContextSpec load_context(const YamlView& v, const Catalog& catalog, const Scenar
       if (r.count < 1 || r.count > 12) count->fail("must be in 1..12");
     }
     r.body_radius = body_radius(r, catalog);
+    if (auto on = item.get("on")) {
+      if (on->as_string() != "previous") on->fail("expected 'previous' (the object of the rule before this one)");
+      if (c.objects.empty()) on->fail("the first object of a context has nothing before it to stand on");
+      if (item.get("slots")) item["slots"].fail("an object standing on another takes its slot; remove 'slots'");
+      if (r.count > 1 || c.objects.back().count > 1) on->fail("clusters neither stand on nor carry objects");
+      r.on_previous = true;
+      r.slots = c.objects.back().slots;
+      c.objects.push_back(std::move(r));
+      continue;
+    }
     const YamlView slots = item["slots"];
     if (slots.is_scalar() && slots.as_string() == "any") {
       for (int i = 1; i <= n_slots; ++i) r.slots.push_back(i);
@@ -156,6 +172,7 @@ ContextSpec load_context(const YamlView& v, const Catalog& catalog, const Scenar
   for (std::size_t a = 0; a < c.objects.size(); ++a)
     for (std::size_t b = a + 1; b < c.objects.size(); ++b)
       for (int sa : c.objects[a].slots)
+        if (!(b == a + 1 && c.objects[b].on_previous))  // an object and what it stands on share a slot
         for (int sb : c.objects[b].slots) {
           if (sa == sb) continue;
           const double gap = (loc[sa - 1] - loc[sb - 1]).norm();
@@ -201,7 +218,7 @@ bool same_objects(const ContextSpec& a, const ContextSpec& b) {
   for (std::size_t i = 0; i < a.objects.size(); ++i) {
     const ObjectRule &x = a.objects[i], &y = b.objects[i];
     if (x.role != y.role || x.types != y.types || x.textures != y.textures || x.personal != y.personal ||
-        x.slots != y.slots || x.count != y.count)
+        x.slots != y.slots || x.count != y.count || x.on_previous != y.on_previous)
       return false;
   }
   return true;
@@ -336,6 +353,7 @@ nlohmann::json to_json(const Scenario& s) {
       nlohmann::json objects = nlohmann::json::array();
       for (const auto& o : c.objects) {
         nlohmann::json rule = {{"role", o.role}, {"slots", o.slots}, {"count", o.count}};
+        if (o.on_previous) rule["on"] = "previous";
         if (o.personal.empty()) {
           rule["type"] = o.types;
           rule["texture"] = o.textures;

@@ -25,6 +25,7 @@ struct ObjectRule {
   std::vector<Feature> pairs;         ///< when not empty, drawn instead of types x textures
   std::vector<int> slots;             ///< allowed discrete locations, 1-based
   int count = 1;                      ///< bodies drawn around the slot (a few grains of dust)
+  bool on_previous = false;           ///< stands on the object of the rule before it (no slot of its own)
   double body_radius = 0.0;           ///< m, footprint radius of the largest type: the cluster spacing
   std::string where;                  ///< file:line:col of the rule, for later messages
 };

@@ -37,8 +37,10 @@ nlohmann::json to_json(const Pose& pose) {
 nlohmann::json to_json(const PlanarPose& pose) { return {r6(pose.x), r6(pose.y), r6(pose.yaw)}; }
 
 nlohmann::json to_json(const ObjectSpec& object) {
-  return {{"id", object.id},     {"type", object.type}, {"texture", object.texture},
-          {"role", object.role}, {"slot", object.slot}, {"pose", to_json(object.pose)}};
+  nlohmann::json out = {{"id", object.id},     {"type", object.type}, {"texture", object.texture},
+                        {"role", object.role}, {"slot", object.slot}, {"pose", to_json(object.pose)}};
+  if (object.on != 0) out["on"] = object.on;
+  return out;
 }
 
 nlohmann::json to_json(const Scene& scene) {

@@ -37,6 +37,8 @@ struct ObjectSpec {
   std::string role;
   int slot = 0;  ///< discrete location it was drawn at (1-based), 0 if placed freely
   Pose pose;     ///< pose of the body origin: centre of its footprint, on the table
+  int on = 0;    ///< id of the object it stands on (a bowl on a drying rack), 0 for the table; the
+                 ///< world lifts it onto that object, the top-down picture does not need the height
 };
 
 /// An initial state: the objects and the context it was sampled from.

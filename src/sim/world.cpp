@@ -61,11 +61,11 @@ World::World(const Catalog& catalog, const SimSettings& settings)
 
 World::~World() = default;
 
-int World::add(const TypeSpec& type, const Pose& footprint) {
+int World::add(const TypeSpec& type, const Pose& footprint, BodyKind kind) {
   BulletParts::Body b;
   b.shape = make_body_shape(type);
-  b.fixture = type.is_fixture();
-  const btScalar mass = btScalar(type.mass);
+  b.fixture = type.is_fixture() || kind == BodyKind::scenery;
+  const btScalar mass = b.fixture ? btScalar(0) : btScalar(type.mass);
   btVector3 inertia(0, 0, 0);
   if (!b.fixture) b.shape.compound->calculateLocalInertia(mass, inertia);
   b.motion = std::make_unique<btDefaultMotionState>(to_bullet(footprint, b.shape.centre_height));
@@ -78,6 +78,8 @@ int World::add(const TypeSpec& type, const Pose& footprint) {
   info.m_angularDamping = btScalar(settings_.angular_damping);
   b.body = std::make_unique<btRigidBody>(info);
   b.body->setActivationState(DISABLE_DEACTIVATION);  // sleeping depends on history; keep every body awake
+  if (kind == BodyKind::scenery)
+    b.body->setCollisionFlags(b.body->getCollisionFlags() | btCollisionObject::CF_NO_CONTACT_RESPONSE);
   bt_->world.addRigidBody(b.body.get());
   bt_->bodies.push_back(std::move(b));
   return static_cast<int>(bt_->bodies.size()) - 1;
@@ -85,7 +87,30 @@ int World::add(const TypeSpec& type, const Pose& footprint) {
 
 void World::add_scene(const Scene& scene) {
   PLGA_CHECK(bt_->bodies.empty(), "add_scene needs an empty world");
-  for (const auto& object : scene.objects) add(catalog_.type(object.type), object.pose);
+  for (const auto& object : scene.objects) {
+    Pose pose = object.pose;
+    if (object.on != 0) pose.position.z() = support_height(object.on - 1, catalog_.type(object.type), pose);
+    add(catalog_.type(object.type), pose);
+  }
+}
+
+double World::support_height(int support, const TypeSpec& type, const Pose& pose) const {
+  // rays down through the footprint of what will stand there, against the support only: the top of a rack's
+  // bars, a tray's floor, a towel
+  const btCollisionObject* target = rigid_body(support);
+  // a grid over the inner half of the footprint: rack bars are narrow
+  const double r = 0.25 * std::min(type.extent.x(), type.extent.y());
+  double top = 0.0;
+  for (int i = -4; i <= 4; ++i)
+    for (int j = -4; j <= 4; ++j) {
+      const btVector3 from(btScalar(pose.position.x() + r * i / 4), btScalar(pose.position.y() + r * j / 4), 2);
+      const btVector3 to(from.x(), from.y(), btScalar(-0.1));
+      btCollisionWorld::AllHitsRayResultCallback hits(from, to);
+      bt_->world.rayTest(from, to, hits);
+      for (int k = 0; k < hits.m_collisionObjects.size(); ++k)
+        if (hits.m_collisionObjects[k] == target) top = std::max(top, double(hits.m_hitPointWorld[k].z()));
+    }
+  return top;
 }
 
 void World::step(int n) {
@@ -150,6 +175,23 @@ std::vector<int> World::contacts_of(const btRigidBody* body) const {
 }
 
 std::vector<int> World::contacts_of(int body) const { return contacts_of(rigid_body(body)); }
+
+namespace {
+struct AnyContact : btCollisionWorld::ContactResultCallback {
+  bool found = false;
+  btScalar addSingleResult(btManifoldPoint& point, const btCollisionObjectWrapper*, int, int,
+                           const btCollisionObjectWrapper*, int, int) override {
+    if (point.getDistance() < btScalar(0.001)) found = true;
+    return 0;
+  }
+};
+}  // namespace
+
+bool World::touching(btCollisionObject* probe, int body) const {
+  AnyContact result;
+  bt_->world.contactPairTest(probe, rigid_body(body), result);
+  return result.found;
+}
 
 double World::surface_below(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, int ignore) const {
   double top = 0.0;

@@ -11,11 +11,16 @@
 #include "core/types.hpp"
 
 class btRigidBody;
+class btCollisionObject;
 class btDiscreteDynamicsWorld;
 
 namespace plga::sim {
 
 struct BulletParts;  // the Bullet objects, kept out of this header
+
+/// normal: as the catalog says. scenery: never moves and nothing collides with it (the flat things a
+/// spatula sweeps over); contacts with it are still detected by touching().
+enum class BodyKind { normal, scenery };
 
 class World {
  public:
@@ -25,9 +30,12 @@ class World {
   World& operator=(const World&) = delete;
 
   /// Add one object at its footprint pose; returns its body index (0-based, in order of adding).
-  int add(const TypeSpec& type, const Pose& footprint);
-  /// Add every object of a scene, in order; body i is scene.objects[i].
+  int add(const TypeSpec& type, const Pose& footprint, BodyKind kind = BodyKind::normal);
+  /// Add every object of a scene, in order; body i is scene.objects[i]. An object standing on another
+  /// (ObjectSpec::on) is lifted onto it.
   void add_scene(const Scene& scene);
+  /// Height at which a body of `type` at `pose` rests on body `support`, m (0 if the support is not under it).
+  double support_height(int support, const TypeSpec& type, const Pose& pose) const;
 
   /// Advance `n` physics steps of settings.timestep.
   void step(int n = 1);
@@ -43,6 +51,9 @@ class World {
   /// Bodies touching `body` now (contact distance below 1 mm); -1 stands for the table.
   std::vector<int> contacts_of(const btRigidBody* body) const;
   std::vector<int> contacts_of(int body) const;
+  /// True when `probe` overlaps `body` now: a direct narrow-phase test, so it also works for pairs Bullet
+  /// never collides (kinematic against static or scenery).
+  bool touching(btCollisionObject* probe, int body) const;
 
   /// Height of the highest top surface whose bounding box overlaps the xy rectangle [lo, hi], the table
   /// counting as 0; `ignore` is left out (the held body). Used to slow down before touching.

@@ -103,8 +103,8 @@ TEST_CASE("a pick scenario without a goal is refused with its location") {
   text.erase(text.find(goal), goal.size());
   const Scenario s = Scenario::load(plga::test::write_file(dir / "nogoal.yaml", text), Catalog::standard());
   REQUIRE_THROWS_WITH(plga::envs::make_env(s, Catalog::standard()),
-                      Contains("nogoal.yaml:18:5: pick context 'ripe near' needs exactly one object with role "
-                               "target and one with role goal (has 1 and 0)"));
+                      Contains("nogoal.yaml:18:5: pick context 'ripe near' needs exactly 1 object(s) with role goal "
+                               "(has 0)"));
 }
 
 TEST_CASE("on every pick scenario the oracle succeeds on all demonstrations and test states, over 10 seeds") {

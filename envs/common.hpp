@@ -1,0 +1,46 @@
+#pragma once
+// Small helpers the task families share.
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "config/catalog.hpp"
+#include "config/scenario.hpp"
+#include "core/types.hpp"
+
+namespace plga::envs {
+
+/// Where suction can hold a body: the centre of its highest part (a ring or a tray has no top in the middle).
+Eigen::Vector2d grasp_point(const TypeSpec& type, const Pose& pose);
+
+/// Indices of the scene's objects with `role`, in scene order.
+std::vector<int> with_role(const Scene& scene, const std::string& role);
+
+/// True when the xy point lies inside the object's footprint rectangle (its type's extent, rotated with it).
+bool inside_footprint(const Eigen::Vector2d& point, const TypeSpec& type, const Pose& pose, double margin = 0.0);
+
+/// Length of the polyline through the waypoints' xy, m.
+double path_length(const Action& action);
+
+/// "0.123": metres in messages.
+std::string metres(double v);
+
+}  // namespace plga::envs
+
+namespace plga::envs {
+
+/// What a family allows of one role, per context: how many rules, whether the object must be able to move,
+/// whether it may come as a cluster (count > 1).
+struct RoleRule {
+  std::string role;
+  int min = 0, max = 1000;
+  bool movable = false;
+  bool cluster = false;
+};
+
+/// UserError (file:line:col) for the first context of `scenario` that breaks `rules`; roles not listed
+/// are refused by name.
+void check_roles(const Scenario& scenario, const Catalog& catalog, const std::vector<RoleRule>& rules);
+
+}  // namespace plga::envs

@@ -1,0 +1,85 @@
+#include "envs/place.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "envs/common.hpp"
+#include "sim/suction.hpp"
+#include "sim/world.hpp"
+
+namespace plga::envs {
+
+void PlaceEnv::validate(const Scenario& scenario) const {
+  check_roles(scenario, catalog_,
+              {{"held", 1, 1, true}, {"target", 1, 1000}, {"other", 0, 1000}, {"distractor", 0, 1000}});
+}
+
+Action PlaceEnv::oracle(const Scene& scene) const {
+  const ObjectSpec* held = scene.find_role("held");
+  PLGA_CHECK(held != nullptr, "validated place scenes have a held object");
+  const Eigen::Vector2d from = held->pose.position.head<2>();
+  const ObjectSpec* best = nullptr;
+  for (int i : with_role(scene, "target")) {
+    const ObjectSpec& t = scene.objects[i];
+    if (!best || (t.pose.position.head<2>() - from).norm() < (best->pose.position.head<2>() - from).norm()) best = &t;
+  }
+  PLGA_CHECK(best != nullptr, "validated place scenes have a target");
+  const Eigen::Vector2d grasp = grasp_point(catalog_.type(held->type), held->pose);
+  // carry the grasp offset so the held body's centre, not the suction point, lands on the target's centre
+  const Eigen::Vector2d place = best->pose.position.head<2>() + (grasp - from);
+  const double yaw = yaw_of(held->pose.orientation);
+  return Action{{{grasp.x(), grasp.y(), yaw}, {place.x(), place.y(), yaw}}};
+}
+
+Episode PlaceEnv::execute(const Scene& scene, const Action& action) const {
+  Episode episode;
+  if (action.waypoints.size() != 2) {
+    episode.outcome = "a place action has 2 waypoints (pick, place), got " + std::to_string(action.waypoints.size());
+    return episode;
+  }
+  const auto& settings = scenario_.settings.sim;
+  sim::World world(catalog_, settings);
+  world.add_scene(scene);
+  const int held = static_cast<int>(scene.find_role("held") - scene.objects.data());
+  // the robot holds the object from the start: take it where it waits, whatever the action's pick says
+  const Eigen::Vector2d grasp = grasp_point(catalog_.type(scene.objects[held].type), scene.objects[held].pose);
+  const PlanarPose take{grasp.x(), grasp.y(), yaw_of(scene.objects[held].pose.orientation)};
+  sim::Suction suction(world, take.x, take.y, take.yaw);
+  sim::PickPlaceResult result = suction.pick_and_place(take, action.waypoints[1]);
+  episode.trajectory = std::move(result.trajectory);
+  for (int i = 0; i < world.body_count(); ++i) episode.final_poses.push_back(world.pose(i));
+
+  auto fail = [&](std::string why) {
+    episode.outcome = result.outcome == "ok" ? why : result.outcome + "; " + why;
+    return episode;
+  };
+  if (result.grasped != held) return fail("the held object was not held");
+  const Eigen::Vector2d at = episode.final_poses[held].position.head<2>();
+  const double speed = world.linear_velocity(held).norm();
+  if (speed > 2.0 * settings.rest_speed) return fail("the held object is still moving (" + metres(speed) + " m/s)");
+
+  const std::vector<int> touching = world.contacts_of(held);
+  double nearest = 1e9;
+  for (int t : with_role(scene, "target")) {
+    const double d = (episode.final_poses[t].position.head<2>() - at).norm();
+    nearest = std::min(nearest, d);
+    const bool on = std::find(touching.begin(), touching.end(), t) != touching.end();
+    if (d <= scenario_.success_radius && on) {
+      episode.success = true;
+      episode.outcome = "ok";
+      return episode;
+    }
+    if (d <= scenario_.success_radius)
+      return fail("the held object is near the " + scene.objects[t].texture + " " + scene.objects[t].type +
+                  " but does not rest on or in it");
+  }
+  for (int o : with_role(scene, "other"))
+    if (std::find(touching.begin(), touching.end(), o) != touching.end())
+      return fail("the held object was put on the " + scene.objects[o].texture + " " + scene.objects[o].type +
+                  ", which the preference does not allow");
+  return fail("the held object ended " + metres(nearest) + " m from the nearest allowed target (allowed " +
+              metres(scenario_.success_radius) + " m)");
+}
+
+}  // namespace plga::envs

@@ -1,0 +1,154 @@
+#include "envs/sweep.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "core/error.hpp"
+#include "envs/common.hpp"
+#include "sim/spatula.hpp"
+#include "sim/world.hpp"
+
+namespace plga::envs {
+namespace {
+
+constexpr double kMargin = 0.015;  // m, kept between the spatula and anything it must not touch
+
+struct Obstacle {
+  Eigen::Vector2d centre;
+  double radius;  // footprint circle
+};
+
+double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double t = ab.squaredNorm() < 1e-12 ? 0.0 : std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+  return (a + t * ab - p).norm();
+}
+
+bool clear(const std::vector<Eigen::Vector2d>& path, const std::vector<Obstacle>& avoid) {
+  for (const auto& o : avoid)
+    for (std::size_t i = 1; i < path.size(); ++i)
+      if (distance_to_segment(o.centre, path[i - 1], path[i]) < o.radius + sim::Spatula::reach() + kMargin) return false;
+  return true;
+}
+
+double length(const std::vector<Eigen::Vector2d>& path) {
+  double l = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) l += (path[i] - path[i - 1]).norm();
+  return l;
+}
+
+}  // namespace
+
+void SweepEnv::validate(const Scenario& scenario) const {
+  check_roles(scenario, catalog_,
+              {{"target", 1, 1, true, true}, {"goal", 1, 1}, {"avoid", 0, 1000}, {"other", 0, 1000},
+               {"distractor", 0, 1000}});
+}
+
+Action SweepEnv::oracle(const Scene& scene) const {
+  Eigen::Vector2d from = Eigen::Vector2d::Zero();
+  const std::vector<int> targets = with_role(scene, "target");
+  for (int i : targets) from += scene.objects[i].pose.position.head<2>();
+  from /= static_cast<double>(targets.size());
+  const ObjectSpec* goal = scene.find_role("goal");
+  PLGA_CHECK(goal != nullptr && !targets.empty(), "validated sweep scenes have targets and a goal");
+  const Eigen::Vector2d to = goal->pose.position.head<2>();
+
+  std::vector<Obstacle> avoid;
+  for (int i : with_role(scene, "avoid")) {
+    const auto& o = scene.objects[i];
+    avoid.push_back({o.pose.position.head<2>(), 0.5 * catalog_.type(o.type).extent.head<2>().norm()});
+  }
+  auto action = [](const std::vector<Eigen::Vector2d>& path) {
+    Action a;
+    for (const auto& p : path) a.waypoints.push_back({p.x(), p.y(), 0.0});
+    return a;
+  };
+  std::vector<Eigen::Vector2d> straight;
+  for (int k = 0; k < kPathPoints; ++k) straight.push_back(from + (to - from) * (double(k) / (kPathPoints - 1)));
+  if (clear(straight, avoid)) return action(straight);
+
+  // around the first obstacle in the way: two corners beside it, on the shorter side that is clear
+  const Eigen::Vector2d u = (to - from).normalized();
+  const Eigen::Vector2d n(-u.y(), u.x());
+  const Workspace& w = scenario_.settings.workspace;
+  auto on_table = [&](const Eigen::Vector2d& p) {
+    return p.x() >= w.x_min && p.x() <= w.x_max && p.y() >= w.y_min && p.y() <= w.y_max;
+  };
+  const Obstacle* first = nullptr;
+  for (const auto& o : avoid)
+    if (distance_to_segment(o.centre, from, to) < o.radius + sim::Spatula::reach() + kMargin &&
+        (!first || (o.centre - from).dot(u) < (first->centre - from).dot(u)))
+      first = &o;
+  PLGA_CHECK(first != nullptr, "a blocked straight path has an obstacle in the way");
+  const double along = (first->centre - from).dot(u);
+  const double across = (first->centre - from).dot(n);
+  std::optional<std::vector<Eigen::Vector2d>> best;
+  for (double side : {1.0, -1.0}) {
+    for (double extra = 0.0; extra < 0.3; extra += 0.01) {
+      const double h = first->radius + sim::Spatula::reach() + kMargin + extra;
+      const double a = h;
+      const Eigen::Vector2d c1 = from + std::max(0.0, along - a) * u + (across + side * h) * n;
+      const Eigen::Vector2d c2 = from + std::min((to - from).norm(), along + a) * u + (across + side * h) * n;
+      const std::vector<Eigen::Vector2d> path = {from, c1, c2, to};
+      if (!on_table(c1) || !on_table(c2)) break;
+      if (clear(path, avoid)) {
+        if (!best || length(path) < length(*best) - 1e-9) best = path;
+        break;
+      }
+    }
+  }
+  PLGA_CHECK(best.has_value(), "the scenario's layout leaves no path around the obstacle (" + scene.context + ")");
+  return action(*best);
+}
+
+Episode SweepEnv::execute(const Scene& scene, const Action& action) const {
+  Episode episode;
+  if (action.waypoints.size() < 2) {
+    episode.outcome = "a sweep action has at least 2 waypoints, got " + std::to_string(action.waypoints.size());
+    return episode;
+  }
+  const auto& settings = scenario_.settings.sim;
+  sim::World world(catalog_, settings);
+  for (const auto& o : scene.objects)
+    world.add(catalog_.type(o.type), o.pose, o.role == "target" ? sim::BodyKind::normal : sim::BodyKind::scenery);
+  std::vector<Eigen::Vector2d> path;
+  for (const auto& p : action.waypoints) path.emplace_back(p.x, p.y);
+  const std::vector<int> avoid = with_role(scene, "avoid");
+  sim::Spatula spatula(world);
+  sim::SweepResult result = spatula.sweep(path, avoid);
+  episode.trajectory = std::move(result.trajectory);
+  for (int i = 0; i < world.body_count(); ++i) episode.final_poses.push_back(world.pose(i));
+
+  auto fail = [&](std::string why) {
+    episode.outcome = result.outcome == "ok" ? why : result.outcome + "; " + why;
+    return episode;
+  };
+  if (!result.touched.empty()) {
+    const auto& o = scene.objects[result.touched.front()];
+    return fail("the spatula touched the " + o.texture + " " + o.type + ", which the preference avoids");
+  }
+  const ObjectSpec* goal = scene.find_role("goal");
+  const TypeSpec& goal_type = catalog_.type(goal->type);
+  int outside = 0;
+  for (int i : with_role(scene, "target"))
+    if (!inside_footprint(episode.final_poses[i].position.head<2>(), goal_type, goal->pose)) ++outside;
+  if (outside > 0)
+    return fail(std::to_string(outside) + " of " + std::to_string(with_role(scene, "target").size()) +
+                " swept bodies ended outside the " + goal->type);
+  const double shortest = path_length(oracle(scene));
+  const double taken = path_length(action);
+  if (taken > scenario_.path_ratio * shortest + 1e-9)
+    return fail("the path is " + metres(taken) + " m, longer than " + metres(scenario_.path_ratio) + " x the " +
+                metres(shortest) + " m the preference needs");
+  if (result.outcome != "ok") {
+    episode.outcome = result.outcome;
+    return episode;
+  }
+  episode.success = true;
+  episode.outcome = "ok";
+  return episode;
+}
+
+}  // namespace plga::envs
