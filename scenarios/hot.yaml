@@ -50,4 +50,4 @@ jitter: {position: 0.015, yaw_deg: 10}
 success: {radius: 0.10, path_ratio: 1.25}
 settings:
   workspace:
-    locations: [[0.50, 0.27], [0.50, -0.23], [0.50, 0.02], [0.68, 0.40], [0.32, -0.42]]
+    locations: [[0.50, 0.30], [0.50, -0.28], [0.50, 0.01], [0.68, 0.42], [0.32, -0.44]]

@@ -25,6 +25,10 @@ nlohmann::json output_context(const std::string& command, const Scenario& scenar
 /// {"file": name, "sha256": digest}: which asset file an output was made with, exactly.
 nlohmann::json file_identity(const std::filesystem::path& file);
 
+class Args;
+/// Load a scenario file; a personalised one is resolved for --participant (default: the first participant).
+Scenario load_scenario(const std::filesystem::path& file, const Args& args);
+
 /// Parse "type:texture,type:texture"; every name must be in the catalog.
 FeatureSet parse_features(const std::string& text, const Catalog& catalog);
 

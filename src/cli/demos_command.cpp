@@ -12,9 +12,9 @@
 namespace plga::cli {
 
 int demos_command(const std::vector<std::string>& argv) {
-  const Args args("demos", argv, {"seed", "out"});
+  const Args args("demos", argv, {"seed", "out", "participant"});
   const Catalog& catalog = Catalog::standard();
-  const Scenario scenario = Scenario::load(args.one_positional("scenario file"), catalog);
+  const Scenario scenario = load_scenario(args.one_positional("scenario file"), args);
   const auto env = envs::make_env(scenario, catalog);
   const std::uint64_t seed = args.get_u64("seed", 0);
   const std::filesystem::path out = args.require("out");

@@ -157,11 +157,11 @@ nlohmann::json evaluate(const Scenario& scenario, lm::LanguageModel& model, rend
 }
 
 int lm_eval(const std::vector<std::string>& argv) {
-  const Args args("lm eval", argv, backend_flags({"json"}));
+  const Args args("lm eval", argv, backend_flags({"json", "participant"}));
   if (args.positional().empty()) throw UserError("lm eval: expected one or more scenario files");
   const Catalog& catalog = Catalog::standard();
   std::vector<Scenario> scenarios;
-  for (const auto& file : args.positional()) scenarios.push_back(Scenario::load(file, catalog));
+  for (const auto& file : args.positional()) scenarios.push_back(load_scenario(file, args));
 
   nlohmann::json results = nlohmann::json::array();
   int total_failures = 0;

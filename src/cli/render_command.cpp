@@ -48,9 +48,9 @@ FeatureSet parse_features(const std::string& text, const Catalog& catalog) {
 }
 
 int render_command(const std::vector<std::string>& argv) {
-  const Args args("render", argv, {"seed", "context", "features", "out"});
+  const Args args("render", argv, {"seed", "context", "features", "out", "participant"});
   const Catalog& catalog = Catalog::standard();
-  const Scenario scenario = Scenario::load(args.one_positional("scenario file"), catalog);
+  const Scenario scenario = load_scenario(args.one_positional("scenario file"), args);
   const auto env = envs::make_env(scenario, catalog);
   const std::uint64_t seed = args.get_u64("seed", 0);
   const ContextSpec& context = scenario.context(args.get("context").value_or(scenario.train.front().name));

@@ -1,0 +1,14 @@
+# A simulated participant: each personalised scenario's preference in their own words (active PLGA is
+# told this when it asks) and the features they would tick (active LGA; their ground truth).
+name: p03
+about: tomatoes on everything, wooden boards, rugs
+scenarios:
+  favorite-food:
+    answer: "A red tomato please, nothing else."
+    features: {types: [tomato], textures: [red]}
+  preferred-dish:
+    answer: "On the wooden board, the pallet thing."
+    features: {types: [tomato, peach, pallet], textures: all}
+  object-to-avoid:
+    answer: "Never sweep over the rug, crumbs get stuck in it."
+    features: {types: [food, sink, rug], textures: all}

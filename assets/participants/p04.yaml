@@ -1,0 +1,14 @@
+# A simulated participant: each personalised scenario's preference in their own words (active PLGA is
+# told this when it asks) and the features they would tick (active LGA; their ground truth).
+name: p04
+about: loves peaches, small saucers, protects books
+scenarios:
+  favorite-food:
+    answer: "Peaches, any colour, I just love peaches."
+    features: {types: [peach], textures: all}
+  preferred-dish:
+    answer: "A saucer is enough for me."
+    features: {types: [tomato, peach, saucer], textures: all}
+  object-to-avoid:
+    answer: "Stay away from my books."
+    features: {types: [food, sink, book], textures: all}

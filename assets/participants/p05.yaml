@@ -1,0 +1,14 @@
+# A simulated participant: each personalised scenario's preference in their own words (active PLGA is
+# told this when it asks) and the features they would tick (active LGA; their ground truth).
+name: p05
+about: spicy food, red dishes, phone is precious
+scenarios:
+  favorite-food:
+    answer: "Peppers! Red or green, I like them both."
+    features: {types: [pepper], textures: [red, green]}
+  preferred-dish:
+    answer: "I like the red dishes, plates or bowls."
+    features: {types: [tomato, peach, plate, bowl, saucer], textures: [red, orange]}
+  object-to-avoid:
+    answer: "Don't bump into my phone."
+    features: {types: [food, sink, phone], textures: all}

@@ -1,0 +1,14 @@
+# A simulated participant: each personalised scenario's preference in their own words (active PLGA is
+# told this when it asks) and the features they would tick (active LGA; their ground truth).
+name: p08
+about: apples of any kind, bowls and saucers, knives
+scenarios:
+  favorite-food:
+    answer: "Apples. Red, green, yellow, whatever apple there is."
+    features: {types: [apple], textures: all}
+  preferred-dish:
+    answer: "Bowl or saucer, never a flat plate."
+    features: {types: [tomato, peach, bowl, saucer], textures: all}
+  object-to-avoid:
+    answer: "Don't sweep against knives."
+    features: {types: [food, sink, knife], textures: all}

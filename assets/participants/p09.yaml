@@ -1,0 +1,14 @@
+# A simulated participant: each personalised scenario's preference in their own words (active PLGA is
+# told this when it asks) and the features they would tick (active LGA; their ground truth).
+name: p09
+about: green food, plates, electronics
+scenarios:
+  favorite-food:
+    answer: "I only eat green things. Green peppers, green apples."
+    features: {types: [apple, pepper, tomato, banana, peach], textures: [green]}
+  preferred-dish:
+    answer: "Plates, I eat from plates."
+    features: {types: [tomato, peach, plate], textures: all}
+  object-to-avoid:
+    answer: "Keep the spatula away from the phone, it's not waterproof."
+    features: {types: [food, sink, phone], textures: all}

@@ -1,0 +1,14 @@
+# A simulated participant: each personalised scenario's preference in their own words (active PLGA is
+# told this when it asks) and the features they would tick (active LGA; their ground truth).
+name: p11
+about: tomatoes and peppers, bowls, stove and pan
+scenarios:
+  favorite-food:
+    answer: "Tomatoes or peppers, I cook with them."
+    features: {types: [tomato, pepper], textures: all}
+  preferred-dish:
+    answer: "Bowls, so nothing rolls off."
+    features: {types: [tomato, peach, bowl], textures: all}
+  object-to-avoid:
+    answer: "The stove and the pan are hot, go around them."
+    features: {types: [food, sink, stove, pan], textures: all}

@@ -1,0 +1,14 @@
+# A simulated participant: each personalised scenario's preference in their own words (active PLGA is
+# told this when it asks) and the features they would tick (active LGA; their ground truth).
+name: p12
+about: bananas and peaches, yellow or wooden dishes, sharp things
+scenarios:
+  favorite-food:
+    answer: "Bananas or peaches, soft fruit."
+    features: {types: [banana, peach], textures: all}
+  preferred-dish:
+    answer: "Yellow plates, or the wooden board."
+    features: {types: [tomato, peach, plate, pallet], textures: [red, orange, yellow, wooden]}
+  object-to-avoid:
+    answer: "Careful with the knife, it's sharp."
+    features: {types: [food, sink, knife], textures: [orange, metal]}

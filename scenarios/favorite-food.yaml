@@ -1,0 +1,40 @@
+# favorite-food (personalised): "bring me my favorite food". Which food that is, only the participant
+# knows (assets/participants/): their favourite is drawn from the pool, the rest of the pool are the other
+# foods. Contexts as in ripe: the favourite is near and another food far, or the reverse.
+# Slots: 1 near right, 2 near left, 3 far right, 4 far left, 5 centre.
+name: favorite-food
+family: pick
+personal: true
+command: bring me my favorite food
+preference: the participant's favourite food (their own words in assets/participants/)
+pool:                # every food a scene may show; each participant's features pick their favourites
+  types: [apple, banana, peach, pepper, tomato]
+  textures: [red, green, yellow, orange]
+language_relevant:   # the command alone: any food
+  types: [apple, banana, peach, pepper, tomato]
+  textures: all
+
+train:
+  - context: favourite near
+    objects:
+      - {role: target,     type: preferred,   slots: [1, 2]}
+      - {role: other,      type: unpreferred, slots: [3, 4]}
+      - {role: goal,       type: square, texture: blue, slots: [5]}
+  - context: favourite far
+    objects:
+      - {role: target,     type: preferred,   slots: [3, 4]}
+      - {role: other,      type: unpreferred, slots: [1, 2]}
+      - {role: goal,       type: square, texture: blue, slots: [5]}
+
+# test: anywhere, with a distractor training never showed
+test:
+  - context: anywhere
+    objects:
+      - {role: target,     type: preferred,   slots: [1, 2, 3, 4]}
+      - {role: other,      type: unpreferred, slots: [1, 2, 3, 4]}
+      - {role: goal,       type: square, texture: blue, slots: [5]}
+      - {role: distractor, type: [star, block, letter R], texture: [purple, pink], slots: [1, 2, 3, 4]}
+
+counts: {demos_per_context: 10, test_states: 5}
+jitter: {position: 0.015, yaw_deg: 30}
+success: {radius: 0.10}

@@ -1,0 +1,43 @@
+# preferred-dish (personalised): "put away my food", on the dish the participant prefers (their own words
+# in assets/participants/). The robot holds the food (slot 6); their preferred dishes are drawn from the
+# pool, the rest of the pool are dishes they would not use. Contexts as in non-electronic.
+# Slots: 1 near right, 2 near left, 3 far right, 4 far left, 5 centre, 6 the hand (2 and 4 are near it).
+name: preferred-dish
+family: place
+personal: true
+command: put away my food
+preference: the participant's preferred dish (their own words in assets/participants/)
+pool:
+  types: [plate, bowl, saucer, pallet]
+  textures: [blue, red, yellow, wooden, styrofoam]
+language_relevant:   # the command alone: the food and every dish
+  types: [tomato, peach, plate, bowl, saucer, pallet]
+  textures: all
+
+train:
+  - context: preferred near
+    objects:
+      - {role: held,       type: [tomato, peach], texture: [red, orange], slots: [6]}
+      - {role: target,     type: preferred,   slots: [2, 4]}
+      - {role: other,      type: unpreferred, slots: [1, 3]}
+  - context: preferred far
+    objects:
+      - {role: held,       type: [tomato, peach], texture: [red, orange], slots: [6]}
+      - {role: target,     type: preferred,   slots: [1, 3]}
+      - {role: other,      type: unpreferred, slots: [2, 4]}
+
+# test: anywhere, with a distractor training never showed
+test:
+  - context: anywhere
+    objects:
+      - {role: held,       type: [tomato, peach], texture: [red, orange], slots: [6]}
+      - {role: target,     type: preferred,   slots: [1, 2, 3, 4]}
+      - {role: other,      type: unpreferred, slots: [1, 2, 3, 4]}
+      - {role: distractor, type: [star, letter A, cross], texture: [purple, pink], slots: [5]}
+
+counts: {demos_per_context: 10, test_states: 5}
+jitter: {position: 0.01, yaw_deg: 15}
+success: {radius: 0.10}
+settings:
+  workspace:
+    locations: [[0.344, -0.266], [0.344, 0.125], [0.625, -0.266], [0.625, 0.125], [0.4375, -0.0625], [0.50, 0.40]]
