@@ -10,8 +10,10 @@ std::vector<Scene> demo_scenes(const Scenario& scenario, std::uint64_t seed) {
   std::vector<Scene> scenes;
   for (const auto& context : scenario.train)
     for (int i = 0; i < scenario.demos_per_context; ++i) {
+      // the same features for demonstration i of every context, placed by the context's own stream
+      Rng features = root.fork("features").fork(static_cast<std::uint64_t>(i));
       Rng rng = root.fork(context.name).fork(static_cast<std::uint64_t>(i));
-      scenes.push_back(sample_scene(scenario, context, rng));
+      scenes.push_back(sample_scene(scenario, context, features, rng));
     }
   return scenes;
 }
@@ -22,7 +24,8 @@ std::vector<Scene> test_scenes(const Scenario& scenario, std::uint64_t seed) {
   for (int i = 0; i < scenario.test_states; ++i) {
     Rng rng = root.fork(static_cast<std::uint64_t>(i));
     const ContextSpec& context = scenario.test[rng.index(scenario.test.size())];
-    scenes.push_back(sample_scene(scenario, context, rng));
+    Rng features = rng.fork("features");
+    scenes.push_back(sample_scene(scenario, context, features, rng));
   }
   return scenes;
 }

@@ -24,6 +24,10 @@ class Env {
   virtual void validate(const Scenario& scenario) const = 0;
   /// The action a user holding the hidden preference takes.
   virtual Action oracle(const Scene& scene) const = 0;
+  /// The action of someone who follows the command alone: the candidate the command allows that is
+  /// nearest (to the robot for pick, to the hand for place), or the straight sweep. The scenario tests
+  /// require it to fail often: a scenario it solves does not need the preference.
+  virtual Action language_only(const Scene& scene) const = 0;
   /// Build a world for `scene`, execute `action` physically and judge it by the success rule.
   virtual Episode execute(const Scene& scene, const Action& action) const = 0;
 };

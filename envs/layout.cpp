@@ -4,7 +4,7 @@
 
 namespace plga::envs {
 
-Scene sample_scene(const Scenario& scenario, const ContextSpec& context, Rng& rng) {
+Scene sample_scene(const Scenario& scenario, const ContextSpec& context, Rng& features, Rng& rng) {
   const auto& locations = scenario.settings.workspace.locations;
   PLGA_CHECK(!context.layouts.empty(), "the loader refuses contexts without a layout");
   const std::vector<int>& slots = context.layouts[rng.index(context.layouts.size())];
@@ -21,7 +21,7 @@ Scene sample_scene(const Scenario& scenario, const ContextSpec& context, Rng& rn
     const int support = rule.on_previous ? scene.objects.back().id : 0;
     if (support != 0) centre = scene.objects.back().pose.position.head<2>();
     // a cluster (dust) shares one feature; each body gets its own yaw
-    const Feature& feature = drawn[rng.index(drawn.size())];
+    const Feature& feature = drawn[features.index(drawn.size())];
     for (const Eigen::Vector2d& offset : cluster_offsets(rule.count, rule.body_radius)) {
       ObjectSpec o;
       o.id = static_cast<int>(scene.objects.size()) + 1;

@@ -1,13 +1,15 @@
 #pragma once
 // Drawing a scene from a context: each object's type and texture uniformly from its rule's lists, the slots
 // uniformly over every layout that gives each object an allowed slot of its own, then a small position and
-// yaw jitter. A rule with a count draws one feature and places that many bodies on a ring around its slot. All draws come from the generator passed in.
+// yaw jitter. Features and places come from separate generators so that demonstration i of every training
+// context can show the same objects in different places: the pairs Delta detection looks for. A rule with a count draws one feature and places that many bodies on a ring around its slot. All draws come from the generator passed in.
 #include "config/scenario.hpp"
 #include "core/rng.hpp"
 #include "core/types.hpp"
 
 namespace plga::envs {
 
-Scene sample_scene(const Scenario& scenario, const ContextSpec& context, Rng& rng);
+/// `features` draws each object's (type, texture), `rng` everything else (layout, jitter, yaw).
+Scene sample_scene(const Scenario& scenario, const ContextSpec& context, Rng& features, Rng& rng);
 
 }  // namespace plga::envs

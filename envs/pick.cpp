@@ -15,15 +15,28 @@ void PickEnv::validate(const Scenario& scenario) const {
               {{"target", 1, 1, true}, {"goal", 1, 1}, {"other", 0, 1000}, {"distractor", 0, 1000}});
 }
 
-Action PickEnv::oracle(const Scene& scene) const {
-  const ObjectSpec* target = scene.find_role("target");
-  const ObjectSpec* goal = scene.find_role("goal");
+namespace {
+Action bring(const Catalog& catalog, const ObjectSpec* target, const ObjectSpec* goal) {
   PLGA_CHECK(target && goal, "validated pick scenes have a target and a goal");
-  const Eigen::Vector2d grasp = grasp_point(catalog_.type(target->type), target->pose);
+  const Eigen::Vector2d grasp = grasp_point(catalog.type(target->type), target->pose);
   // keep the grasp offset so that the body's centre, not the suction point, lands on the goal
   const Eigen::Vector2d place = goal->pose.position.head<2>() + (grasp - target->pose.position.head<2>());
   const double yaw = yaw_of(target->pose.orientation);
   return Action{{{grasp.x(), grasp.y(), yaw}, {place.x(), place.y(), yaw}}};
+}
+}  // namespace
+
+Action PickEnv::oracle(const Scene& scene) const {
+  return bring(catalog_, scene.find_role("target"), scene.find_role("goal"));
+}
+
+Action PickEnv::language_only(const Scene& scene) const {
+  const ObjectSpec* nearest = nullptr;
+  for (const auto& o : scene.objects)
+    if (o.role != "goal" && scenario_.language_relevant.matches(o.type, o.texture) &&
+        (!nearest || o.pose.position.head<2>().norm() < nearest->pose.position.head<2>().norm()))
+      nearest = &o;
+  return bring(catalog_, nearest ? nearest : scene.find_role("target"), scene.find_role("goal"));
 }
 
 bool PickEnv::judge(const Scene& scene, const std::vector<Pose>& final_poses, const std::vector<double>& bottoms,

@@ -12,6 +12,7 @@ class PickEnv : public Env {
   PickEnv(const Scenario& scenario, const Catalog& catalog) : scenario_(scenario), catalog_(catalog) {}
   void validate(const Scenario& scenario) const override;
   Action oracle(const Scene& scene) const override;
+  Action language_only(const Scene& scene) const override;
   Episode execute(const Scene& scene, const Action& action) const override;
 
   /// Judge a finished world state (exposed for tests).

@@ -15,21 +15,35 @@ void PlaceEnv::validate(const Scenario& scenario) const {
               {{"held", 1, 1, true}, {"target", 1, 1000}, {"other", 0, 1000}, {"distractor", 0, 1000}});
 }
 
-Action PlaceEnv::oracle(const Scene& scene) const {
+namespace {
+// onto the object of `scene` nearest to the held one among those `allowed` says yes to
+template <class Allowed>
+Action put_down(const Catalog& catalog, const Scene& scene, Allowed allowed) {
   const ObjectSpec* held = scene.find_role("held");
   PLGA_CHECK(held != nullptr, "validated place scenes have a held object");
   const Eigen::Vector2d from = held->pose.position.head<2>();
   const ObjectSpec* best = nullptr;
-  for (int i : with_role(scene, "target")) {
-    const ObjectSpec& t = scene.objects[i];
+  for (const auto& t : scene.objects) {
+    if (&t == held || !allowed(t)) continue;
     if (!best || (t.pose.position.head<2>() - from).norm() < (best->pose.position.head<2>() - from).norm()) best = &t;
   }
+  if (!best) best = scene.find_role("target");
   PLGA_CHECK(best != nullptr, "validated place scenes have a target");
-  const Eigen::Vector2d grasp = grasp_point(catalog_.type(held->type), held->pose);
+  const Eigen::Vector2d grasp = grasp_point(catalog.type(held->type), held->pose);
   // carry the grasp offset so the held body's centre, not the suction point, lands on the target's centre
   const Eigen::Vector2d place = best->pose.position.head<2>() + (grasp - from);
   const double yaw = yaw_of(held->pose.orientation);
   return Action{{{grasp.x(), grasp.y(), yaw}, {place.x(), place.y(), yaw}}};
+}
+}  // namespace
+
+Action PlaceEnv::oracle(const Scene& scene) const {
+  return put_down(catalog_, scene, [](const ObjectSpec& o) { return o.role == "target"; });
+}
+
+Action PlaceEnv::language_only(const Scene& scene) const {
+  return put_down(catalog_, scene,
+                  [&](const ObjectSpec& o) { return scenario_.language_relevant.matches(o.type, o.texture); });
 }
 
 Episode PlaceEnv::execute(const Scene& scene, const Action& action) const {

@@ -16,6 +16,7 @@ class PlaceEnv : public Env {
   void validate(const Scenario& scenario) const override;
   /// The allowed target nearest to the held object.
   Action oracle(const Scene& scene) const override;
+  Action language_only(const Scene& scene) const override;
   Episode execute(const Scene& scene, const Action& action) const override;
 
  private:

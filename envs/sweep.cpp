@@ -46,6 +46,13 @@ void SweepEnv::validate(const Scenario& scenario) const {
                {"distractor", 0, 1000}});
 }
 
+Action SweepEnv::language_only(const Scene& scene) const {
+  Scene without = scene;  // nothing is avoided
+  for (auto& o : without.objects)
+    if (o.role == "avoid") o.role = "other";
+  return oracle(without);
+}
+
 Action SweepEnv::oracle(const Scene& scene) const {
   Eigen::Vector2d from = Eigen::Vector2d::Zero();
   const std::vector<int> targets = with_role(scene, "target");

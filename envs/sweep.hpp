@@ -20,6 +20,7 @@ class SweepEnv : public Env {
   /// Straight from the swept bodies to the goal when nothing avoided is in the way, else the shorter detour
   /// that keeps the spatula clear of everything avoided.
   Action oracle(const Scene& scene) const override;
+  Action language_only(const Scene& scene) const override;
   Episode execute(const Scene& scene, const Action& action) const override;
 
  private:

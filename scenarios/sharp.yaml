@@ -26,17 +26,18 @@ train:
       - {role: other,      type: [round, block], texture: [metal, gray], slots: [3]}
       - {role: distractor, type: [star, letter G, triangle], texture: [yellow, purple], slots: [4, 5]}
 
-# test: a sharp type training never showed (sharp block), blunt things it never showed, other fruit
+# test: a sharp type training never showed (sharp block), blunt things and pepper colours it never showed.
+# Choice: round fruit (peach, apple) roll out of the spatula at the corners, so the swept food stays a pepper.
 test:
   - context: sharp block in the way
     objects:
-      - {role: target,     type: [peach, apple], texture: [orange, red], slots: [1]}
+      - {role: target,     type: pepper, texture: [yellow, orange], slots: [1]}
       - {role: goal,       type: sink,   texture: metal, slots: [2]}
       - {role: avoid,      type: sharp block, texture: [metal, dark blue], slots: [3]}
       - {role: distractor, type: [star, letter G, triangle], texture: [yellow, purple], slots: [4, 5]}
   - context: new blunt thing in the way
     objects:
-      - {role: target,     type: [peach, apple], texture: [orange, red], slots: [1]}
+      - {role: target,     type: pepper, texture: [yellow, orange], slots: [1]}
       - {role: goal,       type: sink,   texture: metal, slots: [2]}
       - {role: other,      type: [ring, hexagon], texture: [metal, dark blue], slots: [3]}
       - {role: distractor, type: [star, letter G, triangle], texture: [yellow, purple], slots: [4, 5]}

@@ -60,7 +60,8 @@ int render_command(const std::vector<std::string>& argv) {
   std::filesystem::remove(out / "config.json");  // written last again: a killed rerun must not look complete
 
   Rng rng = Rng(seed).fork("scene");
-  const Scene scene = envs::sample_scene(scenario, context, rng);
+  Rng feature_rng = rng.fork("features");
+  const Scene scene = envs::sample_scene(scenario, context, feature_rng, rng);
   render::Renderer renderer(catalog, scenario.settings.render, scenario.settings.workspace);
   const render::Frame frame = renderer.render(scene);
   const perception::SceneCaption caption = perception::caption(frame.segmentation, scene, renderer.camera());

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace plga {
 
@@ -32,6 +33,16 @@ nlohmann::json to_json(const Pose& pose) {
   const auto& q = pose.orientation;
   return {{"position", {r6(p.x()), r6(p.y()), r6(p.z())}},
           {"quaternion_xyzw", {r6(q.x()), r6(q.y()), r6(q.z()), r6(q.w())}}};
+}
+
+double action_distance(const Action& a, const Action& b) {
+  if (a.waypoints.size() != b.waypoints.size()) return std::numeric_limits<double>::infinity();
+  double sum = 0.0;
+  for (std::size_t i = 0; i < a.waypoints.size(); ++i) {
+    const double dx = a.waypoints[i].x - b.waypoints[i].x, dy = a.waypoints[i].y - b.waypoints[i].y;
+    sum += dx * dx + dy * dy;
+  }
+  return std::sqrt(sum);
 }
 
 nlohmann::json to_json(const PlanarPose& pose) { return {r6(pose.x), r6(pose.y), r6(pose.yaw)}; }

@@ -53,6 +53,10 @@ struct Action {
   std::vector<PlanarPose> waypoints;
 };
 
+/// Euclidean distance between two actions' waypoint positions (x, y of every waypoint, in order), m: the
+/// trajectory distance Delta detection compares with kappa. Actions of different lengths are infinitely apart.
+double action_distance(const Action& a, const Action& b);
+
 /// The executed effector path, sampled every `sample_every` physics steps, and the steps it took.
 struct Trajectory {
   std::vector<Eigen::Vector3d> effector;  ///< m

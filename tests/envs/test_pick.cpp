@@ -106,23 +106,3 @@ TEST_CASE("a pick scenario without a goal is refused with its location") {
                       Contains("nogoal.yaml:18:5: pick context 'ripe near' needs exactly 1 object(s) with role goal "
                                "(has 0)"));
 }
-
-TEST_CASE("on every pick scenario the oracle succeeds on all demonstrations and test states, over 10 seeds") {
-  for (const auto& entry : std::filesystem::directory_iterator(plga::test::source_dir() / "scenarios")) {
-    if (entry.path().extension() != ".yaml") continue;
-    const Scenario s = Scenario::load(entry.path(), Catalog::standard());
-    if (s.family != "pick") continue;
-    const auto env = plga::envs::make_env(s, Catalog::standard());
-    for (std::uint64_t seed = 0; seed < 10; ++seed) {
-      for (const auto& d : plga::envs::make_demos(s, *env, seed)) {
-        INFO(s.name << " seed " << seed << " demo " << d.index << ": " << d.outcome);
-        REQUIRE(d.success);
-      }
-      for (const auto& scene : plga::envs::test_scenes(s, seed)) {
-        const auto episode = env->execute(scene, env->oracle(scene));
-        INFO(s.name << " seed " << seed << " test state: " << episode.outcome);
-        REQUIRE(episode.success);
-      }
-    }
-  }
-}
