@@ -28,6 +28,8 @@ class Env {
   /// nearest (to the robot for pick, to the hand for place), or the straight sweep. The scenario tests
   /// require it to fail often: a scenario it solves does not need the preference.
   virtual Action language_only(const Scene& scene) const = 0;
+  /// The success rule in words, with the scenario's numbers (for docs and reports).
+  virtual std::string success_rule() const = 0;
   /// Build a world for `scene`, execute `action` physically and judge it by the success rule.
   virtual Episode execute(const Scene& scene, const Action& action) const = 0;
 };

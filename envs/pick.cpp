@@ -107,4 +107,9 @@ Episode PickEnv::execute(const Scene& scene, const Action& action) const {
   return episode;
 }
 
+std::string PickEnv::success_rule() const {
+  return "the target ends within " + metres(scenario_.success_radius) +
+         " m of the goal's centre, at rest and down, with no other movable object there";
+}
+
 }  // namespace plga::envs

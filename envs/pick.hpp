@@ -13,6 +13,7 @@ class PickEnv : public Env {
   void validate(const Scenario& scenario) const override;
   Action oracle(const Scene& scene) const override;
   Action language_only(const Scene& scene) const override;
+  std::string success_rule() const override;
   Episode execute(const Scene& scene, const Action& action) const override;
 
   /// Judge a finished world state (exposed for tests).

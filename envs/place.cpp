@@ -96,4 +96,9 @@ Episode PlaceEnv::execute(const Scene& scene, const Action& action) const {
               metres(scenario_.success_radius) + " m)");
 }
 
+std::string PlaceEnv::success_rule() const {
+  return "the held object rests on or in an allowed target, within " + metres(scenario_.success_radius) +
+         " m of its centre";
+}
+
 }  // namespace plga::envs

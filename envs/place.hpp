@@ -17,6 +17,7 @@ class PlaceEnv : public Env {
   /// The allowed target nearest to the held object.
   Action oracle(const Scene& scene) const override;
   Action language_only(const Scene& scene) const override;
+  std::string success_rule() const override;
   Episode execute(const Scene& scene, const Action& action) const override;
 
  private:

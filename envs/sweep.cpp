@@ -158,4 +158,9 @@ Episode SweepEnv::execute(const Scene& scene, const Action& action) const {
   return episode;
 }
 
+std::string SweepEnv::success_rule() const {
+  return "every swept body ends inside the goal's footprint, nothing avoided is touched at any step, and the "
+         "path is at most " + metres(scenario_.path_ratio) + " x the shortest one that respects the preference";
+}
+
 }  // namespace plga::envs

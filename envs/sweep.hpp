@@ -21,6 +21,7 @@ class SweepEnv : public Env {
   /// that keeps the spatula clear of everything avoided.
   Action oracle(const Scene& scene) const override;
   Action language_only(const Scene& scene) const override;
+  std::string success_rule() const override;
   Episode execute(const Scene& scene, const Action& action) const override;
 
  private:

@@ -11,10 +11,13 @@ namespace {
 constexpr const char* kUsage = R"(plga-bench: Preference-Conditioned Language-Guided Abstraction benchmark
 
 usage:
-  plga-bench render SCENARIO [--seed N] [--context NAME] [--features type:texture,...] --out DIR
+  plga-bench render SCENARIO [--seed N] [--context NAME] [--features type:texture,...] [--participant P] --out DIR
       top-down RGB, segmentation, caption (feature set) and mask of one sampled scene
-  plga-bench demos SCENARIO [--seed N] --out DIR
+  plga-bench demos SCENARIO [--seed N] [--participant P] --out DIR
       oracle demonstrations executed in Bullet: demos.jsonl and contact_sheet.png
+  plga-bench scenarios SCENARIO... [--seed N] --out DIR
+      the scenario table (DIR/scenarios.md) and a contact sheet per scenario (DIR/images/scenarios/)
+      personalised scenarios take --participant P (assets/participants/; default: the first)
   plga-bench catalog --out DIR
       every object type and texture as the camera sees them (types.png, textures.png)
   plga-bench lm ask [--backend offline|oracle|openai] --user TEXT [--system TEXT] [--scenario FILE] [backend flags]
@@ -47,12 +50,13 @@ int main(int argc, char** argv) {
   try {
     if (command == "render") return plga::cli::render_command(rest);
     if (command == "demos") return plga::cli::demos_command(rest);
+    if (command == "scenarios") return plga::cli::scenarios_command(rest);
     if (command == "catalog") return plga::cli::catalog_command(rest);
     if (command == "cache") return plga::cli::cache_command(rest);
     if (command == "lm") return plga::cli::lm_command(rest);
     if (command == "data") return plga::cli::data_command(rest);
     throw plga::UserError("unknown command '" + command +
-                          "'; commands: render, demos, catalog, lm, cache, data (see plga-bench --help)");
+                          "'; commands: render, demos, scenarios, catalog, lm, cache, data (see plga-bench --help)");
   } catch (const plga::UserError& e) {
     std::cerr << "plga-bench: " << e.what() << "\n";
     return 2;

@@ -190,3 +190,25 @@ TEST_CASE("bad input ends with one clear line and exit status 2") {
     REQUIRE_THAT(r.output, Contains("unknown command 'juggle'"));
   }
 }
+
+TEST_CASE("docs/scenarios.md is what `plga-bench scenarios` generates, and demos work in every family") {
+  const auto dir = plga::test::temp_dir("scenario-docs");
+  const Run r = run("scenarios " + (plga::test::source_dir() / "scenarios").string() + "/*.yaml --out " + dir.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  std::string generated = plga::test::read_file(dir / "scenarios.md");
+  REQUIRE(generated == plga::test::read_file(plga::test::source_dir() / "docs" / "scenarios.md"));
+  REQUIRE(std::filesystem::file_size(dir / "images" / "scenarios" / "sweepable.png") > 10000);
+  for (const char* name : {"hot", "stable", "preferred-dish"}) {
+    const Run demos = run("demos " + (plga::test::source_dir() / "scenarios" / (std::string(name) + ".yaml")).string() +
+                          " --participant p03 --out " + (dir / name).string());
+    INFO(demos.output);
+    if (std::string(name) == "preferred-dish") {
+      REQUIRE(demos.status == 0);
+      REQUIRE_THAT(demos.output, Contains("20/20 succeeded"));
+    } else {
+      REQUIRE(demos.status == 2);
+      REQUIRE_THAT(demos.output, Contains("is not personalised; it takes no participant (got 'p03')"));
+    }
+  }
+}

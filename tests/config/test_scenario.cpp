@@ -114,3 +114,58 @@ TEST_CASE("a key given twice is refused, naming both places") {
                       Contains("bad.yaml:42:1: field 'counts': key 'counts' is given twice (first at") &&
                           Contains("bad.yaml:40:1)"));
 }
+
+namespace {
+std::string scenario_text(const std::string& name) {
+  return plga::test::read_file(plga::test::source_dir() / "scenarios" / (name + ".yaml"));
+}
+std::string with(std::string text, const std::string& find, const std::string& replace) {
+  const auto at = text.find(find);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, find.size(), replace);
+}
+}  // namespace
+
+TEST_CASE("bad scenarios of the new families and schema are refused at load, naming the field") {
+  SECTION("ground truth naming an unknown feature") {
+    REQUIRE_THROWS_WITH(load_text(with(scenario_text("hot"), "types: [food, sink, stove, pan]", "types: [food, sink, stoev, pan]")),
+                        Contains("field 'relevant.types'") && Contains("object type 'stoev' is not in the catalog") &&
+                            Contains("did you mean 'stove'?"));
+    REQUIRE_THROWS_WITH(load_text(with(scenario_text("non-electronic"), "except: [iPad, laptop, phone]", "except: [iPad, labtop, phone]")),
+                        Contains("field 'relevant.except'") && Contains("did you mean 'laptop'?"));
+  }
+  SECTION("a test distribution equal to the training distribution") {
+    const std::string context = "    objects:\n"
+                                "      - {role: target, type: tomato, texture: red, slots: [1, 2]}\n"
+                                "      - {role: goal, type: square, texture: blue, slots: [5]}\n";
+    REQUIRE_THROWS_WITH(load_text("name: same\nfamily: pick\ncommand: bring me a tomato\npreference: ripe\n"
+                                  "relevant: {types: [tomato], textures: [red]}\n"
+                                  "train:\n  - context: a\n" + context + "test:\n  - context: b\n" + context),
+                        Contains("bad.yaml:12:3: field 'test'") &&
+                            Contains("the test distribution equals the training distribution"));
+  }
+  SECTION("contexts that cannot be laid out") {
+    REQUIRE_THROWS_WITH(load_text(with(scenario_text("hot"), "{role: goal,       type: sink,  texture: metal,  slots: [2]}", "{role: goal,       type: sink,  texture: metal,  slots: [1]}")),
+                        Contains("context 'hot stove in the way': impossible layout"));
+    REQUIRE_THROWS_WITH(load_text(with(scenario_text("hot"), "[0.50, 0.01]", "[0.50, 0.20]")),
+                        Contains("context 'hot stove in the way': the target and the avoid may overlap at slots 1 and 3"));
+  }
+  SECTION("personal rules outside a personalised scenario, and its own keys") {
+    REQUIRE_THROWS_WITH(load_text(with(scenario_text("ripe"), "{role: target,     type: tomato, texture: red,   slots: [1, 2]}", "{role: target, type: preferred, slots: [1, 2]}")),
+                        Contains("'preferred' needs a personalised scenario"));
+    REQUIRE_THROWS_WITH(load_text(with(scenario_text("favorite-food"), "language_relevant:", "relevant: {types: [apple], textures: all}\nlanguage_relevant:")),
+                        Contains("field 'relevant'") && Contains("takes 'relevant' from each participant"));
+    REQUIRE_THROWS_WITH(load_text(with(scenario_text("favorite-food"), "{role: target,     type: preferred,   slots: [1, 2]}", "{role: target, type: preferred, texture: red, slots: [1, 2]}")),
+                        Contains("draws its texture from the pool; remove 'texture'"));
+  }
+  SECTION("stacking and clusters") {
+    REQUIRE_THROWS_WITH(load_text(with(scenario_text("dry"), "texture: [red, blue, yellow], on: previous}", "texture: [red, blue, yellow], on: below}")),
+                        Contains("expected 'previous'"));
+    REQUIRE_THROWS_WITH(load_text(with(scenario_text("sweepable"), "slots: [1], count: 3}", "slots: [1], count: 40}")),
+                        Contains("field 'train[0].objects[0].count'") && Contains("must be in 1..12"));
+  }
+  SECTION("path_ratio belongs to sweeps") {
+    REQUIRE_THROWS_WITH(load_text(with(scenario_text("ripe"), "success: {radius: 0.10}", "success: {radius: 0.10, path_ratio: 1.5}")),
+                        Contains("path_ratio is a sweep rule; family is pick"));
+  }
+}

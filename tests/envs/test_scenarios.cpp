@@ -125,3 +125,29 @@ TEST_CASE("a seed reproduces demonstrations byte for byte in every family") {
     REQUIRE(dump(3) != dump(4));
   }
 }
+
+TEST_CASE("a family refuses roles it has no use for, and missing ones") {
+  const auto dir = plga::test::temp_dir("roles");
+  auto load = [&](const std::string& name, const std::string& find, const std::string& replace) {
+    std::string text = plga::test::read_file(plga::test::source_dir() / "scenarios" / (name + ".yaml"));
+    const auto at = text.find(find);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, find.size(), replace);
+    return Scenario::load(plga::test::write_file(dir / "bad.yaml", text), Catalog::standard());
+  };
+  REQUIRE_THROWS_WITH(plga::envs::make_env(load("ripe", "role: other,", "role: avoid,"), Catalog::standard()),
+                      Catch::Matchers::Contains("role 'avoid' has no meaning in a pick scenario; allowed: target, goal, other, distractor"));
+  REQUIRE_THROWS_WITH(plga::envs::make_env(load("stable", "{role: held,       type: pan,", "{role: other,       type: pan,"), Catalog::standard()),
+                      Catch::Matchers::Contains("place context 'stable near' needs exactly 1 object(s) with role held (has 0)"));
+  REQUIRE_THROWS_WITH(plga::envs::make_env(load("hot", "{role: target,     type: food,  texture: orange, slots: [1]}", "{role: target,     type: sink,  texture: orange, slots: [1]}"), Catalog::standard()),
+                      Catch::Matchers::Contains("the target type 'sink' is a fixture (mass 0) and cannot be moved"));
+}
+
+TEST_CASE("an unknown participant and a participant for a generic scenario are refused") {
+  const Scenario food = Scenario::load(plga::test::source_dir() / "scenarios" / "favorite-food.yaml", Catalog::standard());
+  REQUIRE_THROWS_WITH(plga::for_participant(food, plga::Participants::standard(), "p13"),
+                      Catch::Matchers::Contains("unknown participant 'p13'") && Catch::Matchers::Contains("allowed: p01, p02"));
+  const Scenario ripe = Scenario::load(plga::test::ripe_yaml(), Catalog::standard());
+  REQUIRE_THROWS_WITH(plga::for_participant(ripe, plga::Participants::standard(), "p01"),
+                      Catch::Matchers::Contains("scenario 'ripe' is not personalised; it takes no participant"));
+}
