@@ -20,11 +20,13 @@ train:
       - {role: target,     type: preferred,   slots: [1, 2]}
       - {role: other,      type: unpreferred, slots: [3, 4]}
       - {role: goal,       type: square, texture: blue, slots: [5]}
+      - {role: distractor, type: [heart, ring], texture: [cyan, dark green], slots: [1, 2, 3, 4]}
   - context: favourite far
     objects:
       - {role: target,     type: preferred,   slots: [3, 4]}
       - {role: other,      type: unpreferred, slots: [1, 2]}
       - {role: goal,       type: square, texture: blue, slots: [5]}
+      - {role: distractor, type: [heart, ring], texture: [cyan, dark green], slots: [1, 2, 3, 4]}
 
 # test: anywhere, with a distractor training never showed
 test:

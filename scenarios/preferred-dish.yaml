@@ -20,11 +20,13 @@ train:
       - {role: held,       type: [tomato, peach], texture: [red, orange], slots: [6]}
       - {role: target,     type: preferred,   slots: [2, 4]}
       - {role: other,      type: unpreferred, slots: [1, 3]}
+      - {role: distractor, type: [heart, ring], texture: [cyan, dark green], slots: [5]}
   - context: preferred far
     objects:
       - {role: held,       type: [tomato, peach], texture: [red, orange], slots: [6]}
       - {role: target,     type: preferred,   slots: [1, 3]}
       - {role: other,      type: unpreferred, slots: [2, 4]}
+      - {role: distractor, type: [heart, ring], texture: [cyan, dark green], slots: [5]}
 
 # test: anywhere, with a distractor training never showed
 test:
