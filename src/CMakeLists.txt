@@ -17,4 +17,7 @@ plga_module(perception SOURCES perception/captioner.cpp perception/mask.cpp
 # the language-model module: every .cpp in lm/ (backends, prompts, parsers, cache)
 file(GLOB PLGA_LM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lm/*.cpp)
 plga_module(lm SOURCES ${PLGA_LM_SOURCES} DEPS plga::config CURL::libcurl)
+plga_module(abstraction SOURCES abstraction/relevance.cpp abstraction/preference.cpp abstraction/human.cpp
+            abstraction/methods.cpp DEPS plga::lm plga::config)
+plga_module(harness SOURCES harness/observe.cpp DEPS plga::abstraction plga::perception)
 add_subdirectory(cli)

@@ -1,0 +1,88 @@
+#include "abstraction/methods.hpp"
+
+#include "core/error.hpp"
+
+namespace plga::abstraction {
+
+const std::vector<std::string>& method_names() {
+  static const std::vector<std::string> names = {"gcbc", "lga", "plga", "active-plga", "active-lga"};
+  return names;
+}
+
+std::string name_of(Method m) { return method_names()[static_cast<std::size_t>(m)]; }
+
+Method parse_method(const std::string& name) {
+  const auto& names = method_names();
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return static_cast<Method>(i);
+  throw UserError("unknown method '" + name + "'" + did_you_mean(closest_match(name, names)) +
+                  "; allowed: " + join_allowed(names));
+}
+
+AbstractionRecord abstract(Method method, const std::string& command, const std::vector<DemoView>& demos,
+                           const std::vector<std::string>& types, const std::vector<std::string>& textures,
+                           lm::LanguageModel& model, Human* human, const Catalog& catalog,
+                           const AbstractionSettings& settings) {
+  AbstractionRecord r;
+  r.method = name_of(method);
+  if (method == Method::gcbc) return r;
+  if (method == Method::active_lga) {
+    PLGA_CHECK(human != nullptr, "active LGA needs a human");
+    r.asked = true;
+    r.relevant = human->features(command, types, textures);
+    r.features_ticked = features_ticked(r.relevant);
+    return r;
+  }
+  const auto& prompts = lm::PromptTemplates::standard();
+  r.lga = ask_relevance(model, prompts, catalog, command, std::nullopt, types, textures);
+  r.relevant = r.lga->features;
+  if (method == Method::lga) return r;
+
+  std::vector<Action> actions;
+  std::vector<FeatureSet> abstractions;
+  for (const auto& d : demos) {
+    actions.push_back(d.action);
+    abstractions.push_back(keep(d.features, r.lga->features));
+  }
+  r.pairs = delta_pairs(actions, abstractions, settings.kappa);
+  if (r.pairs.empty()) {
+    r.note = "no Delta pair (no two demonstrations more than kappa apart with equal LGA abstractions): PLGA falls back to LGA";
+    return r;
+  }
+  const DeltaPair& pair = r.pairs.front();
+  r.inference = infer_preference(model, prompts, command, demos[pair.a].phrases, demos[pair.b].phrases);
+  if (!r.inference->failure.empty()) {
+    r.note = "the preference query failed (" + r.inference->failure + "): PLGA falls back to LGA";
+    return r;
+  }
+  r.preference = r.inference->top;
+  if (method == Method::active_plga && should_ask(r.inference->entropy_bits, settings.epsilon)) {
+    PLGA_CHECK(human != nullptr, "active PLGA needs a human");
+    r.asked = true;
+    r.answer = human->preference(command);
+    r.words_typed = words_typed(r.answer);
+    r.preference = r.answer;
+  }
+  r.plga = ask_relevance(model, prompts, catalog, command, r.preference, types, textures);
+  r.relevant = r.plga->features;
+  return r;
+}
+
+nlohmann::json to_json(const AbstractionRecord& r) {
+  nlohmann::json pairs = nlohmann::json::array();
+  for (const auto& p : r.pairs) pairs.push_back(to_json(p));
+  return {{"method", r.method},
+          {"delta_pairs", pairs},
+          {"inference", r.inference ? to_json(*r.inference) : nlohmann::json(nullptr)},
+          {"asked_human", r.asked},
+          {"human_answer", r.answer},
+          {"words_typed", r.words_typed},
+          {"features_ticked", r.features_ticked},
+          {"preference", r.preference},
+          {"note", r.note},
+          {"lga", r.lga ? to_json(*r.lga) : nlohmann::json(nullptr)},
+          {"plga", r.plga ? to_json(*r.plga) : nlohmann::json(nullptr)},
+          {"relevant", to_json(r.relevant)}};
+}
+
+}  // namespace plga::abstraction

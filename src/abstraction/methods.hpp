@@ -1,0 +1,63 @@
+#pragma once
+// Algorithm 1 of the paper and its baselines, up to the relevant features (the mask is drawn from them):
+//   gcbc         no abstraction (the policy sees RGB and the command)
+//   lga          per-candidate questions on the command alone
+//   plga         passive: Delta pairs -> preference query -> most likely preference -> questions with it
+//   active-plga  as plga, but when the entropy is above epsilon the human is asked for the preference
+//   active-lga   the human ticks the relevant features directly (the user-study baseline)
+// With no Delta pair (or no readable preference), PLGA falls back to LGA and says so in the record.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "abstraction/human.hpp"
+#include "abstraction/preference.hpp"
+#include "abstraction/relevance.hpp"
+
+namespace plga::abstraction {
+
+enum class Method { gcbc, lga, plga, active_plga, active_lga };
+
+const std::vector<std::string>& method_names();
+std::string name_of(Method method);
+/// UserError naming the methods there are.
+Method parse_method(const std::string& name);
+/// Whether the method's policy sees a mask (all but GCBC).
+inline bool uses_mask(Method m) { return m != Method::gcbc; }
+
+/// What a method may know of one demonstration: its action and what the captioner saw.
+struct DemoView {
+  Action action;
+  FeatureSet features;               ///< caption features
+  std::vector<std::string> phrases;  ///< caption phrases for the preference query
+};
+
+struct AbstractionSettings {
+  double kappa = 0.2;    ///< m, Delta: least action distance of a pair
+  double epsilon = 1.0;  ///< bits, active PLGA asks above this entropy
+};
+
+struct AbstractionRecord {
+  std::string method;
+  std::vector<DeltaPair> pairs;
+  std::optional<Inference> inference;
+  bool asked = false;       ///< the human was asked
+  std::string answer;       ///< what they said (active PLGA) 
+  int words_typed = 0;      ///< effort of active PLGA
+  int features_ticked = 0;  ///< effort of active LGA
+  std::string preference;   ///< what the abstraction was conditioned on ("" = the command alone)
+  std::string note;         ///< fall-backs and why
+  std::optional<Relevance> lga, plga;
+  RelevantFeatures relevant;  ///< the features the mask keeps (unused by gcbc)
+};
+
+AbstractionRecord abstract(Method method, const std::string& command, const std::vector<DemoView>& demos,
+                           const std::vector<std::string>& types, const std::vector<std::string>& textures,
+                           lm::LanguageModel& model, Human* human, const Catalog& catalog,
+                           const AbstractionSettings& settings = {});
+
+nlohmann::json to_json(const AbstractionRecord& record);
+
+}  // namespace plga::abstraction

@@ -1,0 +1,64 @@
+#include "abstraction/preference.hpp"
+
+#include <algorithm>
+
+#include "lm/parsers.hpp"
+
+namespace plga::abstraction {
+
+std::vector<DeltaPair> delta_pairs(const std::vector<Action>& actions, const std::vector<FeatureSet>& abstractions,
+                                   double kappa) {
+  std::vector<DeltaPair> out;
+  for (std::size_t a = 0; a < actions.size(); ++a)
+    for (std::size_t b = a + 1; b < actions.size(); ++b) {
+      const double d = action_distance(actions[a], actions[b]);
+      if (d > kappa && abstractions[a] == abstractions[b])
+        out.push_back({static_cast<int>(a), static_cast<int>(b), d});
+    }
+  return out;
+}
+
+Inference infer_preference(lm::LanguageModel& model, const lm::PromptTemplates& prompts, const std::string& command,
+                           std::vector<std::string> scene1, std::vector<std::string> scene2) {
+  Inference out;
+  out.query.rule = command;
+  std::sort(scene1.begin(), scene1.end());
+  std::sort(scene2.begin(), scene2.end());
+  std::set_intersection(scene1.begin(), scene1.end(), scene2.begin(), scene2.end(), std::back_inserter(out.query.intersection));
+  std::set_difference(scene1.begin(), scene1.end(), scene2.begin(), scene2.end(), std::back_inserter(out.query.scene1_only));
+  std::set_difference(scene2.begin(), scene2.end(), scene1.begin(), scene1.end(), std::back_inserter(out.query.scene2_only));
+  const lm::Preferences reply = lm::ask_preferences(model, prompts.preference_request(out.query));
+  out.record = reply.record;
+  if (!reply.list || reply.list->items.empty()) {
+    out.failure = reply.record.failure.empty() ? "no preference in the reply" : reply.record.failure;
+    return out;
+  }
+  out.hypotheses = reply.list->items;
+  out.entropy_bits = lm::entropy_bits(reply.list->scores());
+  for (const auto& [text, score] : out.hypotheses)
+    if (out.top.empty() || score > out.top_score) {
+      out.top = text;
+      out.top_score = score;
+    }
+  return out;
+}
+
+nlohmann::json to_json(const DeltaPair& p) { return {{"a", p.a}, {"b", p.b}, {"distance", p.distance}}; }
+
+nlohmann::json to_json(const Inference& inf) {
+  nlohmann::json hypotheses = nlohmann::json::array();
+  for (const auto& [text, score] : inf.hypotheses) hypotheses.push_back({text, score});
+  return {{"intersection", inf.query.intersection},
+          {"scene1_only", inf.query.scene1_only},
+          {"scene2_only", inf.query.scene2_only},
+          {"hypotheses", hypotheses},
+          {"entropy_bits", inf.entropy_bits},
+          {"top", inf.top},
+          {"top_score", inf.top_score},
+          {"failure", inf.failure},
+          {"asks", inf.record.asks},
+          {"cache_keys", inf.record.cache_keys},
+          {"tokens", {{"prompt", inf.record.usage.prompt_tokens}, {"completion", inf.record.usage.completion_tokens}}}};
+}
+
+}  // namespace plga::abstraction

@@ -1,0 +1,47 @@
+#pragma once
+// PLGA's step before abstraction: find demonstration pairs whose behaviour differs although the
+// language-only abstraction is the same (Delta), ask the language model which hidden preference explains
+// one such pair, and measure how sure it is (entropy of its distribution, bits).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/types.hpp"
+#include "lm/ask.hpp"
+#include "lm/prompts.hpp"
+
+namespace plga::abstraction {
+
+struct DeltaPair {
+  int a = 0, b = 0;       ///< demonstration indices, a < b
+  double distance = 0.0;  ///< action distance, m
+};
+
+/// Every pair (a < b) of demonstrations more than `kappa` apart whose language-only abstractions are equal,
+/// in (a, b) order. `abstractions[i]` belongs to `actions[i]`.
+std::vector<DeltaPair> delta_pairs(const std::vector<Action>& actions, const std::vector<FeatureSet>& abstractions,
+                                   double kappa);
+
+struct Inference {
+  lm::PreferenceQuery query;
+  std::vector<std::pair<std::string, double>> hypotheses;  ///< as the model scored them (normalised)
+  double entropy_bits = 0.0;
+  std::string top;       ///< the most likely preference (the first of equals)
+  double top_score = 0.0;
+  std::string failure;   ///< "" when the model gave a readable distribution
+  lm::AskRecord record;
+};
+
+/// The preference query on the phrases of two scenes (what they share and what each has alone).
+Inference infer_preference(lm::LanguageModel& model, const lm::PromptTemplates& prompts, const std::string& command,
+                           std::vector<std::string> scene1, std::vector<std::string> scene2);
+
+/// Active PLGA asks the human exactly when the model is less sure than `epsilon` bits allow.
+inline bool should_ask(double entropy_bits, double epsilon) { return entropy_bits > epsilon; }
+
+nlohmann::json to_json(const DeltaPair& pair);
+nlohmann::json to_json(const Inference& inference);
+
+}  // namespace plga::abstraction

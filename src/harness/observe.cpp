@@ -1,0 +1,21 @@
+#include "harness/observe.hpp"
+
+namespace plga::harness {
+
+Observation observe(render::Renderer& renderer, const Scene& scene, const Workspace& workspace) {
+  const render::Frame frame = renderer.render(scene);
+  Observation o;
+  o.rgb = frame.rgb;
+  o.segmentation = frame.segmentation;
+  o.caption = perception::caption(frame.segmentation, scene, renderer.camera());
+  o.phrases = perception::phrases(o.caption, workspace);
+  return o;
+}
+
+std::pair<std::vector<std::string>, std::vector<std::string>> seen_candidates(const std::vector<Observation>& seen) {
+  std::vector<FeatureSet> sets;
+  for (const auto& o : seen) sets.push_back(o.caption.features());
+  return abstraction::candidates(sets);
+}
+
+}  // namespace plga::harness

@@ -1,0 +1,28 @@
+#pragma once
+// What a method sees of a scene: the top-down RGB, the segmentation, and the captioner's reading of it
+// (features and phrases). Roles and the hidden preference are not in it.
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "abstraction/methods.hpp"
+#include "perception/captioner.hpp"
+#include "render/renderer.hpp"
+
+namespace plga::harness {
+
+struct Observation {
+  cv::Mat rgb;           ///< CV_8UC3, camera size
+  cv::Mat segmentation;  ///< object ids
+  perception::SceneCaption caption;
+  std::vector<std::string> phrases;
+};
+
+Observation observe(render::Renderer& renderer, const Scene& scene, const Workspace& workspace);
+
+/// The candidates a method asks about: the types and textures seen in any of the observations (the
+/// demonstrations, and the test states at test time).
+std::pair<std::vector<std::string>, std::vector<std::string>> seen_candidates(const std::vector<Observation>& seen);
+
+}  // namespace plga::harness
