@@ -9,7 +9,7 @@
 namespace plga::cli {
 
 std::vector<std::string> backend_flags(std::vector<std::string> own) {
-  for (const char* f : {"backend", "model", "base-url", "api-key-env", "timeout", "retries", "cache", "cache-mode"})
+  for (const char* f : {"backend", "lm", "model", "base-url", "api-key-env", "timeout", "retries", "cache", "cache-mode"})
     own.push_back(f);
   return own;
 }
@@ -30,7 +30,9 @@ double positive_number(const Args& args, const std::string& flag, double fallbac
 
 std::unique_ptr<lm::LanguageModel> make_backend(const Args& args, const Scenario* scenario) {
   const std::vector<std::string> backends = {"offline", "oracle", "openai"};
-  const std::string backend = args.get("backend").value_or("offline");
+  // --lm is the experiment-facing name of the same flag (plga-bench train-eval --lm offline)
+  if (args.get("backend") && args.get("lm")) throw UserError("give --backend or --lm, not both");
+  const std::string backend = args.get("backend").value_or(args.get("lm").value_or("offline"));
   std::unique_ptr<lm::LanguageModel> model;
   if (backend == "offline") {
     model = std::make_unique<lm::OfflineModel>();

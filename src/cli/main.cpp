@@ -18,6 +18,10 @@ usage:
   plga-bench scenarios SCENARIO... [--seed N] --out DIR
       the scenario table (DIR/scenarios.md) and a contact sheet per scenario (DIR/images/scenarios/)
       personalised scenarios take --participant P (assets/participants/; default: the first)
+  plga-bench train-eval SCENARIO --method gcbc|lga|plga|active-plga|active-lga [--lm offline|oracle|openai]
+                     [--seed N] [--participant P] [--human simulated|tty] [--epochs N] --out DIR
+      one work item: demonstrations, the method's abstraction, a policy trained on them, the test states
+      executed; record.json, rollouts.png (observation and action beside the policy's input)
   plga-bench catalog --out DIR
       every object type and texture as the camera sees them (types.png, textures.png)
   plga-bench lm ask [--backend offline|oracle|openai] --user TEXT [--system TEXT] [--scenario FILE] [backend flags]
@@ -51,12 +55,13 @@ int main(int argc, char** argv) {
     if (command == "render") return plga::cli::render_command(rest);
     if (command == "demos") return plga::cli::demos_command(rest);
     if (command == "scenarios") return plga::cli::scenarios_command(rest);
+    if (command == "train-eval") return plga::cli::train_eval_command(rest);
     if (command == "catalog") return plga::cli::catalog_command(rest);
     if (command == "cache") return plga::cli::cache_command(rest);
     if (command == "lm") return plga::cli::lm_command(rest);
     if (command == "data") return plga::cli::data_command(rest);
     throw plga::UserError("unknown command '" + command +
-                          "'; commands: render, demos, scenarios, catalog, lm, cache, data (see plga-bench --help)");
+                          "'; commands: render, demos, scenarios, train-eval, catalog, lm, cache, data (see plga-bench --help)");
   } catch (const plga::UserError& e) {
     std::cerr << "plga-bench: " << e.what() << "\n";
     return 2;

@@ -1,0 +1,58 @@
+#pragma once
+// One work item: a scenario, a method and a seed. Oracle demonstrations executed in Bullet, observations
+// rendered and captioned, the method's abstraction (language model, human), a policy trained on the masks
+// (or on RGB and the command for GCBC), and the seed's test states executed physically and judged by the
+// scenario's success rule. Everything the run did goes into its record.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+
+#include "abstraction/methods.hpp"
+#include "config/scenario.hpp"
+#include "policy/policy.hpp"
+
+namespace plga::harness {
+
+struct TrainEvalConfig {
+  abstraction::Method method = abstraction::Method::plga;
+  std::uint64_t seed = 0;
+  policy::TrainSettings train;
+  abstraction::AbstractionSettings abstraction;
+  bool rollout_demos = false;  ///< also execute the policy on the demonstration states (training success)
+};
+
+struct Trial {
+  Scene scene;
+  Action action;
+  Trajectory executed;
+  bool success = false;
+  std::string outcome;
+  cv::Mat rgb;    ///< the observation
+  cv::Mat input;  ///< what the policy saw at 36 x 72 (mask or RGB), 8-bit
+};
+
+struct StageSeconds {
+  double demos = 0, render = 0, lm = 0, train = 0, eval = 0;
+};
+
+struct TrainEvalResult {
+  abstraction::AbstractionRecord abstraction;
+  std::vector<Trial> tests;
+  std::vector<Trial> demo_rollouts;  ///< when rollout_demos
+  int demos_ok = 0, demos = 0;       ///< oracle demonstrations that succeeded
+  double success_rate = 0.0;         ///< over the test states
+  std::string weights_sha256;
+  policy::TrainReport train;
+  StageSeconds seconds;
+  /// The record: everything above but the images. Timings sit under "seconds", the only field that
+  /// differs between two runs of the same item.
+  nlohmann::json record;
+};
+
+TrainEvalResult train_eval(const Scenario& scenario, const TrainEvalConfig& config, lm::LanguageModel& model,
+                           abstraction::Human* human);
+
+}  // namespace plga::harness
