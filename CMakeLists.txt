@@ -44,6 +44,9 @@ find_package(OpenSSL REQUIRED)
 find_package(CURL REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# libtorch-dev's config lives in /usr/lib/<arch>/cmake/Torch, on CMake's default search path; only
+# src/policy links it (privately), so no other target sees torch headers
+find_package(Torch REQUIRED)
 
 # the git revision is recorded with every output, read at every build (cmake/build_info.cmake)
 set(PLGA_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)

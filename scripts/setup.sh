@@ -16,6 +16,7 @@ packages=(
   libssl-dev               # SHA-256 for cache keys and checksums
   wordnet-base             # lexical knowledge of the offline language model
   libbenchmark-dev         # bench/perf microbenchmarks
+  libtorch-dev             # the policy CNNs and their training (PyTorch 1.13 C++ API, CPU)
 )
 
 missing=()

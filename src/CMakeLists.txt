@@ -17,4 +17,11 @@ plga_module(perception SOURCES perception/captioner.cpp perception/mask.cpp
 # the language-model module: every .cpp in lm/ (backends, prompts, parsers, cache)
 file(GLOB PLGA_LM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lm/*.cpp)
 plga_module(lm SOURCES ${PLGA_LM_SOURCES} DEPS plga::config CURL::libcurl)
+# the policy CNNs: libtorch (oneDNN convolutions) is private to this module and stays in torch_conv.cpp
+plga_module(policy SOURCES policy/policy.cpp policy/policy_file.cpp policy/network.cpp policy/torch_conv.cpp
+            DEPS plga::core plga::lm)
+target_link_libraries(plga_policy PRIVATE ${TORCH_LIBRARIES})
+# the first two let sqrt and the activations' selects vectorise without changing a value; no FMA contraction,
+# so the AVX-512, AVX2 and baseline variants of the hot loops compute identical values
+target_compile_options(plga_policy PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off)
 add_subdirectory(cli)

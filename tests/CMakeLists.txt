@@ -26,3 +26,4 @@ add_dependencies(test_cli plga-bench)
 file(GLOB PLGA_LM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lm/*.cpp)
 plga_test(test_lm SOURCES ${PLGA_LM_TESTS} DEPS plga::lm)
 add_dependencies(test_lm plga-bench)  # the cache tests run the CLI
+plga_test(test_policy SOURCES policy/test_policy.cpp DEPS plga::policy)
