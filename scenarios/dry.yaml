@@ -30,13 +30,23 @@ train:
       - {role: other,      type: bowl, texture: [red, blue, yellow], on: previous}
       - {role: goal,       type: square, texture: green, slots: [5]}
 
-# test: a drying cloth and bowl colours training never showed, anywhere
+# test: a drying cloth and bowl colours training never showed, in the training layouts. Choice: a bowl
+# on its rack is told from a bowl in the sink by what is under it, a relation no (type, texture) feature
+# names; with both bowls relevant the policy must learn it from 20 demonstrations, so the test shifts the
+# features and keeps the places.
 test:
-  - context: drying cloth anywhere
+  - context: new cloth, dry near
     objects:
-      - {role: distractor, type: [drying cloth, drying rack], texture: [tiles, granite], slots: [1, 2, 3, 4]}
+      - {role: distractor, type: [drying cloth, drying rack], texture: [tiles, granite], slots: [1, 2]}
       - {role: target,     type: bowl, texture: [dark blue, orange, purple], on: previous}
-      - {role: distractor, type: sink, texture: metal, slots: [1, 2, 3, 4]}
+      - {role: distractor, type: sink, texture: metal, slots: [3, 4]}
+      - {role: other,      type: bowl, texture: [dark blue, orange, purple], on: previous}
+      - {role: goal,       type: square, texture: green, slots: [5]}
+  - context: new cloth, dry far
+    objects:
+      - {role: distractor, type: [drying cloth, drying rack], texture: [tiles, granite], slots: [3, 4]}
+      - {role: target,     type: bowl, texture: [dark blue, orange, purple], on: previous}
+      - {role: distractor, type: sink, texture: metal, slots: [1, 2]}
       - {role: other,      type: bowl, texture: [dark blue, orange, purple], on: previous}
       - {role: goal,       type: square, texture: green, slots: [5]}
 

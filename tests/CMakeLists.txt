@@ -22,8 +22,10 @@ plga_test(test_render SOURCES render/test_textures.cpp render/test_renderer.cpp 
 plga_test(test_perception SOURCES perception/test_captioner.cpp DEPS plga::perception plga::envs)
 plga_test(test_envs SOURCES envs/test_pick.cpp envs/test_scenarios.cpp DEPS plga::envs)
 plga_test(test_abstraction SOURCES abstraction/test_methods.cpp DEPS plga::harness plga::envs)
+plga_test(test_train_eval SOURCES harness/test_train_eval.cpp DEPS plga::harness plga::envs)
 plga_test(test_cli SOURCES cli/test_cli.cpp DEPS plga::render)
 add_dependencies(test_cli plga-bench)
 file(GLOB PLGA_LM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lm/*.cpp)
 plga_test(test_lm SOURCES ${PLGA_LM_TESTS} DEPS plga::lm)
 add_dependencies(test_lm plga-bench)  # the cache tests run the CLI
+plga_test(test_policy SOURCES policy/test_policy.cpp DEPS plga::policy)
