@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 
 #include "core/error.hpp"
 #include "envs/common.hpp"
@@ -32,11 +31,6 @@ bool clear(const std::vector<Eigen::Vector2d>& path, const std::vector<Obstacle>
   return true;
 }
 
-double length(const std::vector<Eigen::Vector2d>& path) {
-  double l = 0.0;
-  for (std::size_t i = 1; i < path.size(); ++i) l += (path[i] - path[i - 1]).norm();
-  return l;
-}
 
 }  // namespace
 
@@ -53,7 +47,7 @@ Action SweepEnv::language_only(const Scene& scene) const {
   return oracle(without);
 }
 
-Action SweepEnv::oracle(const Scene& scene) const {
+std::vector<Action> SweepEnv::paths(const Scene& scene) const {
   Eigen::Vector2d from = Eigen::Vector2d::Zero();
   const std::vector<int> targets = with_role(scene, "target");
   for (int i : targets) from += scene.objects[i].pose.position.head<2>();
@@ -74,9 +68,9 @@ Action SweepEnv::oracle(const Scene& scene) const {
   };
   std::vector<Eigen::Vector2d> straight;
   for (int k = 0; k < kPathPoints; ++k) straight.push_back(from + (to - from) * (double(k) / (kPathPoints - 1)));
-  if (clear(straight, avoid)) return action(straight);
+  if (clear(straight, avoid)) return {action(straight)};
 
-  // around the first obstacle in the way: two corners beside it, on the shorter side that is clear
+  // around the first obstacle in the way: two corners beside it, as close as the spatula allows
   const Eigen::Vector2d u = (to - from).normalized();
   const Eigen::Vector2d n(-u.y(), u.x());
   const Workspace& w = scenario_.settings.workspace;
@@ -91,23 +85,31 @@ Action SweepEnv::oracle(const Scene& scene) const {
   PLGA_CHECK(first != nullptr, "a blocked straight path has an obstacle in the way");
   const double along = (first->centre - from).dot(u);
   const double across = (first->centre - from).dot(n);
-  std::optional<std::vector<Eigen::Vector2d>> best;
-  for (double side : {1.0, -1.0}) {
+  // the side away from the robot first
+  const double far_side = n.x() >= 0.0 ? 1.0 : -1.0;
+  std::vector<Action> out;
+  for (double side : {far_side, -far_side})
     for (double extra = 0.0; extra < 0.3; extra += 0.01) {
       const double h = first->radius + sim::Spatula::reach() + kMargin + extra;
-      const double a = h;
-      const Eigen::Vector2d c1 = from + std::max(0.0, along - a) * u + (across + side * h) * n;
-      const Eigen::Vector2d c2 = from + std::min((to - from).norm(), along + a) * u + (across + side * h) * n;
+      const Eigen::Vector2d c1 = from + std::max(0.0, along - h) * u + (across + side * h) * n;
+      const Eigen::Vector2d c2 = from + std::min((to - from).norm(), along + h) * u + (across + side * h) * n;
       const std::vector<Eigen::Vector2d> path = {from, c1, c2, to};
       if (!on_table(c1) || !on_table(c2)) break;
       if (clear(path, avoid)) {
-        if (!best || length(path) < length(*best) - 1e-9) best = path;
+        out.push_back(action(path));
         break;
       }
     }
-  }
-  PLGA_CHECK(best.has_value(), "the scenario's layout leaves no path around the obstacle (" + scene.context + ")");
-  return action(*best);
+  PLGA_CHECK(!out.empty(), "the scenario's layout leaves no path around the obstacle (" + scene.context + ")");
+  return out;
+}
+
+Action SweepEnv::oracle(const Scene& scene) const { return paths(scene).front(); }
+
+double SweepEnv::shortest(const Scene& scene) const {
+  double best = 1e9;
+  for (const Action& a : paths(scene)) best = std::min(best, path_length(a));
+  return best;
 }
 
 Episode SweepEnv::execute(const Scene& scene, const Action& action) const {
@@ -144,11 +146,11 @@ Episode SweepEnv::execute(const Scene& scene, const Action& action) const {
   if (outside > 0)
     return fail(std::to_string(outside) + " of " + std::to_string(with_role(scene, "target").size()) +
                 " swept bodies ended outside the " + goal->type);
-  const double shortest = path_length(oracle(scene));
+  const double least = shortest(scene);
   const double taken = path_length(action);
-  if (taken > scenario_.path_ratio * shortest + 1e-9)
+  if (taken > scenario_.path_ratio * least + 1e-9)
     return fail("the path is " + metres(taken) + " m, longer than " + metres(scenario_.path_ratio) + " x the " +
-                metres(shortest) + " m the preference needs");
+                metres(least) + " m the preference needs");
   if (result.outcome != "ok") {
     episode.outcome = result.outcome;
     return episode;

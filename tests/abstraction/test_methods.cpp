@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <sstream>
+
 #include "abstraction/methods.hpp"
 #include "config/participants.hpp"
 #include "envs/demos.hpp"
@@ -149,4 +151,18 @@ TEST_CASE("with no Delta pair PLGA falls back to LGA and says so") {
 TEST_CASE("an unknown method is refused with the allowed names") {
   REQUIRE_THROWS_WITH(parse_method("plag"), Contains("unknown method 'plag' (did you mean 'plga'?)") &&
                                                Contains("allowed: gcbc, lga, plga, active-plga, active-lga"));
+}
+
+TEST_CASE("a person at the terminal answers the preference and ticks features, re-asked on a typo") {
+  std::istringstream in("I like green apples\nappel, banana\napple, banana\nall\n");
+  std::ostringstream out;
+  const auto human = tty_human(in, out);
+  REQUIRE(human->preference("bring me my favorite food") == "I like green apples");
+  const auto ticked = human->features("bring me my favorite food", {"apple", "banana", "tomato"}, {"red", "green"});
+  REQUIRE(ticked.types == std::vector<std::string>{"apple", "banana"});
+  REQUIRE(ticked.all_textures);
+  REQUIRE(features_ticked(ticked) == 3);
+  REQUIRE_THAT(out.str(), Contains("not among the choices: appel") && Contains("Choose from: apple, banana, tomato"));
+  std::istringstream empty("");
+  REQUIRE_THROWS_WITH(tty_human(empty, out)->preference("x"), Contains("--human tty: no answer on standard input"));
 }

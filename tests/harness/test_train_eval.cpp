@@ -86,8 +86,8 @@ TEST_CASE("the same seed gives the same weights, masks and successes") {
   REQUIRE(run(s, Method::plga, 5).weights_sha256 != a.weights_sha256);
 }
 
-TEST_CASE("PLGA beats LGA beats GCBC on ripe (oracle LM, 3 seeds)") { plga_beats_lga_beats_gcbc("ripe"); }
-TEST_CASE("PLGA beats LGA beats GCBC on container (oracle LM, 3 seeds)") { plga_beats_lga_beats_gcbc("container"); }
+TEST_CASE("PLGA beats LGA, and LGA matches or beats GCBC, on ripe (oracle LM, 3 seeds)") { plga_beats_lga_beats_gcbc("ripe"); }
+TEST_CASE("PLGA beats LGA, and LGA matches or beats GCBC, on container (oracle LM, 3 seeds)") { plga_beats_lga_beats_gcbc("container"); }
 // Not dry: both bowls are relevant there and the mask tells the dry one only by the rack or towel under it
 // (a relation, not a feature); measured PLGA 0.20, LGA 0.27, GCBC 0.13 (README, "Methods").
-TEST_CASE("PLGA beats LGA beats GCBC on favorite-food (oracle LM, 3 seeds)") { plga_beats_lga_beats_gcbc("favorite-food"); }
+TEST_CASE("PLGA beats LGA, and LGA matches or beats GCBC, on favorite-food (oracle LM, 3 seeds)") { plga_beats_lga_beats_gcbc("favorite-food"); }
