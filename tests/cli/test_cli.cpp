@@ -212,3 +212,19 @@ TEST_CASE("docs/scenarios.md is what `plga-bench scenarios` generates, and demos
     }
   }
 }
+
+TEST_CASE("render and demos are byte-identical for a seed in the place and sweep families too") {
+  for (const char* name : {"stable", "sweepable", "object-to-avoid"}) {
+    const std::string file = (plga::test::source_dir() / "scenarios" / (std::string(name) + ".yaml")).string();
+    const auto a = plga::test::temp_dir("same-a"), b = plga::test::temp_dir("same-b");
+    for (const auto& dir : {a, b}) {
+      REQUIRE(run("render " + file + " --seed 2 --out " + (dir / "render").string()).status == 0);
+      REQUIRE(run("demos " + file + " --seed 2 --out " + (dir / "demos").string()).status == 0);
+    }
+    for (const char* out : {"render/rgb.png", "render/segmentation.png", "render/mask_36x72.png", "demos/demos.jsonl",
+                            "demos/contact_sheet.png"}) {
+      INFO(name << " " << out);
+      REQUIRE(file_hash(a / out) == file_hash(b / out));
+    }
+  }
+}
