@@ -19,6 +19,13 @@ Eigen::Vector2d grasp_point(const TypeSpec& type, const Pose& pose) {
   return pose.position.head<2>() + world.head<2>();
 }
 
+Action carry(const Catalog& catalog, const ObjectSpec& object, const Eigen::Vector2d& destination) {
+  const Eigen::Vector2d grasp = grasp_point(catalog.type(object.type), object.pose);
+  const Eigen::Vector2d place = destination + (grasp - object.pose.position.head<2>());
+  const double yaw = yaw_of(object.pose.orientation);
+  return Action{{{grasp.x(), grasp.y(), yaw}, {place.x(), place.y(), yaw}}};
+}
+
 std::vector<int> with_role(const Scene& scene, const std::string& role) {
   std::vector<int> out;
   for (std::size_t i = 0; i < scene.objects.size(); ++i)
@@ -40,7 +47,7 @@ double path_length(const Action& action) {
   return length;
 }
 
-std::string metres(double v) {
+std::string fixed3(double v) {
   std::ostringstream s;
   s.precision(3);
   s << std::fixed << v;
@@ -75,7 +82,8 @@ void check_roles(const Scenario& scenario, const Catalog& catalog, const std::ve
                                      [&](const ObjectRule& o) { return o.role == r.role; });
         if (n < r.min || n > r.max) {
           const std::string wanted = r.min == r.max ? "exactly " + std::to_string(r.min)
-                                                    : "at least " + std::to_string(r.min);
+                                     : n < r.min      ? "at least " + std::to_string(r.min)
+                                                      : "at most " + std::to_string(r.max);
           throw UserError(context.where + ": " + scenario.family + " context '" + context.name + "' needs " + wanted +
                           " object(s) with role " + r.role + " (has " + std::to_string(n) + ")");
         }

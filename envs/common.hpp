@@ -14,6 +14,10 @@ namespace plga::envs {
 /// Where suction can hold a body: the centre of its highest part (a ring or a tray has no top in the middle).
 Eigen::Vector2d grasp_point(const TypeSpec& type, const Pose& pose);
 
+/// Pick `object` where suction holds it and put it down with its centre (not the suction point) on
+/// `destination`, keeping its yaw.
+Action carry(const Catalog& catalog, const ObjectSpec& object, const Eigen::Vector2d& destination);
+
 /// Indices of the scene's objects with `role`, in scene order.
 std::vector<int> with_role(const Scene& scene, const std::string& role);
 
@@ -23,8 +27,8 @@ bool inside_footprint(const Eigen::Vector2d& point, const TypeSpec& type, const 
 /// Length of the polyline through the waypoints' xy, m.
 double path_length(const Action& action);
 
-/// "0.123": metres in messages.
-std::string metres(double v);
+/// "0.123": a length, speed or ratio in messages, three decimals.
+std::string fixed3(double v);
 
 }  // namespace plga::envs
 

@@ -12,7 +12,7 @@ std::vector<Scene> demo_scenes(const Scenario& scenario, std::uint64_t seed) {
     for (int i = 0; i < scenario.demos_per_context; ++i) {
       // the same features for demonstration i of every context, placed by the context's own stream
       Rng features = root.fork("features").fork(static_cast<std::uint64_t>(i));
-      Rng rng = root.fork(context.name).fork(static_cast<std::uint64_t>(i));
+      Rng rng = root.fork("places").fork(context.name).fork(static_cast<std::uint64_t>(i));
       scenes.push_back(sample_scene(scenario, context, features, rng));
     }
   return scenes;

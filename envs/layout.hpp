@@ -2,7 +2,9 @@
 // Drawing a scene from a context: each object's type and texture uniformly from its rule's lists, the slots
 // uniformly over every layout that gives each object an allowed slot of its own, then a small position and
 // yaw jitter. Features and places come from separate generators so that demonstration i of every training
-// context can show the same objects in different places: the pairs Delta detection looks for. A rule with a count draws one feature and places that many bodies on a ring around its slot. All draws come from the generator passed in.
+// context can show the same objects in different places: the pairs Delta detection looks for. A rule with a
+// count draws one feature and places that many bodies on a ring around its slot; an object `on: previous`
+// takes the place of the object before it. Every draw comes from the two generators passed in.
 #include "config/scenario.hpp"
 #include "core/rng.hpp"
 #include "core/types.hpp"

@@ -18,11 +18,7 @@ void PickEnv::validate(const Scenario& scenario) const {
 namespace {
 Action bring(const Catalog& catalog, const ObjectSpec* target, const ObjectSpec* goal) {
   PLGA_CHECK(target && goal, "validated pick scenes have a target and a goal");
-  const Eigen::Vector2d grasp = grasp_point(catalog.type(target->type), target->pose);
-  // keep the grasp offset so that the body's centre, not the suction point, lands on the goal
-  const Eigen::Vector2d place = goal->pose.position.head<2>() + (grasp - target->pose.position.head<2>());
-  const double yaw = yaw_of(target->pose.orientation);
-  return Action{{{grasp.x(), grasp.y(), yaw}, {place.x(), place.y(), yaw}}};
+  return carry(catalog, *target, goal->pose.position.head<2>());
 }
 }  // namespace
 
@@ -52,15 +48,15 @@ bool PickEnv::judge(const Scene& scene, const std::vector<Pose>& final_poses, co
   auto distance = [&](int i) { return (final_poses[i].position.head<2>() - goal_xy).norm(); };
   const double d = distance(target);
   if (d > radius) {
-    outcome = "the target ended " + metres(d) + " m from the goal (allowed " + metres(radius) + " m)";
+    outcome = "the target ended " + fixed3(d) + " m from the goal (allowed " + fixed3(radius) + " m)";
     return false;
   }
   if (speeds[target] > rest_speed) {
-    outcome = "the target is still moving (" + metres(speeds[target]) + " m/s)";
+    outcome = "the target is still moving (" + fixed3(speeds[target]) + " m/s)";
     return false;
   }
   if (bottoms[target] > std::max(0.0, goal_top) + 0.03) {
-    outcome = "the target is not down on the table or the goal (" + metres(bottoms[target]) + " m up)";
+    outcome = "the target is not down on the table or the goal (" + fixed3(bottoms[target]) + " m up)";
     return false;
   }
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
@@ -108,7 +104,7 @@ Episode PickEnv::execute(const Scene& scene, const Action& action) const {
 }
 
 std::string PickEnv::success_rule() const {
-  return "the target ends within " + metres(scenario_.success_radius) +
+  return "the target ends within " + fixed3(scenario_.success_radius) +
          " m of the goal's centre, at rest and down, with no other movable object there";
 }
 

@@ -29,11 +29,7 @@ Action put_down(const Catalog& catalog, const Scene& scene, Allowed allowed) {
   }
   if (!best) best = scene.find_role("target");
   PLGA_CHECK(best != nullptr, "validated place scenes have a target");
-  const Eigen::Vector2d grasp = grasp_point(catalog.type(held->type), held->pose);
-  // carry the grasp offset so the held body's centre, not the suction point, lands on the target's centre
-  const Eigen::Vector2d place = best->pose.position.head<2>() + (grasp - from);
-  const double yaw = yaw_of(held->pose.orientation);
-  return Action{{{grasp.x(), grasp.y(), yaw}, {place.x(), place.y(), yaw}}};
+  return carry(catalog, *held, best->pose.position.head<2>());
 }
 }  // namespace
 
@@ -70,34 +66,43 @@ Episode PlaceEnv::execute(const Scene& scene, const Action& action) const {
   };
   if (result.grasped != held) return fail("the held object was not held");
   const Eigen::Vector2d at = episode.final_poses[held].position.head<2>();
+  // twice the settling threshold, as pick judges: bodies settle to rest_speed, judging allows for jitter
   const double speed = world.linear_velocity(held).norm();
-  if (speed > 2.0 * settings.rest_speed) return fail("the held object is still moving (" + metres(speed) + " m/s)");
+  if (speed > 2.0 * settings.rest_speed) return fail("the held object is still moving (" + fixed3(speed) + " m/s)");
 
-  const std::vector<int> touching = world.contacts_of(held);
+  // on or in: in contact with the target, by the solver's contacts or, for a resting contact that jitters
+  // just apart, a direct test within 3 mm (neither alone catches every case: a tilted mug, a fruit in a bowl)
+  constexpr double kResting = 0.003;
+  const std::vector<int> contacts = world.contacts_of(held);
+  auto rests_on = [&](int body) {
+    return std::find(contacts.begin(), contacts.end(), body) != contacts.end() || world.touching(held, body, kResting);
+  };
   double nearest = 1e9;
+  const ObjectSpec* near_but_off = nullptr;
   for (int t : with_role(scene, "target")) {
     const double d = (episode.final_poses[t].position.head<2>() - at).norm();
     nearest = std::min(nearest, d);
-    const bool on = std::find(touching.begin(), touching.end(), t) != touching.end();
+    const bool on = rests_on(t);
     if (d <= scenario_.success_radius && on) {
       episode.success = true;
       episode.outcome = "ok";
       return episode;
     }
-    if (d <= scenario_.success_radius)
-      return fail("the held object is near the " + scene.objects[t].texture + " " + scene.objects[t].type +
-                  " but does not rest on or in it");
+    if (d <= scenario_.success_radius && !near_but_off) near_but_off = &scene.objects[t];
   }
+  if (near_but_off)
+    return fail("the held object is near the " + near_but_off->texture + " " + near_but_off->type +
+                " but does not rest on or in it");
   for (int o : with_role(scene, "other"))
-    if (std::find(touching.begin(), touching.end(), o) != touching.end())
+    if (rests_on(o))
       return fail("the held object was put on the " + scene.objects[o].texture + " " + scene.objects[o].type +
                   ", which the preference does not allow");
-  return fail("the held object ended " + metres(nearest) + " m from the nearest allowed target (allowed " +
-              metres(scenario_.success_radius) + " m)");
+  return fail("the held object ended " + fixed3(nearest) + " m from the nearest allowed target (allowed " +
+              fixed3(scenario_.success_radius) + " m)");
 }
 
 std::string PlaceEnv::success_rule() const {
-  return "the held object rests on or in an allowed target, within " + metres(scenario_.success_radius) +
+  return "the held object rests on or in an allowed target, within " + fixed3(scenario_.success_radius) +
          " m of its centre";
 }
 

@@ -16,6 +16,8 @@ constexpr double kMargin = 0.015;  // m, kept between the spatula and anything i
 struct Obstacle {
   Eigen::Vector2d centre;
   double radius;  // footprint circle
+  // how far the path's centre line must stay from the centre, turning spatula included
+  double clearance() const { return radius + sim::Spatula::reach() + kMargin; }
 };
 
 double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
@@ -27,7 +29,7 @@ double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, c
 bool clear(const std::vector<Eigen::Vector2d>& path, const std::vector<Obstacle>& avoid) {
   for (const auto& o : avoid)
     for (std::size_t i = 1; i < path.size(); ++i)
-      if (distance_to_segment(o.centre, path[i - 1], path[i]) < o.radius + sim::Spatula::reach() + kMargin) return false;
+      if (distance_to_segment(o.centre, path[i - 1], path[i]) < o.clearance()) return false;
   return true;
 }
 
@@ -38,6 +40,11 @@ void SweepEnv::validate(const Scenario& scenario) const {
   check_roles(scenario, catalog_,
               {{"target", 1, 1, true, true}, {"goal", 1, 1}, {"avoid", 0, 1000}, {"other", 0, 1000},
                {"distractor", 0, 1000}});
+  for (const auto* split : {&scenario.train, &scenario.test})
+    for (const auto& context : *split)
+      for (const auto& rule : context.objects)
+        if (rule.on_previous)
+          throw UserError(rule.where + ": a sweep scene is flat scenery; nothing stands on anything ('on' is for pick and place)");
 }
 
 Action SweepEnv::language_only(const Scene& scene) const {
@@ -79,7 +86,7 @@ std::vector<Action> SweepEnv::paths(const Scene& scene) const {
   };
   const Obstacle* first = nullptr;
   for (const auto& o : avoid)
-    if (distance_to_segment(o.centre, from, to) < o.radius + sim::Spatula::reach() + kMargin &&
+    if (distance_to_segment(o.centre, from, to) < o.clearance() &&
         (!first || (o.centre - from).dot(u) < (first->centre - from).dot(u)))
       first = &o;
   PLGA_CHECK(first != nullptr, "a blocked straight path has an obstacle in the way");
@@ -90,7 +97,7 @@ std::vector<Action> SweepEnv::paths(const Scene& scene) const {
   std::vector<Action> out;
   for (double side : {far_side, -far_side})
     for (double extra = 0.0; extra < 0.3; extra += 0.01) {
-      const double h = first->radius + sim::Spatula::reach() + kMargin + extra;
+      const double h = first->clearance() + extra;
       const Eigen::Vector2d c1 = from + std::max(0.0, along - h) * u + (across + side * h) * n;
       const Eigen::Vector2d c2 = from + std::min((to - from).norm(), along + h) * u + (across + side * h) * n;
       const std::vector<Eigen::Vector2d> path = {from, c1, c2, to};
@@ -100,7 +107,8 @@ std::vector<Action> SweepEnv::paths(const Scene& scene) const {
         break;
       }
     }
-  PLGA_CHECK(!out.empty(), "the scenario's layout leaves no path around the obstacle (" + scene.context + ")");
+  // no room to go around on the table: the straight path, which the success rule will judge
+  if (out.empty()) out.push_back(action(straight));
   return out;
 }
 
@@ -149,8 +157,8 @@ Episode SweepEnv::execute(const Scene& scene, const Action& action) const {
   const double least = shortest(scene);
   const double taken = path_length(action);
   if (taken > scenario_.path_ratio * least + 1e-9)
-    return fail("the path is " + metres(taken) + " m, longer than " + metres(scenario_.path_ratio) + " x the " +
-                metres(least) + " m the preference needs");
+    return fail("the path is " + fixed3(taken) + " m, longer than " + fixed3(scenario_.path_ratio) + " x the " +
+                fixed3(least) + " m the preference needs");
   if (result.outcome != "ok") {
     episode.outcome = result.outcome;
     return episode;
@@ -162,7 +170,7 @@ Episode SweepEnv::execute(const Scene& scene, const Action& action) const {
 
 std::string SweepEnv::success_rule() const {
   return "every swept body ends inside the goal's footprint, nothing avoided is touched at any step, and the "
-         "path is at most " + metres(scenario_.path_ratio) + " x the shortest one that respects the preference";
+         "path is at most " + fixed3(scenario_.path_ratio) + " x the shortest one that respects the preference";
 }
 
 }  // namespace plga::envs

@@ -3,7 +3,8 @@
 # far, or the reverse; the language-only abstraction (the food and everything it could go into) is the same.
 # Choice: the paper's two commands ("put away my food" / "throw the food away") become one, with the bins as
 # the places the preference rules out.
-# Slots: 1 near right, 2 near left, 3 far right, 4 far left, 5 centre, 6 the hand (2 and 4 are near it).
+# Slots (seen from the robot): 1 near right, 2 near left, 3 far right, 4 far left, 5 centre, 6 the hand, on
+# the far left edge. "Near" and "far" in the context names are from the hand: 2 and 4 are near it, 1 and 3 far.
 name: content
 family: place
 command: put away my food

@@ -2,8 +2,9 @@
 # Contexts as in ripe: a hot stove lies on the straight way to the sink (the user goes around it) or a cold
 # one does (the user sweeps straight over it), so the demonstrations take different paths while the
 # language-only abstraction (the food and the sink) stays the same.
-# Choice (the paper lists "food, sink, stove, pan; red, dark red"): relevant = the types and the textures
-# they appear in here, so that a cold (blue, gray) stove is not relevant and a hot one is.
+# Choice (the paper lists "food, sink, stove, pan; red, dark red"): relevant = those types (no pan is drawn
+# here) and the textures the food, the sink and hot stoves have, so that a cold (blue, gray) stove is not
+# relevant and a hot one is.
 # Sweep slots: 1 the food, 2 the sink, 3 on the straight way between them, 4 and 5 off the way.
 name: hot
 family: sweep

@@ -2,8 +2,8 @@
 # The robot holds the mug (slot 6, beside the table's working area). Contexts as in ripe: an ordinary
 # surface is near the hand and a device far, or the reverse, so the demonstrations go to different places
 # while the language-only abstraction (the mug and every surface) stays the same.
-# Slots: 1 near right, 2 near left, 3 far right, 4 far left, 5 centre, 6 the hand; near and far are
-# measured from the hand (2 and 4 are near it, 1 and 3 far).
+# Slots (seen from the robot): 1 near right, 2 near left, 3 far right, 4 far left, 5 centre, 6 the hand, on
+# the far left edge. "Near" and "far" in the context names are from the hand: 2 and 4 are near it, 1 and 3 far.
 name: non-electronic
 family: place
 command: put down my mug

@@ -1,6 +1,7 @@
 # object-to-avoid (personalised): "sweep the food into the sink", and the spatula must never touch what the
 # participant does not want touched (their own words in assets/participants/). Contexts as in hot: an
 # object they avoid lies on the straight way (go around it) or one they do not mind does (sweep straight).
+# What a participant avoids is their `choice` in the pool (or, without one, their ticked features).
 # Sweep slots: 1 the food, 2 the sink, 3 on the straight way between them, 4 and 5 off the way.
 name: object-to-avoid
 family: sweep

@@ -1,7 +1,8 @@
 # preferred-dish (personalised): "put away my food", on the dish the participant prefers (their own words
 # in assets/participants/). The robot holds the food (slot 6); their preferred dishes are drawn from the
 # pool, the rest of the pool are dishes they would not use. Contexts as in non-electronic.
-# Slots: 1 near right, 2 near left, 3 far right, 4 far left, 5 centre, 6 the hand (2 and 4 are near it).
+# Slots (seen from the robot): 1 near right, 2 near left, 3 far right, 4 far left, 5 centre, 6 the hand, on
+# the far left edge. "Near" and "far" in the context names are from the hand: 2 and 4 are near it, 1 and 3 far.
 name: preferred-dish
 family: place
 personal: true

@@ -2,7 +2,8 @@
 # on a cup or a mug. The robot holds the pan (slot 6). Contexts as in non-electronic: the stable surface is
 # near the hand and the unstable one far, or the reverse; the language-only abstraction (the pan and every
 # place it could go) is the same in both.
-# Slots: 1 near right, 2 near left, 3 far right, 4 far left, 5 centre, 6 the hand (2 and 4 are near it).
+# Slots (seen from the robot): 1 near right, 2 near left, 3 far right, 4 far left, 5 centre, 6 the hand, on
+# the far left edge. "Near" and "far" in the context names are from the hand: 2 and 4 are near it, 1 and 3 far.
 name: stable
 family: place
 command: put down the pan

@@ -20,7 +20,7 @@ plga_test(test_config SOURCES config/test_catalog.cpp config/test_scenario.cpp D
 plga_test(test_sim SOURCES sim/test_suction.cpp DEPS plga::sim)
 plga_test(test_render SOURCES render/test_textures.cpp render/test_renderer.cpp DEPS plga::render)
 plga_test(test_perception SOURCES perception/test_captioner.cpp DEPS plga::perception plga::envs)
-plga_test(test_envs SOURCES envs/test_pick.cpp envs/test_scenarios.cpp DEPS plga::envs)
+plga_test(test_envs SOURCES envs/test_pick.cpp envs/test_scenarios.cpp DEPS plga::envs plga::abstraction)
 plga_test(test_abstraction SOURCES abstraction/test_methods.cpp DEPS plga::harness plga::envs)
 plga_test(test_train_eval SOURCES harness/test_train_eval.cpp DEPS plga::harness plga::envs)
 plga_test(test_cli SOURCES cli/test_cli.cpp DEPS plga::render)

@@ -1,5 +1,6 @@
 # A simulated participant: each personalised scenario's preference in their own words (active PLGA is
-# told this when it asks) and the features they would tick (active LGA; their ground truth).
+# told this when it asks), the features they would tick (active LGA; their ground truth) and, where ticked
+# types and textures would combine into more than they mean, their choice in the scenario's pool.
 name: p01
 about: likes sour fruit, eats from bowls, careful with knives
 scenarios:
@@ -12,3 +13,4 @@ scenarios:
   object-to-avoid:
     answer: "Keep away from the knife, I don't want it swept around."
     features: {types: [food, sink, knife], textures: [orange, metal]}
+    choice: {types: [knife], textures: all}

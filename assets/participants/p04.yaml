@@ -1,5 +1,6 @@
 # A simulated participant: each personalised scenario's preference in their own words (active PLGA is
-# told this when it asks) and the features they would tick (active LGA; their ground truth).
+# told this when it asks), the features they would tick (active LGA; their ground truth) and, where ticked
+# types and textures would combine into more than they mean, their choice in the scenario's pool.
 name: p04
 about: loves peaches, small saucers, protects books
 scenarios:

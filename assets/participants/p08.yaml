@@ -1,5 +1,6 @@
 # A simulated participant: each personalised scenario's preference in their own words (active PLGA is
-# told this when it asks) and the features they would tick (active LGA; their ground truth).
+# told this when it asks), the features they would tick (active LGA; their ground truth) and, where ticked
+# types and textures would combine into more than they mean, their choice in the scenario's pool.
 name: p08
 about: apples of any kind, bowls and saucers, knives
 scenarios:

@@ -49,8 +49,8 @@ class Tty : public Human {
   RelevantFeatures features(const std::string& command, const std::vector<std::string>& types,
                             const std::vector<std::string>& textures) override {
     RelevantFeatures f;
-    f.types = pick("object types", command, types);
-    f.textures = pick("textures (or 'all')", command, textures);
+    f.types = pick("object types", command, types, false);
+    f.textures = pick("textures (or 'all')", command, textures, true);
     if (f.textures.size() == 1 && f.textures.front() == "all") {
       f.textures.clear();
       f.all_textures = true;
@@ -59,7 +59,8 @@ class Tty : public Human {
   }
 
  private:
-  std::vector<std::string> pick(const std::string& what, const std::string& command, const std::vector<std::string>& options) {
+  std::vector<std::string> pick(const std::string& what, const std::string& command, const std::vector<std::string>& options,
+                                bool all_allowed) {
     for (;;) {
       out_ << "For \"" << command << "\", which " << what << " matter? Choose from: ";
       for (std::size_t i = 0; i < options.size(); ++i) out_ << (i ? ", " : "") << options[i];
@@ -67,8 +68,9 @@ class Tty : public Human {
       std::string line;
       if (!std::getline(in_, line)) throw UserError("--human tty: no answer on standard input");
       std::vector<std::string> chosen = split_list(line), unknown;
+      const bool all = all_allowed && chosen.size() == 1 && chosen.front() == "all";
       for (const auto& c : chosen)
-        if (c != "all" && std::find(options.begin(), options.end(), c) == options.end()) unknown.push_back(c);
+        if (!all && std::find(options.begin(), options.end(), c) == options.end()) unknown.push_back(c);
       if (unknown.empty()) return chosen;
       out_ << "not among the choices: " << join_allowed(unknown) << "\n";
     }

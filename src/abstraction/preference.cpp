@@ -35,11 +35,11 @@ Inference infer_preference(lm::LanguageModel& model, const lm::PromptTemplates& 
   }
   out.hypotheses = reply.list->items;
   out.entropy_bits = lm::entropy_bits(reply.list->scores());
-  for (const auto& [text, score] : out.hypotheses)
-    if (out.top.empty() || score > out.top_score) {
-      out.top = text;
-      out.top_score = score;
-    }
+  std::size_t best = 0;  // the first of equal scores
+  for (std::size_t i = 1; i < out.hypotheses.size(); ++i)
+    if (out.hypotheses[i].second > out.hypotheses[best].second) best = i;
+  out.top = out.hypotheses[best].first;
+  out.top_score = out.hypotheses[best].second;
   return out;
 }
 

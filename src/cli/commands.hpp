@@ -29,7 +29,8 @@ nlohmann::json file_identity(const std::filesystem::path& file);
 
 class Args;
 /// Load a scenario file; a personalised one is resolved for --participant (default: the first participant).
-Scenario load_scenario(const std::filesystem::path& file, const Args& args);
+/// A generic scenario refuses --participant unless `personal_only` (commands taking many files).
+Scenario load_scenario(const std::filesystem::path& file, const Args& args, bool personal_only = false);
 
 /// Parse "type:texture,type:texture"; every name must be in the catalog.
 FeatureSet parse_features(const std::string& text, const Catalog& catalog);

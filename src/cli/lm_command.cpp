@@ -161,7 +161,7 @@ int lm_eval(const std::vector<std::string>& argv) {
   if (args.positional().empty()) throw UserError("lm eval: expected one or more scenario files");
   const Catalog& catalog = Catalog::standard();
   std::vector<Scenario> scenarios;
-  for (const auto& file : args.positional()) scenarios.push_back(load_scenario(file, args));
+  for (const auto& file : args.positional()) scenarios.push_back(load_scenario(file, args, true));
 
   nlohmann::json results = nlohmann::json::array();
   int total_failures = 0;

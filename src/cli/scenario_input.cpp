@@ -5,10 +5,10 @@
 
 namespace plga::cli {
 
-Scenario load_scenario(const std::filesystem::path& file, const Args& args) {
+Scenario load_scenario(const std::filesystem::path& file, const Args& args, bool personal_only) {
   const Scenario scenario = Scenario::load(file, Catalog::standard());
   const std::string who = args.get("participant").value_or("");
-  if (!scenario.personal && who.empty()) return scenario;
+  if (!scenario.personal && (who.empty() || personal_only)) return scenario;
   return for_participant(scenario, Participants::standard(), who);
 }
 

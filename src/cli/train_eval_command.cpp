@@ -32,10 +32,8 @@ cv::Mat trial_tile(const harness::Trial& trial, const render::Camera& camera) {
 }
 
 std::string features_text(const RelevantFeatures& f) {
-  std::string types, textures;
-  for (const auto& t : f.types) types += (types.empty() ? "" : ", ") + t;
-  for (const auto& t : f.textures) textures += (textures.empty() ? "" : ", ") + t;
-  return "types [" + types + "] x textures [" + (f.all_textures ? std::string("all") : textures) + "]";
+  const nlohmann::json j = abstraction::to_json(f);
+  return "types " + j["types"].dump() + " x textures " + j["textures"].dump();
 }
 
 }  // namespace
@@ -46,8 +44,11 @@ int train_eval_command(const std::vector<std::string>& argv) {
   harness::TrainEvalConfig config;
   config.method = abstraction::parse_method(args.require("method"));
   config.seed = args.get_u64("seed", 0);
-  if (auto epochs = args.get("epochs")) config.train.epochs = static_cast<int>(args.get_u64("epochs", 750));
-  config.train.validate();
+  if (args.get("epochs")) {
+    const std::uint64_t epochs = args.get_u64("epochs", 0);
+    if (epochs > 1000000) throw UserError("--epochs " + std::to_string(epochs) + " is out of range; allowed: 0..1000000");
+    config.train.epochs = static_cast<int>(epochs);
+  }
   const std::filesystem::path out = args.require("out");
   const std::string human_kind = args.get("human").value_or("simulated");
   if (human_kind != "simulated" && human_kind != "tty")
@@ -61,6 +62,13 @@ int train_eval_command(const std::vector<std::string>& argv) {
   const harness::TrainEvalResult r = harness::train_eval(scenario, config, *model, human.get());
 
   write_json_atomic(out / "record.json", r.record);
+  write_json_atomic(out / "timing.json", r.timing);
+  if (!r.error.empty()) {
+    write_json_atomic(out / "config.json", output_context("train-eval", scenario, config.seed, ""));
+    std::cout << "train-eval " << scenario.name << " method " << abstraction::name_of(config.method) << " seed "
+              << config.seed << ": failed, recorded in " << (out / "record.json").string() << ": " << r.error << "\n";
+    return 1;
+  }
   render::Renderer renderer(Catalog::standard(), scenario.settings.render, scenario.settings.workspace);
   std::vector<cv::Mat> tiles;
   std::vector<std::string> captions;

@@ -29,12 +29,13 @@ Participants Participants::load_dir(const std::filesystem::path& dir, const Cata
       root["name"].fail("the name must match the file name ('" + file.stem().string() + "')");
     if (auto about = root.get("about")) p.about = about->as_string();
     for (const auto& [scenario, entry] : root["scenarios"].entries()) {
-      entry.expect_keys({"answer", "features"});
+      entry.expect_keys({"answer", "features", "choice"});
       ParticipantPreference pref;
       pref.where = entry.where();
       pref.answer = entry["answer"].as_string();
       if (pref.answer.empty()) entry["answer"].fail("expected the preference in the participant's words");
       pref.features = load_relevant(entry["features"], catalog);
+      pref.choice = entry.get("choice") ? load_relevant(entry["choice"], catalog) : pref.features;
       p.scenarios.emplace(scenario, std::move(pref));
     }
     out.people_.push_back(std::move(p));

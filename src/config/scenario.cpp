@@ -25,13 +25,6 @@ bool RelevantFeatures::matches(const std::string& type, const std::string& textu
   return type_ok && texture_ok;
 }
 
-bool RelevantFeatures::has_type(const std::string& type) const {
-  return std::find(types.begin(), types.end(), type) != types.end();
-}
-
-bool RelevantFeatures::has_texture(const std::string& texture) const {
-  return all_textures || std::find(textures.begin(), textures.end(), texture) != textures.end();
-}
 
 std::vector<Feature> candidates(const ObjectRule& rule) {
   if (!rule.pairs.empty()) return rule.pairs;
@@ -317,10 +310,11 @@ Scenario Scenario::for_participant(const std::string& who, const ParticipantPref
   PLGA_CHECK(personal, "for_participant is for personalised scenarios");
   Scenario s = *this;
   s.participant = who;
+  s.preference = theirs.answer;
   s.relevant = theirs.features;
   std::vector<Feature> preferred, unpreferred;
   for (const auto& t : pool.types)
-    for (const auto& x : pool.textures) (theirs.features.matches(t, x) ? preferred : unpreferred).push_back({t, x});
+    for (const auto& x : pool.textures) (theirs.choice.matches(t, x) ? preferred : unpreferred).push_back({t, x});
   for (auto* split : {&s.train, &s.test})
     for (auto& context : *split)
       for (auto& rule : context.objects) {
@@ -329,7 +323,7 @@ Scenario Scenario::for_participant(const std::string& who, const ParticipantPref
         if (rule.pairs.empty())
           throw UserError(theirs.where + ": participant '" + who + "' leaves no " + rule.personal +
                           " object in the pool of " + file.string() + " (context '" + context.name + "', " +
-                          rule.where + "); their features must match some of the pool and not all of it");
+                          rule.where + "); their choice must match some of the pool and not all of it");
       }
   return s;
 }

@@ -47,14 +47,16 @@ struct RelevantFeatures {
   std::vector<std::string> textures;
   bool all_textures = false;
   bool matches(const std::string& type, const std::string& texture) const;
-  bool has_type(const std::string& type) const;
-  bool has_texture(const std::string& texture) const;
 };
 
 /// One simulated participant's side of a personalised scenario (assets/participants/).
 struct ParticipantPreference {
   std::string answer;         ///< the preference in their own words (what active PLGA is told)
   RelevantFeatures features;  ///< what they tick as relevant (active LGA; their ground truth)
+  /// What their words single out in the scenario's pool (the target they want, the thing they avoid).
+  /// Ticked types and textures combine every type with every texture, so a participant who ticks "red" for
+  /// their tomato and "blue" for their plate would otherwise also want a red plate.
+  RelevantFeatures choice;
   std::string where;
 };
 

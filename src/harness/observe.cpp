@@ -1,5 +1,7 @@
 #include "harness/observe.hpp"
 
+#include "abstraction/relevance.hpp"
+
 namespace plga::harness {
 
 Observation observe(render::Renderer& renderer, const Scene& scene, const Workspace& workspace) {

@@ -6,7 +6,6 @@
 
 #include <opencv2/core.hpp>
 
-#include "abstraction/methods.hpp"
 #include "perception/captioner.hpp"
 #include "render/renderer.hpp"
 

@@ -19,12 +19,7 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 
 // the policy's 36 x 72 input: the mask of the relevant features, or the RGB image for GCBC
 cv::Mat policy_input(const Observation& o, const Scene& scene, bool mask, const RelevantFeatures& relevant) {
-  if (mask) {
-    FeatureSet keep;
-    for (const auto& f : o.caption.features())
-      if (relevant.matches(f.type, f.texture)) keep.push_back(f);
-    return perception::instantiate(o.segmentation, scene, keep).small;
-  }
+  if (mask) return perception::instantiate(o.segmentation, scene, abstraction::keep(o.caption.features(), relevant)).small;
   cv::Mat small;
   cv::resize(o.rgb, small, cv::Size(72, 36), 0, 0, cv::INTER_AREA);
   return small;
@@ -48,8 +43,10 @@ nlohmann::json trial_json(const Trial& t) {
 
 }  // namespace
 
-TrainEvalResult train_eval(const Scenario& scenario, const TrainEvalConfig& config, lm::LanguageModel& model,
-                           abstraction::Human* human) {
+namespace {
+
+TrainEvalResult run(const Scenario& scenario, const TrainEvalConfig& config, lm::LanguageModel& model,
+                    abstraction::Human* human) {
   TrainEvalResult r;
   const Catalog& catalog = Catalog::standard();
   const auto env = envs::make_env(scenario, catalog);
@@ -144,9 +141,32 @@ TrainEvalResult train_eval(const Scenario& scenario, const TrainEvalConfig& conf
                           {"final_loss", r.train.final_loss}}},
               {"tests", test_json},
               {"success_rate", r.success_rate},
-              {"seconds", {{"demos", r.seconds.demos}, {"render", r.seconds.render}, {"lm", r.seconds.lm},
-                           {"train", r.seconds.train}, {"eval", r.seconds.eval}}}};
+              {"error", nullptr}};
   if (config.rollout_demos) r.record["demo_rollouts"] = demo_json;
+  return r;
+}
+
+}  // namespace
+
+TrainEvalResult train_eval(const Scenario& scenario, const TrainEvalConfig& config, lm::LanguageModel& model,
+                           abstraction::Human* human) {
+  TrainEvalResult r;
+  try {
+    r = run(scenario, config, model, human);
+  } catch (const std::exception& e) {  // a work item that cannot finish is a recorded failure, never a crash
+    r = TrainEvalResult{};
+    r.record = {{"scenario", scenario.name},
+                {"participant", scenario.participant},
+                {"family", scenario.family},
+                {"method", abstraction::name_of(config.method)},
+                {"seed", config.seed},
+                {"lm", {{"backend", model.backend()}, {"model", model.model()}}},
+                {"success_rate", 0.0},
+                {"error", e.what()}};
+    r.error = e.what();
+  }
+  r.timing = {{"demos", r.seconds.demos}, {"render", r.seconds.render}, {"lm", r.seconds.lm},
+              {"train", r.seconds.train}, {"eval", r.seconds.eval}};
   return r;
 }
 

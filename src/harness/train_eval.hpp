@@ -45,11 +45,14 @@ struct TrainEvalResult {
   int demos_ok = 0, demos = 0;       ///< oracle demonstrations that succeeded
   double success_rate = 0.0;         ///< over the test states
   std::string weights_sha256;
+  std::string error;  ///< "" unless a stage threw
   policy::TrainReport train;
   StageSeconds seconds;
-  /// The record: everything above but the images. Timings sit under "seconds", the only field that
-  /// differs between two runs of the same item.
+  /// The record: everything above but the images and the timings, byte-identical for the same item. A
+  /// stage that throws (a language model or cache that fails hard, a command GCBC cannot embed) leaves a
+  /// record with success_rate 0 and `error` saying why.
   nlohmann::json record;
+  nlohmann::json timing;  ///< wall seconds per stage: demos, render, lm, train, eval
 };
 
 TrainEvalResult train_eval(const Scenario& scenario, const TrainEvalConfig& config, lm::LanguageModel& model,

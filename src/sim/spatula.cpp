@@ -131,8 +131,8 @@ SweepResult Spatula::sweep(const std::vector<Eigen::Vector2d>& path, const std::
   }
   // back off a little so nothing is wedged, lift, let the bodies settle
   const Eigen::Vector2d back = front_.head<2>() - 0.02 * Eigen::Vector2d(std::cos(heading_), std::sin(heading_));
-  go({back.x(), back.y(), low}, kPushSpeed);
-  go({back.x(), back.y(), s.carry_height}, s.lift_speed);
+  if (!go({back.x(), back.y(), low}, kPushSpeed) || !go({back.x(), back.y(), s.carry_height}, s.lift_speed))
+    return finish("the spatula ran out of steps lifting");
   for (int i = 0; i < s.settle_steps && !world_.at_rest(s.rest_speed); ++i) step(watch, result);
   return finish("ok");
 }

@@ -178,18 +178,26 @@ std::vector<int> World::contacts_of(int body) const { return contacts_of(rigid_b
 
 namespace {
 struct AnyContact : btCollisionWorld::ContactResultCallback {
+  explicit AnyContact(double distance) : within(btScalar(distance)) {}
+  btScalar within;
   bool found = false;
   btScalar addSingleResult(btManifoldPoint& point, const btCollisionObjectWrapper*, int, int,
                            const btCollisionObjectWrapper*, int, int) override {
-    if (point.getDistance() < btScalar(0.001)) found = true;
+    if (point.getDistance() < within) found = true;
     return 0;
   }
 };
 }  // namespace
 
-bool World::touching(btCollisionObject* probe, int body) const {
-  AnyContact result;
+bool World::touching(btCollisionObject* probe, int body, double within) const {
+  AnyContact result(within);
   bt_->world.contactPairTest(probe, rigid_body(body), result);
+  return result.found;
+}
+
+bool World::touching(int a, int b, double within) const {
+  AnyContact result(within);
+  bt_->world.contactPairTest(a < 0 ? bt_->table.get() : rigid_body(a), b < 0 ? bt_->table.get() : rigid_body(b), result);
   return result.found;
 }
 

@@ -53,7 +53,9 @@ class World {
   std::vector<int> contacts_of(int body) const;
   /// True when `probe` overlaps `body` now: a direct narrow-phase test, so it also works for pairs Bullet
   /// never collides (kinematic against static or scenery).
-  bool touching(btCollisionObject* probe, int body) const;
+  bool touching(btCollisionObject* probe, int body, double within = 0.001) const;
+  /// The same between two bodies of the world (-1: the table), `within` metres.
+  bool touching(int a, int b, double within) const;
 
   /// Height of the highest top surface whose bounding box overlaps the xy rectangle [lo, hi], the table
   /// counting as 0; `ignore` is left out (the held body). Used to slow down before touching.

@@ -4,6 +4,8 @@
 
 #include <set>
 
+#include "abstraction/preference.hpp"
+#include "abstraction/relevance.hpp"
 #include "config/participants.hpp"
 #include "envs/demos.hpp"
 #include "support.hpp"
@@ -46,23 +48,18 @@ double language_only_success(const Scenario& s) {
   return double(ok) / n;
 }
 
-plga::FeatureSet language_abstraction(const Scenario& s, const plga::Scene& scene) {
-  plga::FeatureSet out;
-  for (const auto& o : scene.objects)
-    if (s.language_relevant.matches(o.type, o.texture)) out.push_back({o.type, o.texture});
-  return plga::normalized(out);
-}
-
-// pairs of demonstrations more than kappa apart whose language-only abstractions are equal
+// pairs of demonstrations more than kappa apart whose language-only abstractions (the ground truth) are equal
 int delta_pairs(const Scenario& s) {
   const auto env = plga::envs::make_env(s, Catalog::standard());
-  const auto demos = plga::envs::make_demos(s, *env, 0);
-  int pairs = 0;
-  for (std::size_t i = 0; i < demos.size(); ++i)
-    for (std::size_t j = i + 1; j < demos.size(); ++j)
-      pairs += plga::action_distance(demos[i].action, demos[j].action) > 0.2 &&
-               language_abstraction(s, demos[i].scene) == language_abstraction(s, demos[j].scene);
-  return pairs;
+  std::vector<plga::Action> actions;
+  std::vector<plga::FeatureSet> abstractions;
+  for (const auto& d : plga::envs::make_demos(s, *env, 0)) {
+    plga::FeatureSet features;
+    for (const auto& o : d.scene.objects) features.push_back({o.type, o.texture});
+    actions.push_back(d.action);
+    abstractions.push_back(plga::abstraction::keep(plga::normalized(features), s.language_relevant));
+  }
+  return static_cast<int>(plga::abstraction::delta_pairs(actions, abstractions, 0.2).size());
 }
 
 void discriminative(const std::string& name) {
