@@ -12,5 +12,4 @@ scenarios:
     features: {types: [tomato, peach, bowl], textures: all}
   object-to-avoid:
     answer: "Keep away from the knife, I don't want it swept around."
-    features: {types: [food, sink, knife], textures: [orange, metal]}
-    choice: {types: [knife], textures: all}
+    features: {types: [food, sink, knife], textures: all}

@@ -13,5 +13,4 @@ scenarios:
     choice: {types: [plate, pallet], textures: [yellow, wooden]}
   object-to-avoid:
     answer: "Careful with the knife, it's sharp."
-    features: {types: [food, sink, knife], textures: [orange, metal]}
-    choice: {types: [knife], textures: all}
+    features: {types: [food, sink, knife], textures: all}
