@@ -35,6 +35,16 @@ std::vector<float> chw(const cv::Mat& image) {
   return out;
 }
 
+// what the work item is, first in every record
+nlohmann::json item_json(const Scenario& scenario, const TrainEvalConfig& config, lm::LanguageModel& model) {
+  return {{"scenario", scenario.name},
+          {"participant", scenario.participant},
+          {"family", scenario.family},
+          {"method", abstraction::name_of(config.method)},
+          {"seed", config.seed},
+          {"lm", {{"backend", model.backend()}, {"model", model.model()}}}};
+}
+
 nlohmann::json trial_json(const Trial& t) {
   nlohmann::json waypoints = nlohmann::json::array();
   for (const auto& w : t.action.waypoints) waypoints.push_back(to_json(w));
@@ -122,13 +132,8 @@ TrainEvalResult run(const Scenario& scenario, const TrainEvalConfig& config, lm:
   nlohmann::json test_json = nlohmann::json::array(), demo_json = nlohmann::json::array();
   for (const auto& trial : r.tests) test_json.push_back(trial_json(trial));
   for (const auto& trial : r.demo_rollouts) demo_json.push_back(trial_json(trial));
-  r.record = {{"scenario", scenario.name},
-              {"participant", scenario.participant},
-              {"family", scenario.family},
-              {"method", abstraction::name_of(config.method)},
-              {"seed", config.seed},
-              {"lm", {{"backend", model.backend()}, {"model", model.model()}}},
-              {"human", human ? nlohmann::json(human->name()) : nlohmann::json(nullptr)},
+  r.record = item_json(scenario, config, model);
+  r.record.update({{"human", human ? nlohmann::json(human->name()) : nlohmann::json(nullptr)},
               {"demos", {{"count", r.demos}, {"oracle_succeeded", r.demos_ok}}},
               {"abstraction", abstraction::to_json(r.abstraction)},
               {"policy", {{"input", mask ? "mask" : "rgb+text"},
@@ -141,7 +146,7 @@ TrainEvalResult run(const Scenario& scenario, const TrainEvalConfig& config, lm:
                           {"final_loss", r.train.final_loss}}},
               {"tests", test_json},
               {"success_rate", r.success_rate},
-              {"error", nullptr}};
+              {"error", nullptr}});
   if (config.rollout_demos) r.record["demo_rollouts"] = demo_json;
   return r;
 }
@@ -155,14 +160,8 @@ TrainEvalResult train_eval(const Scenario& scenario, const TrainEvalConfig& conf
     r = run(scenario, config, model, human);
   } catch (const std::exception& e) {  // a work item that cannot finish is a recorded failure, never a crash
     r = TrainEvalResult{};
-    r.record = {{"scenario", scenario.name},
-                {"participant", scenario.participant},
-                {"family", scenario.family},
-                {"method", abstraction::name_of(config.method)},
-                {"seed", config.seed},
-                {"lm", {{"backend", model.backend()}, {"model", model.model()}}},
-                {"success_rate", 0.0},
-                {"error", e.what()}};
+    r.record = item_json(scenario, config, model);
+    r.record.update({{"success_rate", 0.0}, {"error", e.what()}});
     r.error = e.what();
   }
   r.timing = {{"demos", r.seconds.demos}, {"render", r.seconds.render}, {"lm", r.seconds.lm},
