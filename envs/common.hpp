@@ -34,8 +34,8 @@ std::string fixed3(double v);
 
 namespace plga::envs {
 
-/// What a family allows of one role, per context: how many rules, whether the object must be able to move,
-/// whether it may come as a cluster (count > 1).
+/// What a family allows of one role, per context: how many objects (rules; a cluster counts once), whether
+/// the object must be able to move, whether it may come as a cluster (count > 1).
 struct RoleRule {
   std::string role;
   int min = 0, max = 1000;
