@@ -34,6 +34,7 @@ Inference infer_preference(lm::LanguageModel& model, const lm::PromptTemplates& 
     return out;
   }
   out.hypotheses = reply.list->items;
+  out.normalised = reply.list->normalised;
   out.entropy_bits = lm::entropy_bits(reply.list->scores());
   std::size_t best = 0;  // the first of equal scores
   for (std::size_t i = 1; i < out.hypotheses.size(); ++i)
@@ -55,6 +56,7 @@ nlohmann::json to_json(const Inference& inf) {
           {"entropy_bits", inf.entropy_bits},
           {"top", inf.top},
           {"top_score", inf.top_score},
+          {"normalised", inf.normalised},
           {"failure", inf.failure},
           {"asks", inf.record.asks},
           {"cache_keys", inf.record.cache_keys},

@@ -30,6 +30,7 @@ struct Inference {
   double entropy_bits = 0.0;
   std::string top;       ///< the most likely preference (the first of equals)
   double top_score = 0.0;
+  bool normalised = false;  ///< the reply's scores did not sum to 1 and were rescaled
   std::string failure;   ///< "" when the model gave a readable distribution
   lm::AskRecord record;
 };

@@ -9,10 +9,11 @@
 #include "cli/lm_backends.hpp"
 #include "core/error.hpp"
 #include "core/io.hpp"
+#include "abstraction/preference.hpp"
 #include "envs/demos.hpp"
+#include "harness/observe.hpp"
 #include "lm/ask.hpp"
 #include "lm/prompts.hpp"
-#include "perception/captioner.hpp"
 #include "render/renderer.hpp"
 
 namespace plga::cli {
@@ -49,18 +50,6 @@ std::pair<std::vector<std::string>, std::vector<std::string>> candidates_of(cons
   return {types, textures};
 }
 
-// multiset intersection and differences of two phrase lists
-lm::PreferenceQuery compare(const std::string& rule, std::vector<std::string> a, std::vector<std::string> b) {
-  lm::PreferenceQuery q;
-  q.rule = rule;
-  std::sort(a.begin(), a.end());
-  std::sort(b.begin(), b.end());
-  std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(q.intersection));
-  std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(q.scene1_only));
-  std::set_difference(b.begin(), b.end(), a.begin(), a.end(), std::back_inserter(q.scene2_only));
-  return q;
-}
-
 std::string fixed(double v, int digits = 2) {
   std::ostringstream s;
   s << std::fixed << std::setprecision(digits) << v;
@@ -89,33 +78,25 @@ nlohmann::json evaluate(const Scenario& scenario, lm::LanguageModel& model, rend
     const auto scenes = envs::demo_scenes(scenario, 0);
     const Scene& a = scenes.front();
     const Scene& b = scenes[static_cast<std::size_t>(scenario.demos_per_context)];
-    auto words = [&](const Scene& scene) {
-      const auto frame = renderer.render(scene);
-      return perception::phrases(perception::caption(frame.segmentation, scene, renderer.camera()),
-                                 scenario.settings.workspace);
-    };
-    const auto query = compare(scenario.command, words(a), words(b));
-    const auto answer = lm::ask_preferences(model, prompts.preference_request(query));
-    tally.add(answer.record);
+    auto words = [&](const Scene& scene) { return harness::observe(renderer, scene, scenario.settings.workspace).phrases; };
+    const abstraction::Inference inference =
+        abstraction::infer_preference(model, prompts, scenario.command, words(a), words(b));
+    tally.add(inference.record);
     nlohmann::json hypotheses = nlohmann::json::array();
-    if (answer.list) {
-      auto best = answer.list->items.front();
-      for (const auto& item : answer.list->items) {
-        hypotheses.push_back({item.first, item.second});
-        if (item.second > best.second) best = item;
-      }
-      preference = best.first;
-      out["top_preference"] = best.first;
-      out["top_score"] = best.second;
-      out["entropy_bits"] = lm::entropy_bits(answer.list->scores());
-      out["normalised"] = answer.list->normalised;
+    for (const auto& [text, score] : inference.hypotheses) hypotheses.push_back({text, score});
+    if (inference.failure.empty()) {
+      preference = inference.top;
+      out["top_preference"] = inference.top;
+      out["top_score"] = inference.top_score;
+      out["entropy_bits"] = inference.entropy_bits;
+      out["normalised"] = inference.normalised;
     } else {
       ++tally.failures;
-      out["preference_failure"] = answer.record.failure;
+      out["preference_failure"] = inference.record.failure;
     }
     out["hypotheses"] = hypotheses;
-    out["scene1_only"] = query.scene1_only;
-    out["scene2_only"] = query.scene2_only;
+    out["scene1_only"] = inference.query.scene1_only;
+    out["scene2_only"] = inference.query.scene2_only;
   }
 
   // abstraction questions, per candidate, without (LGA) and with (PLGA) the preference found
