@@ -7,7 +7,8 @@
 
 namespace plga::cli {
 
-Args::Args(const std::string& command, const std::vector<std::string>& argv, const std::vector<std::string>& flags)
+Args::Args(const std::string& command, const std::vector<std::string>& argv, const std::vector<std::string>& flags,
+           const std::vector<std::string>& switches)
     : command_(command) {
   for (std::size_t i = 0; i < argv.size(); ++i) {
     const std::string& a = argv[i];
@@ -17,6 +18,11 @@ Args::Args(const std::string& command, const std::vector<std::string>& argv, con
     }
     std::string flag = a.substr(2), value;
     const auto eq = flag.find('=');
+    if (std::find(switches.begin(), switches.end(), flag) != switches.end()) {
+      if (values_.count(flag)) throw UserError(command_ + ": --" + flag + " is given twice");
+      values_[flag] = "";
+      continue;
+    }
     if (eq != std::string::npos) {
       value = flag.substr(eq + 1);
       flag = flag.substr(0, eq);
@@ -28,6 +34,7 @@ Args::Args(const std::string& command, const std::vector<std::string>& argv, con
     if (std::find(flags.begin(), flags.end(), flag) == flags.end()) {
       std::vector<std::string> dashed;
       for (const auto& f : flags) dashed.push_back("--" + f);
+      for (const auto& f : switches) dashed.push_back("--" + f);
       const std::string hint = closest_match("--" + flag, dashed);
       throw UserError(command_ + ": unknown option --" + flag + (hint.empty() ? "" : " (did you mean " + hint + "?)") +
                       "; allowed: " + join_allowed(dashed));

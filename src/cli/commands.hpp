@@ -19,6 +19,9 @@ int catalog_command(const std::vector<std::string>& argv);
 int cache_command(const std::vector<std::string>& argv);
 int lm_command(const std::vector<std::string>& argv);
 int data_command(const std::vector<std::string>& argv);
+int run_command(const std::vector<std::string>& argv);
+int merge_command(const std::vector<std::string>& argv);
+int check_command(const std::vector<std::string>& argv);
 
 /// The effective-config block saved with every output: command, scenario with defaults, seed, build.
 nlohmann::json output_context(const std::string& command, const Scenario& scenario, std::uint64_t seed,

@@ -11,6 +11,16 @@ namespace {
 constexpr const char* kUsage = R"(plga-bench: Preference-Conditioned Language-Guided Abstraction benchmark
 
 usage:
+  plga-bench run EXPERIMENT [--out DIR] [--workers N] [--seeds N|A,B|A-B] [--shard K/N] [--retry-failed]
+      an experiment file (bench/*.yaml): every scenario x method x seed (x participant) on N worker
+      processes, resumable (rerun the same command after Ctrl-C or a kill); then records.jsonl,
+      summary.csv/json, stats.csv, figures/ and report.md/html in DIR (default results/runs/NAME)
+  plga-bench merge DIR... --out DIR
+      join the directories of --shard runs into one, byte-identical to a single run, and report
+  plga-bench check RUN_DIR --against REFERENCE
+      exit 1, naming scenario and method, when a success rate is outside the reference's tolerance
+  plga-bench check RUN_DIR --write-reference FILE [--tolerance T]
+      make a reference from a finished run (default tolerance 0.21: one test trial in five)
   plga-bench render SCENARIO [--seed N] [--context NAME] [--features type:texture,...] [--participant P] --out DIR
       top-down RGB, segmentation, caption (feature set) and mask of one sampled scene
   plga-bench demos SCENARIO [--seed N] [--participant P] --out DIR
@@ -60,8 +70,11 @@ int main(int argc, char** argv) {
     if (command == "cache") return plga::cli::cache_command(rest);
     if (command == "lm") return plga::cli::lm_command(rest);
     if (command == "data") return plga::cli::data_command(rest);
+    if (command == "run") return plga::cli::run_command(rest);
+    if (command == "merge") return plga::cli::merge_command(rest);
+    if (command == "check") return plga::cli::check_command(rest);
     throw plga::UserError("unknown command '" + command +
-                          "'; commands: render, demos, scenarios, train-eval, catalog, lm, cache, data (see plga-bench --help)");
+                          "'; commands: run, merge, check, render, demos, scenarios, train-eval, catalog, lm, cache, data (see plga-bench --help)");
   } catch (const plga::UserError& e) {
     std::cerr << "plga-bench: " << e.what() << "\n";
     return 2;

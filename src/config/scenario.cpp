@@ -217,38 +217,9 @@ bool same_objects(const ContextSpec& a, const ContextSpec& b) {
   return true;
 }
 
-}  // namespace
-
-Scenario Scenario::load(const std::filesystem::path& file, const Catalog& catalog) {
-  const YamlView root = YamlView::load_file(file);
-  root.expect_keys({"name", "family", "command", "preference", "personal", "pool", "relevant",
-                    "language_relevant", "train", "test", "counts", "jitter", "success", "settings"});
-  Scenario s;
-  s.file = file;
-  s.name = root["name"].as_string();
-  s.family = root["family"].as_choice(known_families());
-  s.command = root["command"].as_string();
-  s.preference = root["preference"].as_string();
+// the fields an experiment may override too: counts, jitter, success and settings
+void apply_tunables(Scenario& s, const YamlView& root) {
   if (auto block = root.get("settings")) apply_settings(s.settings, *block);
-
-  if (auto personal = root.get("personal")) s.personal = personal->as_bool();
-  if (s.personal) {
-    // the ground truth is each participant's own (assets/participants/)
-    if (root.get("relevant")) root["relevant"].fail("a personalised scenario takes 'relevant' from each participant; remove it");
-    s.pool = load_relevant(root["pool"], catalog);
-    if (s.pool.all_textures) root["pool"]["textures"].fail("a pool lists its textures");
-    s.language_relevant = load_relevant(root["language_relevant"], catalog);
-  } else {
-    if (root.get("pool")) root["pool"].fail("'pool' belongs to personalised scenarios (personal: true)");
-    s.relevant = load_relevant(root["relevant"], catalog);
-    if (auto lang = root.get("language_relevant")) {
-      s.language_relevant = load_relevant(*lang, catalog);
-    } else {
-      s.language_relevant.types = s.relevant.types;
-      s.language_relevant.all_textures = true;
-    }
-  }
-
   if (auto counts = root.get("counts")) {
     counts->expect_keys({"demos_per_context", "test_states"});
     if (auto d = counts->get("demos_per_context")) {
@@ -282,6 +253,44 @@ Scenario Scenario::load(const std::filesystem::path& file, const Catalog& catalo
       if (s.family != "sweep") r->fail("path_ratio is a sweep rule; family is " + s.family);
       s.path_ratio = r->as_double();
       if (s.path_ratio < 1.0 || s.path_ratio > 10.0) r->fail("must be in [1, 10]");
+    }
+  }
+
+}
+
+}  // namespace
+
+Scenario Scenario::load(const std::filesystem::path& file, const Catalog& catalog, const YamlView* overrides) {
+  const YamlView root = YamlView::load_file(file);
+  root.expect_keys({"name", "family", "command", "preference", "personal", "pool", "relevant",
+                    "language_relevant", "train", "test", "counts", "jitter", "success", "settings"});
+  Scenario s;
+  s.file = file;
+  s.name = root["name"].as_string();
+  s.family = root["family"].as_choice(known_families());
+  s.command = root["command"].as_string();
+  s.preference = root["preference"].as_string();
+  // before the contexts: their layouts depend on the workspace and the jitter
+  apply_tunables(s, root);
+  if (overrides) {
+    overrides->expect_keys({"counts", "jitter", "success", "settings"});
+    apply_tunables(s, *overrides);
+  }
+  if (auto personal = root.get("personal")) s.personal = personal->as_bool();
+  if (s.personal) {
+    // the ground truth is each participant's own (assets/participants/)
+    if (root.get("relevant")) root["relevant"].fail("a personalised scenario takes 'relevant' from each participant; remove it");
+    s.pool = load_relevant(root["pool"], catalog);
+    if (s.pool.all_textures) root["pool"]["textures"].fail("a pool lists its textures");
+    s.language_relevant = load_relevant(root["language_relevant"], catalog);
+  } else {
+    if (root.get("pool")) root["pool"].fail("'pool' belongs to personalised scenarios (personal: true)");
+    s.relevant = load_relevant(root["relevant"], catalog);
+    if (auto lang = root.get("language_relevant")) {
+      s.language_relevant = load_relevant(*lang, catalog);
+    } else {
+      s.language_relevant.types = s.relevant.types;
+      s.language_relevant.all_textures = true;
     }
   }
 

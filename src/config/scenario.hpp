@@ -14,6 +14,8 @@
 
 namespace plga {
 
+class YamlView;
+
 /// How one object of a context is drawn: a type, a texture and a slot, each uniformly from its list.
 /// In a personalised scenario a rule may instead say `type: preferred` or `type: unpreferred`: the
 /// (type, texture) pair is then drawn from the scenario's pool, split by the participant's preference.
@@ -88,7 +90,9 @@ struct Scenario {
   Scenario for_participant(const std::string& who, const ParticipantPreference& theirs) const;
 
   /// Strictly load a scenario; every problem is a UserError with file:line:col and what is allowed.
-  static Scenario load(const std::filesystem::path& file, const Catalog& catalog);
+  /// `overrides` (an experiment's block, with its own file:line in messages) may set counts, jitter,
+  /// success and settings, applied over the file's values before the contexts are laid out.
+  static Scenario load(const std::filesystem::path& file, const Catalog& catalog, const YamlView* overrides = nullptr);
   const ContextSpec& context(const std::string& name) const;  ///< train or test; UserError if unknown
 };
 
@@ -96,7 +100,6 @@ struct Scenario {
 const std::vector<std::string>& known_families();
 const std::vector<std::string>& known_roles();
 
-class YamlView;
 /// A {types, textures} block (types may be `all` with `except: [...]`; textures may be `all`).
 RelevantFeatures load_relevant(const YamlView& block, const Catalog& catalog);
 

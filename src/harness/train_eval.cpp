@@ -69,6 +69,7 @@ TrainEvalResult run(const Scenario& scenario, const TrainEvalConfig& config, lm:
 
   t = Clock::now();
   render::Renderer renderer(catalog, scenario.settings.render, scenario.settings.workspace);
+  r.renderer = renderer.gl_description();
   std::vector<Observation> seen;
   std::vector<abstraction::DemoView> views;
   for (const Demo& d : demos) {

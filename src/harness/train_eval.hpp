@@ -46,6 +46,7 @@ struct TrainEvalResult {
   double success_rate = 0.0;         ///< over the test states
   std::string weights_sha256;
   std::string error;  ///< "" unless a stage threw
+  std::string renderer;  ///< the OpenGL renderer string (machine-dependent, so not in the record)
   policy::TrainReport train;
   StageSeconds seconds;
   /// The record: everything above but the images and the timings, byte-identical for the same item. A

@@ -1,0 +1,111 @@
+// plga-bench run EXPERIMENT [--out DIR] [--workers N] [--seeds S] [--shard K/N] [--retry-failed]
+// plga-bench merge DIR... --out DIR
+// plga-bench check RUN_DIR --against REFERENCE | --write-reference FILE [--tolerance T]
+#include <iomanip>
+#include <iostream>
+
+#include <unistd.h>
+
+#include "cli/args.hpp"
+#include "cli/commands.hpp"
+#include "core/error.hpp"
+#include "core/io.hpp"
+#include "harness/results.hpp"
+#include "harness/runner.hpp"
+
+namespace plga::cli {
+namespace fs = std::filesystem;
+
+namespace {
+
+void print_summary(const harness::Aggregate& a, const fs::path& out) {
+  std::cout << "success (mean +- SE over items):\n";
+  for (const harness::Cell& c : a.cells)
+    std::cout << "  " << std::left << std::setw(18) << c.scenario << std::setw(13) << c.method << std::right << std::fixed
+              << std::setprecision(2) << c.mean << " +- " << c.se << "  (n " << c.rates.size()
+              << (c.errors ? ", " + std::to_string(c.errors) + " errors" : "") << ")\n";
+  int failed = 0;
+  for (const auto& r : a.records) failed += !r.value("error", nlohmann::json(nullptr)).is_null();
+  if (failed) std::cout << "warning: " << failed << " items failed with an error; they count as 0 success (see the report)\n";
+  std::cout << "report: " << (out / "report.html").string() << " (and report.md, summary.csv, stats.csv, figures/)\n";
+}
+
+}  // namespace
+
+int run_command(const std::vector<std::string>& argv) {
+  const Args args("run", argv, {"out", "workers", "seeds", "shard"}, {"retry-failed"});
+  harness::ExperimentOverrides overrides;
+  if (auto s = args.get("seeds")) overrides.seeds = harness::parse_seeds(*s, "--seeds");
+  if (args.get("workers")) {
+    const auto w = args.get_u64("workers", 0);
+    if (w < 1 || w > 256) throw UserError("--workers must be in 1..256, got " + std::to_string(w));
+    overrides.workers = static_cast<int>(w);
+  }
+  const harness::Experiment experiment = harness::load_experiment(args.one_positional("experiment file"), overrides);
+  harness::RunOptions options;
+  options.out = args.get("out").value_or("results/runs/" + experiment.name);
+  if (auto s = args.get("shard")) options.shard = harness::parse_shard(*s);
+  options.retry_failed = args.has("retry-failed");
+  options.progress_bar = ::isatty(STDERR_FILENO) == 1;
+  const harness::RunOutcome r = harness::run_experiment(experiment, options, std::cerr);
+  std::cerr << "ran " << r.ran << " items (" << r.failed << " failed) in " << std::fixed << std::setprecision(1)
+            << r.wall_seconds << " s on " << r.workers << " workers; " << r.reused << " were already complete\n";
+  if (r.interrupted) {
+    std::cerr << "interrupted: " << r.reused + r.ran << " of " << r.planned
+              << " items are complete and kept; run the same command again to finish the rest\n";
+    return 130;
+  }
+  if (!r.complete) {
+    std::cout << "shard " << options.shard.text() << " complete in " << options.out.string()
+              << "; when every shard has finished: plga-bench merge DIR... --out DIR\n";
+    return 0;
+  }
+  const harness::Aggregate a = harness::aggregate(options.out);
+  harness::write_results(options.out, a);
+  print_summary(a, options.out);
+  return 0;
+}
+
+int merge_command(const std::vector<std::string>& argv) {
+  const Args args("merge", argv, {"out"});
+  std::vector<fs::path> inputs(args.positional().begin(), args.positional().end());
+  const fs::path out = args.require("out");
+  const std::size_t have = harness::merge_results(inputs, out);
+  const harness::Aggregate a = harness::aggregate(out);  // UserError naming what is missing
+  harness::write_results(out, a);
+  std::cout << "merged " << inputs.size() << " directories: " << have << " items in " << out.string() << "\n";
+  print_summary(a, out);
+  return 0;
+}
+
+int check_command(const std::vector<std::string>& argv) {
+  const Args args("check", argv, {"against", "write-reference", "tolerance"});
+  const fs::path run = args.one_positional("results directory");
+  if (auto file = args.get("write-reference")) {
+    if (args.get("against")) throw UserError("check: give --against or --write-reference, not both");
+    double tolerance = 0.21;
+    if (auto t = args.get("tolerance")) {
+      try {
+        tolerance = std::stod(*t);
+      } catch (const std::exception&) {
+        throw UserError("--tolerance must be a number in [0, 1], got '" + *t + "'");
+      }
+    }
+    write_json_atomic(*file, harness::make_reference(run, tolerance));
+    std::cout << "reference written to " << *file << " (tolerance " << tolerance << ")\n";
+    return 0;
+  }
+  if (args.get("tolerance")) throw UserError("check: --tolerance goes with --write-reference (a reference states its own)");
+  const fs::path reference = args.require("against");
+  const std::vector<std::string> problems = harness::check_against(run, reference);
+  if (problems.empty()) {
+    std::cout << "check passed: " << run.string() << " matches " << reference.string() << "\n";
+    return 0;
+  }
+  std::cout << "check FAILED: " << problems.size() << " problem" << (problems.size() == 1 ? "" : "s") << " against "
+            << reference.string() << "\n";
+  for (const auto& p : problems) std::cout << "  " << p << "\n";
+  return 1;
+}
+
+}  // namespace plga::cli

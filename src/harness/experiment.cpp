@@ -1,0 +1,305 @@
+#include "harness/experiment.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include "config/participants.hpp"
+#include "config/yaml_reader.hpp"
+#include "core/error.hpp"
+#include "core/io.hpp"
+
+namespace plga::harness {
+namespace fs = std::filesystem;
+
+std::string WorkItem::id() const {
+  return scenario + (participant.empty() ? "" : "." + participant) + "." + abstraction::name_of(method) + ".s" +
+         std::to_string(seed);
+}
+
+namespace {
+
+std::uint64_t parse_u64(const std::string& text, const std::string& what) {
+  std::size_t used = 0;
+  try {
+    if (!text.empty() && std::isdigit(static_cast<unsigned char>(text[0]))) {
+      const unsigned long long n = std::stoull(text, &used);
+      if (used == text.size()) return n;
+    }
+  } catch (const std::exception&) {
+  }
+  throw UserError(what + ": '" + text + "' is not a non-negative integer");
+}
+
+std::vector<std::uint64_t> checked_seeds(std::vector<std::uint64_t> seeds, const std::string& what) {
+  if (seeds.empty()) throw UserError(what + ": the seed list is empty; give at least one seed (e.g. 3 for seeds 0, 1, 2)");
+  std::set<std::uint64_t> seen;
+  for (auto s : seeds)
+    if (!seen.insert(s).second) throw UserError(what + ": seed " + std::to_string(s) + " is listed twice");
+  return seeds;
+}
+
+std::vector<std::uint64_t> load_seeds(const YamlView& v) {
+  if (v.is_scalar()) {
+    const int n = v.as_int();
+    if (n < 1 || n > 10000) v.fail("a seed count must be in 1..10000 (seeds 0..n-1), or give a list");
+    std::vector<std::uint64_t> seeds(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) seeds[static_cast<std::size_t>(i)] = static_cast<std::uint64_t>(i);
+    return seeds;
+  }
+  std::vector<std::uint64_t> seeds;
+  for (const auto& s : v.items()) {
+    const int n = s.as_int();
+    if (n < 0) s.fail("a seed is a non-negative integer");
+    seeds.push_back(static_cast<std::uint64_t>(n));
+  }
+  return checked_seeds(seeds, v.where() + ": field '" + v.path() + "'");
+}
+
+lm::BackendSpec load_lm(const YamlView& v) {
+  v.expect_keys({"backend", "model", "base_url", "api_key_env", "timeout", "retries", "cache", "cache_mode"});
+  lm::BackendSpec spec;
+  spec.backend = v["backend"].as_choice(lm::known_backends());
+  for (auto [key, field] : {std::pair{"model", &spec.model}, {"base_url", &spec.base_url}, {"api_key_env", &spec.api_key_env}})
+    if (auto x = v.get(key)) {
+      if (spec.backend != "openai") x->fail("belongs to the openai backend, not '" + spec.backend + "'");
+      *field = x->as_string();
+    }
+  if (auto x = v.get("timeout")) {
+    spec.timeout_s = x->as_double();
+    if (!(*spec.timeout_s > 0)) x->fail("must be a positive number of seconds");
+  }
+  if (auto x = v.get("retries")) {
+    spec.retries = x->as_int();
+    if (*spec.retries < 0 || *spec.retries > 100) x->fail("must be in 0..100");
+  }
+  if (auto x = v.get("cache")) spec.cache = (fs::path(v.file()).parent_path() / x->as_string()).lexically_normal().string();
+  if (auto x = v.get("cache_mode")) {
+    if (spec.cache.empty()) x->fail("needs 'cache' (a response cache file or directory)");
+    spec.cache_mode = lm::parse_cache_mode(x->as_choice({"read_write", "replay", "off"}));
+  }
+  return spec;
+}
+
+void load_train(policy::TrainSettings& t, const YamlView& v) {
+  v.expect_keys({"epochs", "batch", "learning_rate", "threads"});
+  if (auto x = v.get("epochs")) t.epochs = x->as_int();
+  if (auto x = v.get("batch")) t.batch = x->as_int();
+  if (auto x = v.get("learning_rate")) t.learning_rate = x->as_double();
+  if (auto x = v.get("threads")) t.threads = x->as_int();
+  try {
+    t.validate();
+  } catch (const UserError& e) {
+    v.fail(e.what());
+  }
+}
+
+void load_abstraction(abstraction::AbstractionSettings& a, const YamlView& v) {
+  v.expect_keys({"kappa", "epsilon"});
+  if (auto x = v.get("kappa")) {
+    a.kappa = x->as_double();
+    if (!(a.kappa >= 0 && a.kappa <= 10)) x->fail("must be in [0, 10] m");
+  }
+  if (auto x = v.get("epsilon")) {
+    a.epsilon = x->as_double();
+    if (!(a.epsilon >= 0 && a.epsilon <= 64)) x->fail("must be in [0, 64] bits");
+  }
+}
+
+// a name from scenario_dir (ripe -> DIR/ripe.yaml) or a path relative to the experiment file
+fs::path scenario_path(const YamlView& v, const fs::path& base, const fs::path& scenario_dir) {
+  const std::string text = v.as_string();
+  const fs::path path = text.ends_with(".yaml") ? base / text : scenario_dir / (text + ".yaml");
+  if (fs::is_regular_file(path)) return path;
+  std::vector<std::string> known;
+  if (fs::is_directory(scenario_dir))
+    for (const auto& e : fs::directory_iterator(scenario_dir))
+      if (e.path().extension() == ".yaml") known.push_back(e.path().stem().string());
+  std::sort(known.begin(), known.end());
+  v.fail("scenario '" + text + "' is not known (no file " + path.string() + ")" + did_you_mean(closest_match(text, known)) +
+         "; allowed: " + join_allowed(known) + ", or a path ending in .yaml");
+}
+
+std::vector<std::string> participant_names() {
+  std::vector<std::string> names;
+  for (const auto& p : Participants::standard().all()) names.push_back(p.name);
+  return names;
+}
+
+}  // namespace
+
+std::vector<std::uint64_t> parse_seeds(const std::string& text, const std::string& what) {
+  std::vector<std::uint64_t> seeds;
+  if (const auto dash = text.find('-'); dash != std::string::npos) {
+    const auto lo = parse_u64(text.substr(0, dash), what), hi = parse_u64(text.substr(dash + 1), what);
+    if (hi < lo || hi - lo >= 10000) throw UserError(what + ": range '" + text + "' must be LOW-HIGH with at most 10000 seeds");
+    for (auto s = lo; s <= hi; ++s) seeds.push_back(s);
+  } else if (text.find(',') != std::string::npos) {
+    std::size_t start = 0;
+    while (start <= text.size()) {
+      const std::size_t comma = std::min(text.find(',', start), text.size());
+      seeds.push_back(parse_u64(text.substr(start, comma - start), what));
+      start = comma + 1;
+    }
+  } else {
+    const auto n = parse_u64(text, what);
+    if (n > 10000) throw UserError(what + ": a seed count must be in 1..10000");
+    for (std::uint64_t s = 0; s < n; ++s) seeds.push_back(s);
+  }
+  return checked_seeds(seeds, what);
+}
+
+Experiment load_experiment(const fs::path& file, const ExperimentOverrides& overrides) {
+  const YamlView root = YamlView::load_file(file);
+  root.expect_keys({"name", "description", "scenario_dir", "lm", "human", "workers", "seeds", "train", "abstraction",
+                    "runs", "overrides"});
+  const Catalog& catalog = Catalog::standard();
+  const fs::path base = file.parent_path();
+  Experiment x;
+  x.file = file;
+  x.name = root["name"].as_string();
+  if (x.name.empty() || !std::all_of(x.name.begin(), x.name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
+      }))
+    root["name"].fail("'" + x.name + "' must be letters, digits, '-', '_' or '.' (it names the results directory)");
+  if (auto d = root.get("description")) x.description = d->as_string();
+  if (auto v = root.get("lm")) x.lm = load_lm(*v);
+  if (auto v = root.get("human")) x.human = v->as_choice({"simulated", "tty"});
+  if (auto v = root.get("workers")) {
+    x.workers = v->as_int();
+    if (x.workers < 0 || x.workers > 256) v->fail("must be in 0..256 (0: one per core)");
+  }
+  x.seeds = load_seeds(root["seeds"]);
+  if (auto v = root.get("train")) load_train(x.train, *v);
+  if (auto v = root.get("abstraction")) load_abstraction(x.abstraction, *v);
+  if (overrides.seeds) x.seeds = *overrides.seeds;
+  if (overrides.workers) x.workers = *overrides.workers;
+  if (x.human == "tty" && x.workers != 1)
+    root["human"].fail("a person at the terminal answers one item at a time: set workers: 1 (or --workers 1)");
+
+  const fs::path scenario_dir = root.get("scenario_dir") ? base / root["scenario_dir"].as_string() : base / ".." / "scenarios";
+  std::map<std::string, YamlView> scenario_overrides;
+  if (auto v = root.get("overrides"))
+    for (const auto& [name, block] : v->entries()) scenario_overrides.emplace(name, block);
+
+  const YamlView runs = root["runs"];
+  if (runs.items().empty()) runs.fail("expected at least one run (scenarios and methods)");
+  std::set<std::string> used_overrides;
+  std::set<std::pair<std::string, std::string>> seen;
+  for (const YamlView& run : runs.items()) {
+    run.expect_keys({"scenarios", "methods", "participants"});
+    std::vector<abstraction::Method> methods;
+    const YamlView method_list = run["methods"];
+    for (const auto& m : method_list.is_sequence() ? method_list.items() : std::vector<YamlView>{method_list})
+      methods.push_back(abstraction::parse_method(m.as_choice(abstraction::method_names())));
+    if (methods.empty()) method_list.fail("expected at least one method; allowed: " + join_allowed(abstraction::method_names()));
+    const YamlView scenario_list = run["scenarios"];
+    const auto scenario_items = scenario_list.is_sequence() ? scenario_list.items() : std::vector<YamlView>{scenario_list};
+    if (scenario_items.empty()) scenario_list.fail("expected at least one scenario");
+    for (const YamlView& entry : scenario_items) {
+      const fs::path path = scenario_path(entry, base, scenario_dir);
+      const std::string stem = path.stem().string();
+      const auto over = scenario_overrides.find(stem);
+      ScenarioRun r;
+      r.scenario = Scenario::load(path, catalog, over == scenario_overrides.end() ? nullptr : &over->second);
+      if (over != scenario_overrides.end()) used_overrides.insert(stem);
+      r.methods = methods;
+      for (auto m : methods)
+        if (!seen.insert({r.scenario.name, abstraction::name_of(m)}).second)
+          entry.fail("scenario '" + r.scenario.name + "' with method '" + abstraction::name_of(m) + "' is listed twice");
+      if (auto p = run.get("participants")) {
+        if (!r.scenario.personal)
+          p->fail("scenario '" + r.scenario.name + "' is generic; participants belong to personalised scenarios (give them a run of their own)");
+        const auto names = participant_names();
+        if (p->is_scalar() && p->as_string() == "all") {
+          r.participants = names;
+        } else {
+          for (const auto& who : p->items()) r.participants.push_back(who.as_choice(names));
+          if (r.participants.empty()) p->fail("expected at least one participant, or 'all'");
+        }
+      } else if (r.scenario.personal) {
+        r.participants = participant_names();  // every simulated participant, as the paper's user study
+      }
+      for (const auto& who : r.participants) {
+        try {
+          (void)for_participant(r.scenario, Participants::standard(), who);
+        } catch (const UserError& e) {
+          entry.fail("participant '" + who + "': " + e.what());
+        }
+      }
+      x.runs.push_back(std::move(r));
+    }
+  }
+  for (const auto& [name, block] : scenario_overrides)
+    if (!used_overrides.count(name)) block.fail("overrides scenario '" + name + "', which no run uses");
+  if (x.items().empty()) root.fail("the experiment has no work items");
+  return x;
+}
+
+std::vector<WorkItem> Experiment::items() const {
+  std::vector<WorkItem> out;
+  for (const ScenarioRun& r : runs) {
+    const std::vector<std::string> who = r.participants.empty() ? std::vector<std::string>{""} : r.participants;
+    for (const auto& p : who)
+      for (auto m : r.methods)
+        for (auto s : seeds) {
+          WorkItem w;
+          w.index = out.size();
+          w.scenario = r.scenario.name;
+          w.participant = p;
+          w.method = m;
+          w.seed = s;
+          out.push_back(w);
+        }
+  }
+  return out;
+}
+
+Scenario Experiment::scenario_for(const WorkItem& item) const {
+  for (const ScenarioRun& r : runs)
+    if (r.scenario.name == item.scenario)
+      return item.participant.empty() ? r.scenario : for_participant(r.scenario, Participants::standard(), item.participant);
+  throw InternalError("work item " + item.id() + " names a scenario the experiment does not have");
+}
+
+nlohmann::json Experiment::item_config(const WorkItem& item) const {
+  const Scenario s = scenario_for(item);
+  nlohmann::json assets = {{"catalog", file_sha256(Catalog::standard().file())}};
+  if (!item.participant.empty()) assets["participant"] = file_sha256(Participants::standard().get(item.participant).file);
+  return {{"scenario", plga::to_json(s)},
+          {"method", abstraction::name_of(item.method)},
+          {"seed", item.seed},
+          {"lm", lm::to_json(lm)},
+          {"human", human},
+          {"train", {{"epochs", train.epochs}, {"batch", train.batch}, {"learning_rate", train.learning_rate}, {"threads", train.threads}}},
+          {"abstraction", {{"kappa", abstraction.kappa}, {"epsilon", abstraction.epsilon}}},
+          {"assets", assets}};
+}
+
+nlohmann::json Experiment::to_json() const {
+  nlohmann::json run_list = nlohmann::json::array(), item_list = nlohmann::json::array();
+  for (const ScenarioRun& r : runs) {
+    nlohmann::json methods = nlohmann::json::array();
+    for (auto m : r.methods) methods.push_back(abstraction::name_of(m));
+    run_list.push_back({{"scenario", r.scenario.name},
+                        {"file", r.scenario.file.lexically_normal().string()},
+                        {"personal", r.scenario.personal},
+                        {"family", r.scenario.family},
+                        {"methods", methods},
+                        {"participants", r.participants}});
+  }
+  for (const WorkItem& w : items())
+    item_list.push_back({{"id", w.id()}, {"scenario", w.scenario}, {"participant", w.participant},
+                         {"method", abstraction::name_of(w.method)}, {"seed", w.seed}});
+  return {{"name", name},
+          {"description", description},
+          {"file", file.lexically_normal().string()},
+          {"lm", lm::to_json(lm)},
+          {"human", human},
+          {"seeds", seeds},
+          {"train", {{"epochs", train.epochs}, {"batch", train.batch}, {"learning_rate", train.learning_rate}, {"threads", train.threads}}},
+          {"abstraction", {{"kappa", abstraction.kappa}, {"epsilon", abstraction.epsilon}}},
+          {"runs", run_list},
+          {"items", item_list}};
+}
+
+}  // namespace plga::harness

@@ -1,0 +1,75 @@
+#pragma once
+// An experiment file (bench/*.yaml): which scenarios, methods, seeds and participants to run, with which
+// language model, human and training settings. Loaded strictly and checked completely before any work
+// starts; it expands into work items, each deterministic on its own.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "abstraction/methods.hpp"
+#include "config/scenario.hpp"
+#include "lm/backends.hpp"
+#include "policy/policy.hpp"
+
+namespace plga::harness {
+
+/// One scenario x method x seed (x participant): the unit that runs, is recorded and resumes.
+struct WorkItem {
+  std::size_t index = 0;    ///< position in the experiment's order (scenario, participant, method, seed)
+  std::string scenario;     ///< scenario name
+  std::string participant;  ///< "" for a generic scenario
+  abstraction::Method method = abstraction::Method::plga;
+  std::uint64_t seed = 0;
+  /// "ripe.plga.s0", "favorite-food.p01.active-plga.s2": file names and record keys
+  std::string id() const;
+};
+
+/// One `runs:` entry after loading: a scenario (experiment overrides applied) and what to run on it.
+struct ScenarioRun {
+  Scenario scenario;
+  std::vector<abstraction::Method> methods;
+  std::vector<std::string> participants;  ///< personalised scenarios only; never empty for them
+};
+
+struct Experiment {
+  std::filesystem::path file;
+  std::string name;  ///< the results go to results/runs/NAME by default
+  std::string description;
+  lm::BackendSpec lm;
+  std::string human = "simulated";  ///< simulated (assets/participants) or tty (a person; needs one worker)
+  int workers = 0;                  ///< 0: one per core
+  std::vector<std::uint64_t> seeds;
+  policy::TrainSettings train;
+  abstraction::AbstractionSettings abstraction;
+  std::vector<ScenarioRun> runs;
+
+  /// Every work item, in the canonical order that records.jsonl and the summaries follow.
+  std::vector<WorkItem> items() const;
+  /// The scenario as the item's participant sees it.
+  Scenario scenario_for(const WorkItem& item) const;
+  /// Everything that decides an item's result, as JSON: the effective scenario, the method, the seed, the
+  /// language model, the human, the training and abstraction settings. Its SHA-256 is kept in the item's
+  /// record; a rerun reuses a record only when they match.
+  nlohmann::json item_config(const WorkItem& item) const;
+  /// The effective experiment, defaults included, with its item list: saved as experiment.json.
+  nlohmann::json to_json() const;
+};
+
+/// What the command line may change in an experiment.
+struct ExperimentOverrides {
+  std::optional<std::vector<std::uint64_t>> seeds;
+  std::optional<int> workers;
+};
+
+/// Load and check an experiment; every problem is a UserError naming file:line:col, the field and what is
+/// allowed: unknown scenarios, methods, backends and participants, an empty seed list, bad settings.
+Experiment load_experiment(const std::filesystem::path& file, const ExperimentOverrides& overrides = {});
+
+/// "3" (seeds 0, 1, 2), "0,4,7" or "10-19": for --seeds. UserError naming `what` otherwise.
+std::vector<std::uint64_t> parse_seeds(const std::string& text, const std::string& what);
+
+}  // namespace plga::harness

@@ -1,0 +1,375 @@
+#include "harness/results.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/io.hpp"
+#include "harness/report.hpp"
+
+namespace plga::harness {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace results_layout {
+fs::path record(const fs::path& out, const std::string& id) { return out / "items" / (id + ".json"); }
+fs::path timing(const fs::path& out, const std::string& id) { return out / "items" / (id + ".timing.json"); }
+fs::path image(const fs::path& out, const std::string& id, const std::string& what) {
+  return out / "images" / (id + "." + what + ".png");
+}
+}  // namespace results_layout
+
+nlohmann::json failed_record(const WorkItem& item, const std::string& error) {
+  return {{"scenario", item.scenario}, {"participant", item.participant}, {"method", abstraction::name_of(item.method)},
+          {"seed", item.seed},         {"tests", nlohmann::json::array()}, {"success_rate", 0.0},
+          {"error", error}};
+}
+
+const Cell* Aggregate::cell(const std::string& scenario, const std::string& method) const {
+  for (const Cell& c : cells)
+    if (c.scenario == scenario && c.method == method) return &c;
+  return nullptr;
+}
+
+namespace {
+
+nlohmann::json read_json(const fs::path& file, const std::string& what) {
+  const nlohmann::json j = nlohmann::json::parse(read_text_file(file, what), nullptr, false);
+  if (j.is_discarded()) throw UserError(file.string() + " is not valid JSON (" + what + ")");
+  return j;
+}
+
+// numbers in CSV and text: fixed digits, so the bytes do not depend on the platform's shortest repr
+std::string fixed(double v, int digits = 4) {
+  if (std::isnan(v)) return "";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+bool has_error(const nlohmann::json& record) { return !record.value("error", nlohmann::json(nullptr)).is_null(); }
+
+std::vector<double> sample(const Cell* c) { return c ? c->rates : std::vector<double>{}; }
+
+void add_test(std::vector<TestRow>& rows, const std::string& family, const std::string& scenario, const std::string& a,
+              const std::string& b, const std::vector<double>& xa, const std::vector<double>& xb) {
+  TestRow t;
+  t.family = family;
+  t.scenario = scenario;
+  t.a = a;
+  t.b = b;
+  t.n_a = xa.size();
+  t.n_b = xb.size();
+  t.mean_a = stats::mean(xa);
+  t.mean_b = stats::mean(xb);
+  t.test = stats::welch_greater(xa, xb);
+  rows.push_back(t);
+}
+
+std::vector<std::string> sorted_set(const std::set<std::string>& s) { return {s.begin(), s.end()}; }
+
+}  // namespace
+
+Aggregate aggregate(const fs::path& out) {
+  Aggregate a;
+  a.experiment = read_json(out / "experiment.json", "experiment");
+  std::vector<std::string> missing;
+  for (const auto& item : a.experiment["items"]) {
+    const std::string id = item["id"];
+    const fs::path record = results_layout::record(out, id);
+    if (!fs::exists(record)) {
+      missing.push_back(id);
+      continue;
+    }
+    a.records.push_back(read_json(record, "record"));
+    const fs::path timing = results_layout::timing(out, id);
+    a.timings.push_back(fs::exists(timing) ? read_json(timing, "timing") : nlohmann::json(nullptr));
+  }
+  if (!missing.empty())
+    throw UserError(out.string() + " is missing " + std::to_string(missing.size()) + " of " +
+                    std::to_string(a.experiment["items"].size()) + " items (first: " + missing.front() +
+                    "); run the experiment (or the missing shards) again, or merge the shard directories");
+
+  // cells, in run order
+  for (const auto& run : a.experiment["runs"])
+    for (const auto& method : run["methods"]) {
+      Cell c;
+      c.scenario = run["scenario"];
+      c.method = method;
+      c.family = run["family"];
+      c.personal = run["personal"];
+      a.cells.push_back(c);
+    }
+  const auto& items = a.experiment["items"];
+  for (std::size_t i = 0; i < a.records.size(); ++i) {
+    const nlohmann::json& r = a.records[i];
+    Cell* c = const_cast<Cell*>(a.cell(items[i]["scenario"], items[i]["method"]));
+    if (!c) throw InternalError("item without a cell: " + items[i]["id"].get<std::string>());
+    c->rates.push_back(r.value("success_rate", 0.0));
+    c->errors += has_error(r);
+    for (const auto& t : r.value("tests", nlohmann::json::array())) {
+      ++c->trials;
+      c->successes += t.value("success", false);
+    }
+    if (r.contains("abstraction")) {
+      const auto& ab = r["abstraction"];
+      if (ab.contains("inference") && ab["inference"].is_object()) c->entropies.push_back(ab["inference"]["entropy_bits"]);
+      if (ab.value("asked_human", false)) {
+        ++c->asked;
+        c->words.push_back(ab.value("words_typed", 0));
+        c->ticks.push_back(ab.value("features_ticked", 0));
+      }
+    }
+  }
+  for (Cell& c : a.cells) {
+    c.mean = stats::mean(c.rates);
+    c.se = stats::standard_error(c.rates);
+    c.wilson = stats::wilson(c.successes, c.trials);
+  }
+
+  // tests: PLGA > LGA per generic scenario; the personalised comparisons; the entropy gap
+  std::vector<double> generic_entropy, personal_entropy;
+  for (const auto& run : a.experiment["runs"]) {
+    const std::string s = run["scenario"];
+    if (!run["personal"]) {
+      if (a.cell(s, "plga") && a.cell(s, "lga")) add_test(a.tests, "generic: plga > lga", s, "plga", "lga", sample(a.cell(s, "plga")), sample(a.cell(s, "lga")));
+    } else {
+      for (auto [x, y] : {std::pair{"active-plga", "plga"}, {"active-plga", "lga"}, {"plga", "lga"}})
+        if (a.cell(s, x) && a.cell(s, y)) add_test(a.tests, std::string("personalised: ") + x + " > " + y, s, x, y, sample(a.cell(s, x)), sample(a.cell(s, y)));
+    }
+    if (const Cell* p = a.cell(s, "plga"); p && !p->entropies.empty())
+      (run["personal"] ? personal_entropy : generic_entropy).push_back(stats::mean(p->entropies));
+  }
+  if (!generic_entropy.empty() || !personal_entropy.empty())
+    add_test(a.tests, "entropy: personalised > generic", "(per-scenario mean, plga)", "personalised", "generic", personal_entropy, generic_entropy);
+  std::map<std::string, std::vector<std::size_t>> families;
+  for (std::size_t i = 0; i < a.tests.size(); ++i) families[a.tests[i].family].push_back(i);
+  for (const auto& [family, rows] : families) {
+    std::vector<double> p;
+    for (auto i : rows) p.push_back(a.tests[i].test.p);
+    const std::vector<double> adjusted = stats::holm(p);
+    for (std::size_t k = 0; k < rows.size(); ++k) a.tests[rows[k]].p_holm = adjusted[k];
+  }
+
+  // context and timing
+  std::set<std::string> revisions, builds, renderers, hosts, models;
+  const char* stages[] = {"demos", "render", "lm", "train", "eval", "total"};
+  std::map<std::string, double> totals;
+  std::size_t timed = 0;
+  for (const auto& t : a.timings) {
+    if (t.is_null()) continue;
+    ++timed;
+    revisions.insert(t["build"].value("git_revision", "unknown"));
+    builds.insert(t["build"].value("build_type", "unknown"));
+    if (!t.value("renderer", "").empty()) renderers.insert(t["renderer"]);
+    hosts.insert(t.value("host", "unknown"));
+    for (const char* s : stages) totals[s] += t["seconds"].value(s, 0.0);
+  }
+  std::set<int> workers;
+  double wall_seconds = 0;
+  std::size_t invocations = 0;
+  if (fs::exists(out / "runs.jsonl")) {
+    std::istringstream lines(read_text_file(out / "runs.jsonl", "run log"));
+    for (std::string line; std::getline(lines, line);) {
+      const json run = json::parse(line, nullptr, false);
+      if (run.is_discarded() || run.value("ran", 0) == 0) continue;  // a torn line, or a rerun with nothing left
+      ++invocations;
+      workers.insert(run.value("workers", 0));
+      wall_seconds += run.value("wall_seconds", 0.0);
+    }
+  }
+  for (const auto& r : a.records)
+    if (r.contains("lm")) models.insert(r["lm"].value("backend", "") + "/" + r["lm"].value("model", ""));
+  a.timing = {{"items_timed", timed}};
+  for (const char* s : stages)
+    a.timing[s] = {{"total_s", totals[s]}, {"mean_s", timed ? totals[s] / static_cast<double>(timed) : 0.0}};
+  a.context = {{"schema_version", kRecordSchemaVersion},
+               {"experiment", a.experiment["name"]},
+               {"git_revisions", sorted_set(revisions)},
+               {"build_types", sorted_set(builds)},
+               {"renderers", sorted_set(renderers)},
+               {"language_models", sorted_set(models)},
+               {"lm", a.experiment["lm"]},
+               {"human", a.experiment["human"]},
+               {"hosts", sorted_set(hosts)},
+               {"workers", workers},
+               {"invocations", invocations},
+               {"wall_seconds", wall_seconds},
+               {"item_seconds", totals["total"]},
+               {"items", a.records.size()}};
+  return a;
+}
+
+void write_results(const fs::path& out, const Aggregate& a) {
+  std::string records, timings;
+  for (const auto& r : a.records) records += r.dump() + "\n";
+  for (const auto& t : a.timings) timings += t.dump() + "\n";
+  write_file_atomic(out / "records.jsonl", records);
+  write_file_atomic(out / "timing.jsonl", timings);
+
+  std::ostringstream csv;
+  csv << "scenario,kind,family,method,n,errors,trials,successes,mean,se,wilson_low,wilson_high,entropy_bits,asked,words_typed,features_ticked\n";
+  nlohmann::json rows = nlohmann::json::array();
+  for (const Cell& c : a.cells) {
+    const double entropy = c.entropies.empty() ? NAN : stats::mean(c.entropies);
+    const double words = c.words.empty() ? NAN : stats::mean(c.words), ticks = c.ticks.empty() ? NAN : stats::mean(c.ticks);
+    csv << c.scenario << "," << (c.personal ? "personalised" : "generic") << "," << c.family << "," << c.method << ","
+        << c.rates.size() << "," << c.errors << "," << c.trials << "," << c.successes << "," << fixed(c.mean) << ","
+        << fixed(c.se) << "," << fixed(c.wilson.low) << "," << fixed(c.wilson.high) << "," << fixed(entropy) << ","
+        << c.asked << "," << fixed(words, 2) << "," << fixed(ticks, 2) << "\n";
+    rows.push_back({{"scenario", c.scenario}, {"kind", c.personal ? "personalised" : "generic"}, {"family", c.family},
+                    {"method", c.method}, {"n", c.rates.size()}, {"errors", c.errors}, {"trials", c.trials},
+                    {"successes", c.successes}, {"mean", c.mean}, {"se", c.se}, {"wilson_low", c.wilson.low},
+                    {"wilson_high", c.wilson.high}, {"entropy_bits", number(entropy)}, {"asked", c.asked},
+                    {"words_typed", number(words)}, {"features_ticked", number(ticks)}, {"rates", c.rates}});
+  }
+  write_file_atomic(out / "summary.csv", csv.str());
+  write_json_atomic(out / "summary.json", {{"schema_version", kRecordSchemaVersion}, {"experiment", a.experiment["name"]},
+                                           {"context", a.context}, {"timing", a.timing}, {"cells", rows}});
+
+  std::ostringstream st;
+  st << "family,scenario,a,b,n_a,n_b,mean_a,mean_b,t,df,p,p_holm,note\n";
+  for (const TestRow& t : a.tests)
+    st << t.family << "," << t.scenario << "," << t.a << "," << t.b << "," << t.n_a << "," << t.n_b << "," << fixed(t.mean_a)
+       << "," << fixed(t.mean_b) << "," << fixed(t.test.t) << "," << fixed(t.test.df, 2) << "," << fixed(t.test.p, 5) << ","
+       << fixed(t.p_holm, 5) << "," << t.test.note << "\n";
+  // effort: what each active method asked of the participants (the paper's user study measured NASA-TLX)
+  for (const auto& run : a.experiment["runs"]) {
+    const Cell* ap = a.cell(run["scenario"], "active-plga");
+    const Cell* al = a.cell(run["scenario"], "active-lga");
+    if (!ap || !al) continue;
+    st << "effort: active-plga words typed vs active-lga features ticked," << run["scenario"].get<std::string>()
+       << ",active-plga,active-lga," << ap->rates.size() << "," << al->rates.size() << ","
+       << fixed(ap->words.empty() ? 0.0 : stats::mean(ap->words) * ap->asked / double(ap->rates.size()), 2) << ","
+       << fixed(al->ticks.empty() ? 0.0 : stats::mean(al->ticks) * al->asked / double(al->rates.size()), 2) << ",,,,,"
+       << "per item; active-plga asked in " << ap->asked << " of " << ap->rates.size() << " items and active-lga in "
+       << al->asked << " of " << al->rates.size() << "; different units: no test\n";
+  }
+  write_file_atomic(out / "stats.csv", st.str());
+  write_report(out, a);
+}
+
+std::size_t merge_results(const std::vector<fs::path>& inputs, const fs::path& out) {
+  if (inputs.empty()) throw UserError("merge: give the shard directories to join");
+  nlohmann::json experiment;
+  fs::path first;
+  for (const fs::path& in : inputs) {
+    if (!fs::exists(in / "experiment.json"))
+      throw UserError("merge: " + in.string() + " has no experiment.json; is it a results directory of plga-bench run?");
+    nlohmann::json e = read_json(in / "experiment.json", "experiment");
+    if (experiment.is_null()) {
+      experiment = e;
+      first = in;
+    } else if (e != experiment) {
+      throw UserError("merge: " + in.string() + " holds experiment '" + e.value("name", "?") + "' with settings or items that differ from " +
+                      first.string() + " ('" + experiment.value("name", "?") + "'); only shards of one experiment can be merged");
+    }
+  }
+  ensure_output_dir(out);
+  if (fs::exists(out / "experiment.json") && read_json(out / "experiment.json", "experiment") != experiment)
+    throw UserError("merge: " + out.string() + " holds a different experiment; give another --out");
+  ensure_output_dir(out / "items");
+  ensure_output_dir(out / "images");
+  write_json_atomic(out / "experiment.json", experiment);
+  std::size_t have = 0;
+  std::string runs_log;
+  for (const auto& item : experiment["items"]) {
+    const std::string id = item["id"];
+    std::optional<nlohmann::json> chosen;
+    for (const fs::path& in : inputs) {
+      const fs::path record = results_layout::record(in, id);
+      if (!fs::exists(record)) continue;
+      nlohmann::json r = read_json(record, "record");
+      if (chosen && r != *chosen)
+        throw UserError("merge: " + id + " has two different records (" + record.string() + " and another input); rerun that item in one place");
+      if (!chosen) {
+        chosen = r;
+        if (fs::equivalent(in, out)) continue;
+        write_json_atomic(results_layout::record(out, id), r);
+        if (fs::exists(results_layout::timing(in, id)))
+          write_json_atomic(results_layout::timing(out, id), read_json(results_layout::timing(in, id), "timing"));
+        for (const char* what : {"obs", "input", "action"})
+          if (fs::exists(results_layout::image(in, id, what)))
+            fs::copy_file(results_layout::image(in, id, what), results_layout::image(out, id, what), fs::copy_options::overwrite_existing);
+      }
+    }
+    have += chosen.has_value();
+  }
+  for (const fs::path& in : inputs)
+    if (!fs::equivalent(in, out) && fs::exists(in / "runs.jsonl")) runs_log += read_text_file(in / "runs.jsonl", "run log");
+  if (!runs_log.empty()) {
+    if (fs::exists(out / "runs.jsonl")) runs_log = read_text_file(out / "runs.jsonl", "run log") + runs_log;
+    write_file_atomic(out / "runs.jsonl", runs_log);
+  }
+  return have;
+}
+
+nlohmann::json make_reference(const fs::path& out, double tolerance) {
+  if (!(tolerance >= 0 && tolerance <= 1)) throw UserError("--tolerance must be in [0, 1], got " + fixed(tolerance));
+  const nlohmann::json summary = read_json(out / "summary.json", "summary");
+  nlohmann::json cells = nlohmann::json::array();
+  double total = 0;
+  for (const auto& c : summary["cells"]) {
+    cells.push_back({{"scenario", c["scenario"]}, {"method", c["method"]}, {"success", c["mean"]}, {"n", c["n"]}});
+    total += c["mean"].get<double>();
+  }
+  const double overall = cells.empty() ? 0.0 : total / static_cast<double>(cells.size());
+  return {{"schema_version", kRecordSchemaVersion},
+          {"experiment", summary["experiment"]},
+          {"tolerance", tolerance},
+          // one flipped trial per cell passes the per-cell tolerance; a broad slide shows in the mean of all cells
+          {"overall", {{"success", overall}, {"tolerance", std::min(tolerance, 0.05)}}},
+          {"made_from", {{"git_revisions", summary["context"]["git_revisions"]}, {"hosts", summary["context"]["hosts"]},
+                         {"language_models", summary["context"]["language_models"]}}},
+          {"cells", cells}};
+}
+
+std::vector<std::string> check_against(const fs::path& out, const fs::path& reference) {
+  if (!fs::exists(out / "summary.json"))
+    throw UserError("check: " + (out / "summary.json").string() + " does not exist; is " + out.string() + " a finished run?");
+  const nlohmann::json summary = read_json(out / "summary.json", "summary");
+  const nlohmann::json ref = read_json(reference, "reference");
+  for (const char* key : {"experiment", "tolerance", "cells"})
+    if (!ref.contains(key)) throw UserError("check: " + reference.string() + " has no field '" + key + "'; is it a reference written by plga-bench check --write-reference?");
+  if (ref["experiment"] != summary["experiment"])
+    throw UserError("check: " + reference.string() + " is a reference for experiment '" + ref["experiment"].get<std::string>() +
+                    "', but " + out.string() + " ran '" + summary["experiment"].get<std::string>() + "'");
+  const double default_tolerance = ref["tolerance"];
+  std::vector<std::string> problems;
+  for (const auto& want : ref["cells"]) {
+    const std::string s = want["scenario"], m = want["method"];
+    const double tolerance = want.value("tolerance", default_tolerance), expected = want["success"];
+    const nlohmann::json* got = nullptr;
+    for (const auto& c : summary["cells"])
+      if (c["scenario"] == s && c["method"] == m) got = &c;
+    if (!got) {
+      problems.push_back(s + " " + m + ": missing from the run (the reference expects success " + fixed(expected, 2) + ")");
+      continue;
+    }
+    const double actual = (*got)["mean"];
+    if (std::abs(actual - expected) > tolerance + 1e-9)
+      problems.push_back(s + " " + m + ": success " + fixed(actual, 2) + ", reference " + fixed(expected, 2) + " +- " +
+                         fixed(tolerance, 2) + (actual < expected ? " (regression)" : " (better: update the reference)"));
+    if ((*got).value("errors", 0) > 0)
+      problems.push_back(s + " " + m + ": " + std::to_string((*got)["errors"].get<int>()) + " item(s) failed with an error (see records.jsonl)");
+  }
+  if (ref.contains("overall") && !summary["cells"].empty()) {
+    double total = 0;
+    for (const auto& c : summary["cells"]) total += c["mean"].get<double>();
+    const double actual = total / static_cast<double>(summary["cells"].size()), expected = ref["overall"]["success"];
+    const double tolerance = ref["overall"]["tolerance"];
+    if (std::abs(actual - expected) > tolerance + 1e-9)
+      problems.push_back("overall: mean success over all cells " + fixed(actual, 3) + ", reference " + fixed(expected, 3) +
+                         " +- " + fixed(tolerance, 3) + (actual < expected ? " (regression)" : " (better: update the reference)"));
+  }
+  return problems;
+}
+
+}  // namespace plga::harness

@@ -1,0 +1,82 @@
+#pragma once
+// A results directory after its items ran: aggregation into records.jsonl, summary.csv/json and stats.csv,
+// the figures and the report; merging shard directories; the regression check against a reference.
+// Every file but the context blocks and timing.jsonl is byte-identical for the same items, however they
+// were scheduled, sharded or resumed. The schema is docs/results.md.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "harness/experiment.hpp"
+#include "harness/stats.hpp"
+
+namespace plga::harness {
+
+/// Version of the record, summary and stats schemas (docs/results.md); bumped on any incompatible change.
+inline constexpr int kRecordSchemaVersion = 1;
+
+namespace results_layout {
+std::filesystem::path record(const std::filesystem::path& out, const std::string& id);
+std::filesystem::path timing(const std::filesystem::path& out, const std::string& id);
+std::filesystem::path image(const std::filesystem::path& out, const std::string& id, const std::string& what);
+}  // namespace results_layout
+
+/// The record of an item that could not run at all (no model, a dead worker): success 0 and why.
+nlohmann::json failed_record(const WorkItem& item, const std::string& error);
+
+/// One scenario x method over its seeds (and participants).
+struct Cell {
+  std::string scenario, method, family;
+  bool personal = false;
+  std::vector<double> rates;  ///< per item, in item order
+  int errors = 0, trials = 0, successes = 0;
+  double mean = 0, se = 0;
+  stats::Interval wilson{0, 1};
+  std::vector<double> entropies;  ///< items whose method inferred a preference
+  int asked = 0;                  ///< items that asked the human
+  std::vector<double> words, ticks;
+};
+
+/// One hypothesis test of stats.csv; `family` groups the tests Holm corrects together.
+struct TestRow {
+  std::string family, scenario, a, b;
+  std::size_t n_a = 0, n_b = 0;
+  double mean_a = 0, mean_b = 0;
+  stats::TTest test;
+  double p_holm = 0;
+};
+
+struct Aggregate {
+  nlohmann::json experiment;   ///< experiment.json
+  std::vector<nlohmann::json> records, timings;  ///< in item order; a missing timing is null
+  std::vector<Cell> cells;     ///< in run order, methods in the run's order
+  std::vector<TestRow> tests;
+  nlohmann::json context;      ///< schema, git revisions, build types, renderers, hosts, LM, workers, wall time
+  nlohmann::json timing;       ///< seconds per stage: total and mean per item
+  const Cell* cell(const std::string& scenario, const std::string& method) const;
+};
+
+/// Read OUT (experiment.json, every item's record and timing, runs.jsonl); UserError naming the missing items
+/// if incomplete. The context's wall time is the sum over the invocations (runs.jsonl) that ran items.
+Aggregate aggregate(const std::filesystem::path& out);
+
+/// Write records.jsonl, timing.jsonl, summary.csv, summary.json, stats.csv, figures/*.png, report.md and
+/// report.html into OUT.
+void write_results(const std::filesystem::path& out, const Aggregate& results);
+
+/// Copy the items of shard directories into OUT (refusing different experiments or conflicting records)
+/// and return how many items OUT has; OUT may be one of the inputs.
+std::size_t merge_results(const std::vector<std::filesystem::path>& inputs, const std::filesystem::path& out);
+
+/// The regression gate: every (scenario, method) of `reference` must be in OUT's summary.json within the
+/// reference's tolerance. Returns the problems, one line each ("ripe plga: success 0.20, reference 0.60 +-
+/// 0.21"); empty = pass. UserError for unreadable files or a reference from another experiment.
+std::vector<std::string> check_against(const std::filesystem::path& out, const std::filesystem::path& reference);
+
+/// A reference from OUT's summary: every cell's success with `tolerance`.
+nlohmann::json make_reference(const std::filesystem::path& out, double tolerance);
+
+}  // namespace plga::harness

@@ -1,0 +1,430 @@
+#include "harness/runner.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstring>
+#include <deque>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <sstream>
+
+#include <poll.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "abstraction/human.hpp"
+#include "config/participants.hpp"
+#include "core/error.hpp"
+#include "core/hash.hpp"
+#include "core/io.hpp"
+#include "harness/results.hpp"
+#include "harness/train_eval.hpp"
+#include "render/image_io.hpp"
+#include "render/sheets.hpp"
+
+namespace plga::harness {
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+Shard parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  try {
+    if (slash != std::string::npos) {
+      std::size_t a = 0, b = 0;
+      const int k = std::stoi(text.substr(0, slash), &a), n = std::stoi(text.substr(slash + 1), &b);
+      if (a == slash && b == text.size() - slash - 1 && n >= 1 && k >= 1 && k <= n) return {k, n};
+    }
+  } catch (const std::exception&) {
+  }
+  throw UserError("--shard '" + text + "' must be K/N with 1 <= K <= N (e.g. 2/8 runs the second of eight slices)");
+}
+
+std::string config_sha256(const Experiment& experiment, const WorkItem& item) {
+  return sha256_hex(experiment.item_config(item).dump());
+}
+
+namespace {
+
+volatile std::sig_atomic_t g_signals = 0;
+extern "C" void on_stop_signal(int) { g_signals = g_signals + 1; }
+
+std::string host_name() {
+  char name[256] = {};
+  return ::gethostname(name, sizeof name - 1) == 0 ? std::string(name) : std::string("unknown");
+}
+
+std::string clock_text(double seconds) {
+  const long s = static_cast<long>(seconds + 0.5);
+  std::ostringstream out;
+  if (s >= 3600) out << s / 3600 << ":" << std::setw(2) << std::setfill('0') << (s / 60) % 60;
+  else out << s / 60;
+  out << ":" << std::setw(2) << std::setfill('0') << s % 60;
+  return out.str();
+}
+
+// the first-seed, first-participant items keep pictures of test 0 for the report's panels
+bool keeps_images(const Experiment& x, const WorkItem& item) {
+  if (item.seed != x.seeds.front()) return false;
+  for (const ScenarioRun& r : x.runs)
+    if (r.scenario.name == item.scenario) return r.participants.empty() || item.participant == r.participants.front();
+  return false;
+}
+
+nlohmann::json item_header(const Experiment& x, const WorkItem& item) {
+  return {{"schema_version", kRecordSchemaVersion},
+          {"item", item.id()},
+          {"config_sha256", config_sha256(x, item)}};
+}
+
+void write_images(const fs::path& out, const WorkItem& item, const Scenario& s, const Trial& t) {
+  const render::Camera camera{s.settings.workspace, t.rgb.cols, t.rgb.rows};
+  cv::Mat input = t.input, big;
+  if (input.channels() == 1) cv::cvtColor(input, input, cv::COLOR_GRAY2RGB);
+  cv::resize(input, big, t.rgb.size(), 0, 0, cv::INTER_NEAREST);
+  render::write_png(results_layout::image(out, item.id(), "obs"), t.rgb);
+  render::write_png(results_layout::image(out, item.id(), "input"), big);
+  render::write_png(results_layout::image(out, item.id(), "action"), render::draw_action(t.rgb, camera, t.action, &t.executed, 1));
+}
+
+// one item, in a worker: the record is written last, so its presence means the item is complete
+void run_item(const Experiment& x, const WorkItem& item, const fs::path& out) {
+  const auto start = Clock::now();
+  nlohmann::json record, seconds = nlohmann::json::object();
+  std::string renderer;
+  try {
+    const Scenario s = x.scenario_for(item);
+    const auto model = lm::make_model(x.lm, &s);
+    const auto human = x.human == "tty" ? abstraction::tty_human(std::cin, std::cerr)
+                                        : abstraction::simulated_human(s, Participants::standard());
+    TrainEvalConfig config;
+    config.method = item.method;
+    config.seed = item.seed;
+    config.train = x.train;
+    config.abstraction = x.abstraction;
+    const TrainEvalResult r = train_eval(s, config, *model, human.get());
+    record = r.record;
+    seconds = r.timing;
+    renderer = r.renderer;
+    if (r.error.empty() && !r.tests.empty() && keeps_images(x, item)) write_images(out, item, s, r.tests.front());
+  } catch (const std::exception& e) {  // the model or the human could not even be made: a recorded failure
+    record = failed_record(item, e.what());
+  }
+  record.update(item_header(x, item));
+  seconds["total"] = std::chrono::duration<double>(Clock::now() - start).count();
+  write_json_atomic(results_layout::timing(out, item.id()),
+                    {{"item", item.id()}, {"seconds", seconds}, {"renderer", renderer}, {"host", host_name()},
+                     {"build", build_info()}});
+  write_json_atomic(results_layout::record(out, item.id()), record);
+}
+
+struct Worker {
+  pid_t pid = -1;
+  int to = -1, from = -1;
+  std::optional<std::size_t> item;  ///< index into the plan
+  std::string buffer;
+};
+
+[[noreturn]] void worker_main(const Experiment& x, const std::vector<WorkItem>& all, const fs::path& out, int in, int reply) {
+  // the parent decides when to stop; a terminal's Ctrl-C reaches the whole group
+  std::signal(SIGINT, SIG_IGN);
+  std::signal(SIGTERM, SIG_IGN);
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  std::string line;
+  char c = 0;
+  for (;;) {
+    const ssize_t n = ::read(in, &c, 1);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    if (c != '\n') {
+      line += c;
+      continue;
+    }
+    const std::size_t index = std::stoul(line);
+    line.clear();
+    run_item(x, all.at(index), out);
+    const std::string done = std::to_string(index) + "\n";
+    if (::write(reply, done.data(), done.size()) != static_cast<ssize_t>(done.size())) break;
+  }
+  std::cout.flush();
+  std::cerr.flush();
+  ::_exit(0);  // no static destructors: OpenGL and libtorch state belongs to this process only
+}
+
+// refuse an OUT that holds another experiment, or records of these items made with other settings
+void check_out_dir(const Experiment& x, const fs::path& out, const std::vector<WorkItem>& all) {
+  const fs::path saved = out / "experiment.json";
+  nlohmann::json before;
+  if (fs::exists(saved)) {
+    before = nlohmann::json::parse(read_text_file(saved, "experiment file"), nullptr, false);
+    if (before.is_discarded() || !before.contains("name"))
+      throw UserError(saved.string() + " is not an experiment file written by plga-bench; give another --out");
+    if (before["name"] != x.name)
+      throw UserError(out.string() + " holds results of experiment '" + before["name"].get<std::string>() + "', not '" +
+                      x.name + "'; give another --out, or remove it");
+  }
+  const nlohmann::json now = x.to_json();
+  for (const WorkItem& item : all) {
+    const fs::path record = results_layout::record(out, item.id());
+    if (!fs::exists(record)) continue;
+    const nlohmann::json r = nlohmann::json::parse(read_text_file(record, "record"), nullptr, false);
+    if (r.is_discarded()) continue;  // rerun it
+    if (r.value("config_sha256", "") == config_sha256(x, item)) continue;
+    std::string fields;
+    for (const char* key : {"lm", "human", "train", "abstraction"})
+      if (before.contains(key) && before[key] != now[key]) fields += std::string(fields.empty() ? "" : ", ") + key;
+    for (const auto& run : now["runs"])
+      for (const auto& old : before.value("runs", nlohmann::json::array()))
+        if (old["scenario"] == run["scenario"] && old.value("scenario_sha256", "") != run.value("scenario_sha256", ""))
+          fields += (fields.empty() ? "scenario " : ", scenario ") + run["scenario"].get<std::string>();
+    throw UserError(out.string() + " holds a record of " + item.id() + " made with different settings" +
+                    (fields.empty() ? std::string(" (the scenario, catalog or participant files changed)") : " (" + fields + " differ)") +
+                    "; give another --out to keep both, or remove " + out.string());
+  }
+}
+
+bool needs_run(const fs::path& out, const WorkItem& item, bool retry_failed) {
+  const fs::path record = results_layout::record(out, item.id());
+  if (!fs::exists(record)) return true;
+  const nlohmann::json r = nlohmann::json::parse(read_text_file(record, "record"), nullptr, false);
+  if (r.is_discarded()) return true;
+  return retry_failed && !r.value("error", nlohmann::json(nullptr)).is_null();
+}
+
+class Progress {
+ public:
+  Progress(std::ostream& log, bool bar, std::size_t total, std::size_t reused)
+      : log_(log), bar_(bar), total_(total), done_(reused), reused_(reused), start_(Clock::now()) {}
+
+  void finished(const WorkItem& item, const nlohmann::json& record, double seconds) {
+    ++done_;
+    ++ran_;
+    const bool failed = !record.value("error", nlohmann::json(nullptr)).is_null();
+    if (bar_) {
+      if (failed) {
+        clear();
+        log_ << "failed: " << item.id() << ": " << record["error"].get<std::string>() << "\n";
+      }
+      return;
+    }
+    log_ << "[" << done_ << "/" << total_ << "] " << item.id() << " "
+         << (failed ? "FAILED: " + record["error"].get<std::string>() : "success " + rate(record)) << " ("
+         << std::fixed << std::setprecision(1) << seconds << " s)" << std::endl;
+  }
+
+  void draw(const std::vector<std::string>& running) {
+    if (!bar_) return;
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+    const std::size_t left = total_ - done_;
+    std::string eta = "?";
+    if (ran_ > 0) eta = clock_text(elapsed / static_cast<double>(ran_) * static_cast<double>(left));
+    constexpr int width = 24;
+    const int filled = total_ ? static_cast<int>(width * done_ / total_) : width;
+    std::ostringstream text;
+    text << "[" << std::string(static_cast<std::size_t>(filled), '#') << std::string(static_cast<std::size_t>(width - filled), '-')
+         << "] " << done_ << "/" << total_ << "  elapsed " << clock_text(elapsed) << "  ETA " << eta;
+    for (std::size_t i = 0; i < running.size(); ++i) text << (i ? ", " : "  running ") << running[i];
+    std::string line = text.str();
+    if (line.size() > 150) line = line.substr(0, 147) + "...";
+    log_ << "\r\033[K" << line << std::flush;
+    drawn_ = true;
+  }
+
+  void clear() {
+    if (bar_ && drawn_) log_ << "\r\033[K" << std::flush;
+    drawn_ = false;
+  }
+
+ private:
+  static std::string rate(const nlohmann::json& record) {
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(2) << record.value("success_rate", 0.0);
+    return s.str();
+  }
+  std::ostream& log_;
+  bool bar_;
+  std::size_t total_, done_, reused_, ran_ = 0;
+  Clock::time_point start_;
+  bool drawn_ = false;
+};
+
+int core_count() {
+  const long n = ::sysconf(_SC_NPROCESSORS_ONLN);
+  return n > 0 ? static_cast<int>(n) : 1;
+}
+
+}  // namespace
+
+RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::ostream& log) {
+  const auto start = Clock::now();
+  const fs::path out = options.out;
+  const std::vector<WorkItem> all = x.items();
+  ensure_output_dir(out);
+  check_out_dir(x, out, all);
+  ensure_output_dir(out / "items");
+  ensure_output_dir(out / "images");
+  write_json_atomic(out / "experiment.json", x.to_json());
+
+  RunOutcome result;
+  std::deque<std::size_t> queue;
+  for (const WorkItem& item : all) {
+    if (!options.shard.has(item)) continue;
+    ++result.planned;
+    if (needs_run(out, item, options.retry_failed)) queue.push_back(item.index);
+    else ++result.reused;
+  }
+  const int wanted = options.workers > 0 ? options.workers : x.workers > 0 ? x.workers : core_count();
+  result.workers = std::max(1, std::min<int>(wanted, static_cast<int>(std::max<std::size_t>(queue.size(), 1))));
+  log << "experiment " << x.name << (options.shard.whole() ? "" : " shard " + options.shard.text()) << ": "
+      << result.planned << " items, " << result.reused << " already complete in " << out.string() << ", "
+      << queue.size() << " to run on " << result.workers << " worker" << (result.workers == 1 ? "" : "s") << std::endl;
+
+  g_signals = 0;
+  struct sigaction stop {};
+  stop.sa_handler = on_stop_signal;  // no SA_RESTART: poll() returns at once
+  struct sigaction old_int {}, old_term {};
+  ::sigaction(SIGINT, &stop, &old_int);
+  ::sigaction(SIGTERM, &stop, &old_term);
+  std::signal(SIGPIPE, SIG_IGN);
+
+  std::vector<Worker> workers;
+  auto spawn = [&]() {
+    int down[2], up[2];
+    if (::pipe(down) != 0 || ::pipe(up) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+    std::cout.flush();
+    std::cerr.flush();
+    log.flush();
+    const pid_t pid = ::fork();
+    if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+    if (pid == 0) {
+      for (const Worker& w : workers) {
+        ::close(w.to);
+        ::close(w.from);
+      }
+      ::close(down[1]);
+      ::close(up[0]);
+      worker_main(x, all, out, down[0], up[1]);
+    }
+    ::close(down[0]);
+    ::close(up[1]);
+    Worker w;
+    w.pid = pid;
+    w.to = down[1];
+    w.from = up[0];
+    return w;
+  };
+  for (int i = 0; i < result.workers && !queue.empty(); ++i) workers.push_back(spawn());
+
+  Progress progress(log, options.progress_bar, result.planned, result.reused);
+  std::map<std::size_t, Clock::time_point> started;
+  bool stopping = false, abandoned = false;
+  auto finish = [&](Worker& w) {
+    const WorkItem& item = all[*w.item];
+    const double seconds = std::chrono::duration<double>(Clock::now() - started[*w.item]).count();
+    const nlohmann::json record = nlohmann::json::parse(read_text_file(results_layout::record(out, item.id()), "record"));
+    ++result.ran;
+    if (!record.value("error", nlohmann::json(nullptr)).is_null()) ++result.failed;
+    progress.finished(item, record, seconds);
+    w.item.reset();
+  };
+
+  for (;;) {
+    if (g_signals >= 1 && !stopping) {
+      stopping = true;
+      progress.clear();
+      log << "stopping: no new items; waiting for the running ones (Ctrl-C again abandons them)" << std::endl;
+    }
+    if (g_signals >= 2) {
+      abandoned = true;
+      for (Worker& w : workers) ::kill(w.pid, SIGKILL);
+      break;
+    }
+    for (Worker& w : workers) {
+      if (w.item || stopping || queue.empty() || w.pid < 0) continue;
+      const std::size_t index = queue.front();
+      queue.pop_front();
+      const std::string line = std::to_string(index) + "\n";
+      if (::write(w.to, line.data(), line.size()) == static_cast<ssize_t>(line.size())) {
+        w.item = index;
+        started[index] = Clock::now();
+      } else {
+        queue.push_front(index);  // the worker is gone; poll() reports it below
+      }
+    }
+    std::vector<std::string> running;
+    std::vector<pollfd> fds;
+    for (Worker& w : workers)
+      if (w.pid >= 0) {
+        fds.push_back({w.from, POLLIN, 0});
+        if (w.item) running.push_back(all[*w.item].id());
+      }
+    if (running.empty() && (queue.empty() || stopping)) break;
+    progress.draw(running);
+    const int ready = ::poll(fds.data(), fds.size(), 500);
+    if (ready < 0 && errno == EINTR) continue;
+    for (std::size_t k = 0, i = 0; i < workers.size(); ++i) {
+      Worker& w = workers[i];
+      if (w.pid < 0) continue;
+      const pollfd& p = fds[k++];
+      if (!(p.revents & (POLLIN | POLLHUP | POLLERR))) continue;
+      char buf[256];
+      const ssize_t n = ::read(w.from, buf, sizeof buf);
+      if (n > 0) {
+        w.buffer.append(buf, static_cast<std::size_t>(n));
+        for (std::size_t nl; (nl = w.buffer.find('\n')) != std::string::npos;) {
+          w.buffer.erase(0, nl + 1);
+          if (w.item) finish(w);
+        }
+        continue;
+      }
+      // the worker died: its item becomes a recorded failure (unless we are stopping), and it is replaced
+      int status = 0;
+      ::waitpid(w.pid, &status, 0);
+      ::close(w.to);
+      ::close(w.from);
+      w.pid = -1;
+      if (w.item && !stopping) {
+        const WorkItem& item = all[*w.item];
+        const std::string why = WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")"
+                                                    : "exit status " + std::to_string(WEXITSTATUS(status));
+        nlohmann::json record = failed_record(item, "the worker process died (" + why + ") while running this item; rerun with --retry-failed to try it again");
+        record.update(item_header(x, item));
+        write_json_atomic(results_layout::record(out, item.id()), record);
+        finish(w);
+      }
+      w.item.reset();
+      if (!stopping && !queue.empty()) w = spawn();
+    }
+  }
+  progress.clear();
+  for (Worker& w : workers)
+    if (w.pid >= 0) {
+      ::close(w.to);  // end of input: an idle worker exits
+      ::close(w.from);
+      int status = 0;
+      ::waitpid(w.pid, &status, 0);
+    }
+  ::sigaction(SIGINT, &old_int, nullptr);
+  ::sigaction(SIGTERM, &old_term, nullptr);
+
+  result.interrupted = stopping || abandoned;
+  result.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  result.complete = std::none_of(all.begin(), all.end(), [&](const WorkItem& item) { return needs_run(out, item, false); });
+  std::ofstream(out / "runs.jsonl", std::ios::app)
+      << nlohmann::json{{"experiment", x.name}, {"shard", options.shard.text()}, {"workers", result.workers},
+                        {"ran", result.ran}, {"reused", result.reused}, {"failed", result.failed},
+                        {"interrupted", result.interrupted}, {"wall_seconds", result.wall_seconds},
+                        {"host", host_name()}, {"build", build_info()}}
+             .dump()
+      << "\n";
+  return result;
+}
+
+}  // namespace plga::harness

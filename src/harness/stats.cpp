@@ -1,0 +1,161 @@
+#include "harness/stats.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+
+namespace plga::harness::stats {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// Sum of squared deviations from the mean.
+double squared_deviations(const std::vector<double>& x) {
+  // a constant sample must give exactly 0: the rounded mean would otherwise leave a tiny residue, and
+  // welch_greater relies on an exact zero to detect constant groups
+  if (std::all_of(x.begin(), x.end(), [&](double v) { return v == x.front(); })) return 0.0;
+  const double m = mean(x);
+  double ss = 0.0;
+  for (const double v : x) ss += (v - m) * (v - m);
+  return ss;
+}
+
+/// Sample variance (ddof = 1); 0 for fewer than 2 values.
+double sample_variance(const std::vector<double>& x) {
+  if (x.size() < 2) return 0.0;
+  return squared_deviations(x) / static_cast<double>(x.size() - 1);
+}
+
+/// Continued fraction for I_x(a, b), evaluated with the modified Lentz method; converges fast for
+/// x < (a + 1) / (a + b + 2).
+double beta_continued_fraction(double a, double b, double x) {
+  constexpr double tiny = 1e-300;
+  constexpr double eps = 1e-16;
+  constexpr int max_terms = 10000;
+
+  // the fraction is 1 / (1 + d1 / (1 + d2 / (1 + ...))); f tracks its value, c and d the Lentz ratios
+  double c = 1.0;
+  double d = 1.0 - (a + b) * x / (a + 1.0);
+  if (std::fabs(d) < tiny) d = tiny;
+  d = 1.0 / d;
+  double f = d;
+  for (int m = 1; m <= max_terms; ++m) {
+    const double k = static_cast<double>(m);
+    for (int parity = 0; parity < 2; ++parity) {
+      const double coeff = parity == 0 ? k * (b - k) * x / ((a + 2.0 * k - 1.0) * (a + 2.0 * k))
+                                       : -(a + k) * (a + b + k) * x / ((a + 2.0 * k) * (a + 2.0 * k + 1.0));
+      d = 1.0 + coeff * d;
+      if (std::fabs(d) < tiny) d = tiny;
+      c = 1.0 + coeff / c;
+      if (std::fabs(c) < tiny) c = tiny;
+      d = 1.0 / d;
+      const double delta = c * d;
+      f *= delta;
+      if (parity == 1 && std::fabs(delta - 1.0) < eps) return f;
+    }
+  }
+  return f;  // not converged within max_terms; only reachable for extreme a, b
+}
+
+}  // namespace
+
+double mean(const std::vector<double>& x) {
+  if (x.empty()) return 0.0;
+  return std::accumulate(x.begin(), x.end(), 0.0) / static_cast<double>(x.size());
+}
+
+double sample_std(const std::vector<double>& x) { return std::sqrt(sample_variance(x)); }
+
+double population_std(const std::vector<double>& x) {
+  if (x.empty()) return 0.0;
+  return std::sqrt(squared_deviations(x) / static_cast<double>(x.size()));
+}
+
+double standard_error(const std::vector<double>& x) {
+  if (x.empty()) return 0.0;
+  return population_std(x) / std::sqrt(static_cast<double>(x.size()));
+}
+
+Interval wilson(int successes, int trials, double z) {
+  if (trials < 0 || successes < 0 || successes > trials) {
+    throw std::invalid_argument("wilson: need 0 <= successes <= trials");
+  }
+  if (trials == 0) return {0.0, 1.0};
+  const double n = static_cast<double>(trials);
+  const double p = static_cast<double>(successes) / n;
+  const double z2 = z * z;
+  const double denom = 1.0 + z2 / n;
+  const double centre = (p + z2 / (2.0 * n)) / denom;
+  const double half = z / denom * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n));
+  Interval out{std::clamp(centre - half, 0.0, 1.0), std::clamp(centre + half, 0.0, 1.0)};
+  // at the extremes the bound is exactly 0 or 1 in exact arithmetic; rounding would leave ~1e-17
+  if (successes == 0) out.low = 0.0;
+  if (successes == trials) out.high = 1.0;
+  return out;
+}
+
+double incomplete_beta(double a, double b, double x) {
+  if (std::isnan(a) || std::isnan(b) || std::isnan(x) || a <= 0.0 || b <= 0.0 || x < 0.0 || x > 1.0) return kNaN;
+  if (x == 0.0) return 0.0;
+  if (x == 1.0) return 1.0;
+  // x^a (1-x)^b / B(a, b), in logs so large a, b do not overflow
+  const double log_front =
+      a * std::log(x) + b * std::log1p(-x) - (std::lgamma(a) + std::lgamma(b) - std::lgamma(a + b));
+  const double front = std::exp(log_front);
+  // the fraction converges quickly only below the mean of the beta distribution; above it use
+  // I_x(a, b) = 1 - I_{1-x}(b, a)
+  if (x > (a + 1.0) / (a + b + 2.0)) return 1.0 - front * beta_continued_fraction(b, a, 1.0 - x) / b;
+  return front * beta_continued_fraction(a, b, x) / a;
+}
+
+double student_t_cdf(double t, double df) {
+  if (std::isnan(t) || std::isnan(df) || df <= 0.0) return kNaN;
+  if (std::isinf(t)) return t > 0.0 ? 1.0 : 0.0;
+  const double t2 = t * t;
+  if (t2 < df) {
+    // near the centre the two-sided mass I_{t^2/(df+t^2)}(1/2, df/2) is small and accurate, whereas
+    // 1 - I_{df/(df+t^2)} would cancel
+    const double central = incomplete_beta(0.5, 0.5 * df, t2 / (df + t2));
+    return t >= 0.0 ? 0.5 + 0.5 * central : 0.5 - 0.5 * central;
+  }
+  // in the tails the one-sided mass is computed directly so tiny p-values keep their precision
+  const double tail = 0.5 * incomplete_beta(0.5 * df, 0.5, df / (df + t2));
+  return t > 0.0 ? 1.0 - tail : tail;
+}
+
+TTest welch_greater(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() < 2 || b.size() < 2) return {kNaN, kNaN, kNaN, false, "needs at least 2 values per group"};
+  const double na = static_cast<double>(a.size());
+  const double nb = static_cast<double>(b.size());
+  const double sa = sample_variance(a) / na;
+  const double sb = sample_variance(b) / nb;
+  const double se2 = sa + sb;
+  if (se2 == 0.0) return {kNaN, kNaN, kNaN, false, "both groups are constant"};
+  const double t = (mean(a) - mean(b)) / std::sqrt(se2);
+  const double df = se2 * se2 / (sa * sa / (na - 1.0) + sb * sb / (nb - 1.0));
+  // upper tail by symmetry, so small p-values are not lost to 1 - (value near 1)
+  return {t, df, student_t_cdf(-t, df), true, ""};
+}
+
+std::vector<double> holm(const std::vector<double>& p) {
+  std::vector<double> adjusted(p.size(), kNaN);
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!std::isnan(p[i])) order.push_back(i);
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return p[i] < p[j]; });
+  const double m = static_cast<double>(order.size());
+  double running = 0.0;
+  for (std::size_t rank = 0; rank < order.size(); ++rank) {
+    // the running max keeps adjusted values in the same order as the raw ones (step-down monotonicity)
+    running = std::max(running, std::min(1.0, (m - static_cast<double>(rank)) * p[order[rank]]));
+    adjusted[order[rank]] = running;
+  }
+  return adjusted;
+}
+
+}  // namespace plga::harness::stats

@@ -1,0 +1,60 @@
+#include "lm/backends.hpp"
+
+#include <algorithm>
+
+#include "core/error.hpp"
+#include "lm/offline.hpp"
+#include "lm/openai.hpp"
+#include "lm/oracle.hpp"
+
+namespace plga::lm {
+
+const std::vector<std::string>& known_backends() {
+  static const std::vector<std::string> names = {"offline", "oracle", "openai"};
+  return names;
+}
+
+void validate(const BackendSpec& spec, const std::string& where) {
+  const auto& names = known_backends();
+  if (std::find(names.begin(), names.end(), spec.backend) == names.end())
+    throw UserError(where + " '" + spec.backend + "' is not known" +
+                    did_you_mean(closest_match(spec.backend, names)) + "; allowed: " + join_allowed(names));
+  if (spec.timeout_s && !(*spec.timeout_s > 0)) throw UserError(where + ": timeout must be a positive number of seconds");
+  if (spec.retries && *spec.retries < 0) throw UserError(where + ": retries must be 0 or more");
+  if (spec.backend != "openai" && (!spec.model.empty() || !spec.base_url.empty() || !spec.api_key_env.empty()))
+    throw UserError(where + ": model, base URL and API key variable belong to the openai backend, not '" + spec.backend + "'");
+}
+
+std::unique_ptr<LanguageModel> make_model(const BackendSpec& spec, const Scenario* scenario) {
+  validate(spec, "language model backend");
+  std::unique_ptr<LanguageModel> model;
+  if (spec.backend == "offline") {
+    model = std::make_unique<OfflineModel>();
+  } else if (spec.backend == "oracle") {
+    if (!scenario) throw UserError("the oracle backend answers from a scenario's ground truth: give a scenario");
+    model = std::make_unique<OracleModel>(*scenario);
+  } else {
+    OpenAiConfig config;
+    if (!spec.model.empty()) config.model = spec.model;
+    if (!spec.base_url.empty()) config.base_url = spec.base_url;
+    if (!spec.api_key_env.empty()) config.api_key_env = spec.api_key_env;
+    if (spec.timeout_s) config.request_timeout_s = *spec.timeout_s;
+    if (spec.retries) config.max_retries = *spec.retries;
+    model = std::make_unique<OpenAiModel>(config);
+  }
+  if (spec.cache.empty()) return model;
+  return std::make_unique<CachedModel>(std::move(model), spec.cache, spec.cache_mode);
+}
+
+nlohmann::json to_json(const BackendSpec& spec) {
+  nlohmann::json out = {{"backend", spec.backend}};
+  if (!spec.model.empty()) out["model"] = spec.model;
+  if (!spec.base_url.empty()) out["base_url"] = spec.base_url;
+  if (!spec.api_key_env.empty()) out["api_key_env"] = spec.api_key_env;
+  if (spec.timeout_s) out["timeout_s"] = *spec.timeout_s;
+  if (spec.retries) out["retries"] = *spec.retries;
+  if (!spec.cache.empty()) out["cache"] = {{"path", spec.cache}, {"mode", to_string(spec.cache_mode)}};
+  return out;
+}
+
+}  // namespace plga::lm

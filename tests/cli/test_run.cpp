@@ -1,0 +1,165 @@
+// plga-bench run, merge and check end to end: results that do not depend on workers, shards or
+// interruptions, refusals before any work, and the regression gate on bench/quick.yaml.
+#include <catch2/catch.hpp>
+
+#include <csignal>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "support.hpp"
+
+using Catch::Matchers::Contains;
+namespace fs = std::filesystem;
+using plga::test::read_file;
+using plga::test::run_cli;
+
+namespace {
+
+// small enough for a test: three families, two methods, two seeds, short training
+fs::path tiny_experiment(const fs::path& dir, const std::string& name = "tiny", const std::string& extra = "") {
+  return plga::test::write_file(dir / (name + ".yaml"),
+                                "name: " + name + "\nscenario_dir: " + (plga::test::source_dir() / "scenarios").string() +
+                                    "\nseeds: 2\ntrain: {epochs: 20}\n" + extra +
+                                    "runs:\n  - {scenarios: [ripe, hot, sweepable], methods: [lga, plga]}\n"
+                                    "  - {scenarios: [favorite-food], methods: [active-plga], participants: [p01, p02]}\n");
+}
+
+// the files that must be byte-identical however the items were scheduled
+const std::vector<std::string> kDeterministic = {"records.jsonl", "summary.csv", "stats.csv", "report.md",
+                                                 "figures/success_generic.png", "figures/entropy.png",
+                                                 "figures/panel_ripe.png", "figures/panel_sweepable.png"};
+
+std::string without_context(const fs::path& dir, const std::string& file) {
+  if (file != "report.md") return read_file(dir / file);
+  const std::string text = read_file(dir / file);
+  return text.substr(0, text.find("## Wall time per stage"));  // timing and context differ by design
+}
+
+int count_records(const fs::path& dir) {
+  int n = 0;
+  if (fs::exists(dir / "items"))
+    for (const auto& e : fs::directory_iterator(dir / "items"))
+      n += e.path().extension() == ".json" && e.path().string().find(".timing.") == std::string::npos;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("run: results do not depend on the worker count, and shards merge into the same bytes") {
+  const fs::path dir = plga::test::temp_dir("run-shards");
+  const fs::path x = tiny_experiment(dir);
+  const auto one = run_cli("run " + x.string() + " --workers 1 --out " + (dir / "one").string());
+  INFO(one.output);
+  REQUIRE(one.status == 0);
+  REQUIRE_THAT(one.output, Contains("[16/16] favorite-food.p02.active-plga.s1") && Contains("report: "));
+  const auto two = run_cli("run " + x.string() + " --workers 2 --out " + (dir / "two").string());
+  REQUIRE(two.status == 0);
+  const auto s1 = run_cli("run " + x.string() + " --shard 1/2 --out " + (dir / "s1").string());
+  const auto s2 = run_cli("run " + x.string() + " --shard 2/2 --workers 1 --out " + (dir / "s2").string());
+  INFO(s1.output << s2.output);
+  REQUIRE(s1.status == 0);
+  REQUIRE_THAT(s1.output, Contains("shard 1/2 complete") && Contains("plga-bench merge"));
+  REQUIRE(count_records(dir / "s1") == 8);
+  const auto merged = run_cli("merge " + (dir / "s1").string() + " " + (dir / "s2").string() + " --out " + (dir / "merged").string());
+  INFO(merged.output);
+  REQUIRE(merged.status == 0);
+  REQUIRE_THAT(merged.output, Contains("16 items"));
+  for (const auto& f : kDeterministic) {
+    INFO(f);
+    REQUIRE(fs::exists(dir / "one" / f));
+    REQUIRE(without_context(dir / "two", f) == without_context(dir / "one", f));
+    REQUIRE(without_context(dir / "merged", f) == without_context(dir / "one", f));
+  }
+  const auto summary = nlohmann::json::parse(read_file(dir / "one" / "summary.json"));
+  REQUIRE(summary["schema_version"] == 1);
+  REQUIRE(summary["context"]["items"] == 16);
+  REQUIRE(summary["context"]["language_models"][0].get<std::string>().rfind("offline/", 0) == 0);
+  REQUIRE(summary["cells"].size() == 7);
+  const std::string html = read_file(dir / "merged" / "report.html");
+  REQUIRE_THAT(html, Contains("data:image/png;base64,") && Contains("<h2>Claims</h2>"));
+  REQUIRE_THAT(read_file(dir / "one" / "stats.csv"), Contains("generic: plga > lga,ripe,plga,lga,2,2,"));
+
+  // merging half the shards is refused, naming what is missing
+  const auto half = run_cli("merge " + (dir / "s1").string() + " --out " + (dir / "half").string());
+  REQUIRE(half.status == 2);
+  REQUIRE_THAT(half.output, Contains("is missing 8 of 16 items"));
+}
+
+TEST_CASE("run: a rerun after Ctrl-C or kill -9 finishes the rest, and ends with the same bytes") {
+  const fs::path dir = plga::test::temp_dir("run-resume");
+  const fs::path x = tiny_experiment(dir);
+  REQUIRE(run_cli("run " + x.string() + " --workers 1 --out " + (dir / "clean").string()).status == 0);
+
+  for (int signal : {SIGINT, SIGKILL}) {
+    const fs::path out = dir / ("stopped" + std::to_string(signal));
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      ::execl(PLGA_CLI, PLGA_CLI, "run", x.c_str(), "--workers", "1", "--out", out.c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    while (count_records(out) < 2) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    ::kill(pid, signal);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    if (signal == SIGINT) REQUIRE((WIFEXITED(status) && WEXITSTATUS(status) == 130));
+    else REQUIRE(WIFSIGNALED(status));
+    const int kept = count_records(out);
+    INFO("signal " << signal << ", records kept " << kept);
+    REQUIRE(kept >= 2);
+    REQUIRE(kept < 16);
+    const auto rerun = run_cli("run " + x.string() + " --workers 2 --out " + out.string());
+    INFO(rerun.output);
+    REQUIRE(rerun.status == 0);
+    REQUIRE_THAT(rerun.output, Contains(std::to_string(kept) + " already complete"));
+    for (const auto& f : kDeterministic) REQUIRE(without_context(out, f) == without_context(dir / "clean", f));
+  }
+  // a third run has nothing left to do
+  const auto again = run_cli("run " + x.string() + " --out " + (dir / "clean").string());
+  REQUIRE(again.status == 0);
+  REQUIRE_THAT(again.output, Contains("16 already complete") && Contains("0 to run"));
+}
+
+TEST_CASE("run: an output directory of another experiment or other settings is refused before any work") {
+  const fs::path dir = plga::test::temp_dir("run-refuse");
+  const fs::path out = dir / "out";
+  REQUIRE(run_cli("run " + tiny_experiment(dir).string() + " --seeds 1 --out " + out.string()).status == 0);
+  const auto other = run_cli("run " + tiny_experiment(dir, "other").string() + " --out " + out.string());
+  REQUIRE(other.status == 2);
+  REQUIRE_THAT(other.output, Contains("holds results of experiment 'tiny', not 'other'"));
+  const auto changed = run_cli("run " + tiny_experiment(dir, "tiny", "abstraction: {epsilon: 0.5}\n").string() + " --out " + out.string());
+  REQUIRE(changed.status == 2);
+  REQUIRE_THAT(changed.output, Contains("holds a record of ripe.lga.s0 made with different settings (abstraction differ)"));
+  REQUIRE(count_records(out) == 8);  // nothing was touched
+  // more seeds with the same settings extend the directory
+  const auto more = run_cli("run " + tiny_experiment(dir).string() + " --out " + out.string());
+  REQUIRE(more.status == 0);
+  REQUIRE_THAT(more.output, Contains("8 already complete") && Contains("8 to run"));
+  const auto bad = run_cli("run " + tiny_experiment(dir).string() + " --shard 3/2");
+  REQUIRE(bad.status == 2);
+  REQUIRE_THAT(bad.output, Contains("--shard '3/2' must be K/N"));
+}
+
+TEST_CASE("bench/quick.yaml passes the regression gate against the committed reference") {
+  const fs::path out = plga::test::temp_dir("quick") / "quick";
+  const auto run = run_cli("run " + (plga::test::source_dir() / "bench" / "quick.yaml").string() + " --out " + out.string());
+  INFO(run.output);
+  REQUIRE(run.status == 0);
+  const fs::path reference = plga::test::source_dir() / "results" / "reference" / "quick.json";
+  const auto check = run_cli("check " + out.string() + " --against " + reference.string());
+  INFO(check.output);
+  REQUIRE(check.status == 0);
+  REQUIRE_THAT(check.output, Contains("check passed"));
+
+  // the gate fails, naming scenario and method, when a rate moves out of the tolerance
+  auto ref = nlohmann::json::parse(read_file(reference));
+  ref["cells"][2]["success"] = ref["cells"][2]["success"].get<double>() > 0.5 ? 0.0 : 1.0;
+  const fs::path moved = plga::test::write_file(out.parent_path() / "moved.json", ref.dump());
+  const auto failed = run_cli("check " + out.string() + " --against " + moved.string());
+  REQUIRE(failed.status == 1);
+  REQUIRE_THAT(failed.output, Contains("check FAILED: 1 problem") && Contains("ripe plga: success"));
+  ref["experiment"] = "paper";
+  const auto wrong = run_cli("check " + out.string() + " --against " + plga::test::write_file(out.parent_path() / "wrong.json", ref.dump()).string());
+  REQUIRE(wrong.status == 2);
+  REQUIRE_THAT(wrong.output, Contains("is a reference for experiment 'paper', but"));
+}
