@@ -1,16 +1,11 @@
 #!/usr/bin/env bash
-# The main job: set up, build, write every scenario's oracle demonstrations (physically executed, with a
-# contact sheet) and measure the offline language model on all twelve, under results/runs/ (a later issue
-# turns this into the paper's sweep).
+# The main job: set up, build, and run the paper's experiments (bench/paper.yaml: 12 scenarios, every method,
+# 3 seeds, the 12 simulated participants) with the offline language model into results/runs/paper/. A rerun
+# resumes where a stopped one left off. Extra arguments go to `plga-bench run` (e.g. --workers 1, --seeds 10).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/build.sh"
 bench="${BUILD_DIR:-$root/build}/src/cli/plga-bench"
-out="$root/results/runs/scenarios"
-"$bench" render "$root/scenarios/ripe.yaml" --seed 3 --out "$out/ripe/render"
-for file in "$root"/scenarios/*.yaml; do
-  name=$(basename "$file" .yaml)
-  "$bench" demos "$file" --seed 0 --out "$out/$name/demos"
-done
-"$bench" lm eval "$root"/scenarios/*.yaml --json "$out/lm_eval.json"
-echo "run: results in $out (open $out/<scenario>/demos/contact_sheet.png; the table is docs/scenarios.md)"
+out="$root/results/runs/paper"
+"$bench" run "$root/bench/paper.yaml" --out "$out" "$@"
+echo "run: the report is $out/report.html (also report.md; summary.csv, stats.csv, figures/ beside it)"

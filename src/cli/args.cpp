@@ -18,7 +18,8 @@ Args::Args(const std::string& command, const std::vector<std::string>& argv, con
     }
     std::string flag = a.substr(2), value;
     const auto eq = flag.find('=');
-    if (std::find(switches.begin(), switches.end(), flag) != switches.end()) {
+    if (std::find(switches.begin(), switches.end(), flag.substr(0, eq)) != switches.end()) {
+      if (eq != std::string::npos) throw UserError(command_ + ": --" + flag.substr(0, eq) + " takes no value");
       if (values_.count(flag)) throw UserError(command_ + ": --" + flag + " is given twice");
       values_[flag] = "";
       continue;

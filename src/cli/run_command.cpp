@@ -25,7 +25,7 @@ void print_summary(const harness::Aggregate& a, const fs::path& out) {
               << std::setprecision(2) << c.mean << " +- " << c.se << "  (n " << c.rates.size()
               << (c.errors ? ", " + std::to_string(c.errors) + " errors" : "") << ")\n";
   int failed = 0;
-  for (const auto& r : a.records) failed += !r.value("error", nlohmann::json(nullptr)).is_null();
+  for (const auto& r : a.records) failed += harness::has_error(r);
   if (failed) std::cout << "warning: " << failed << " items failed with an error; they count as 0 success (see the report)\n";
   std::cout << "report: " << (out / "report.html").string() << " (and report.md, summary.csv, stats.csv, figures/)\n";
 }
@@ -46,7 +46,8 @@ int run_command(const std::vector<std::string>& argv) {
   options.out = args.get("out").value_or("results/runs/" + experiment.name);
   if (auto s = args.get("shard")) options.shard = harness::parse_shard(*s);
   options.retry_failed = args.has("retry-failed");
-  options.progress_bar = ::isatty(STDERR_FILENO) == 1;
+  // a person answering at the terminal needs it to themselves
+  options.progress_bar = ::isatty(STDERR_FILENO) == 1 && experiment.human != "tty";
   const harness::RunOutcome r = harness::run_experiment(experiment, options, std::cerr);
   std::cerr << "ran " << r.ran << " items (" << r.failed << " failed) in " << std::fixed << std::setprecision(1)
             << r.wall_seconds << " s on " << r.workers << " workers; " << r.reused << " were already complete\n";

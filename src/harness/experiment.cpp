@@ -6,7 +6,9 @@
 #include "config/participants.hpp"
 #include "config/yaml_reader.hpp"
 #include "core/error.hpp"
+#include "core/hash.hpp"
 #include "core/io.hpp"
+#include "lm/embeddings.hpp"
 
 namespace plga::harness {
 namespace fs = std::filesystem;
@@ -132,7 +134,7 @@ std::vector<std::uint64_t> parse_seeds(const std::string& text, const std::strin
   if (const auto dash = text.find('-'); dash != std::string::npos) {
     const auto lo = parse_u64(text.substr(0, dash), what), hi = parse_u64(text.substr(dash + 1), what);
     if (hi < lo || hi - lo >= 10000) throw UserError(what + ": range '" + text + "' must be LOW-HIGH with at most 10000 seeds");
-    for (auto s = lo; s <= hi; ++s) seeds.push_back(s);
+    for (std::uint64_t k = 0; k <= hi - lo; ++k) seeds.push_back(lo + k);
   } else if (text.find(',') != std::string::npos) {
     std::size_t start = 0;
     while (start <= text.size()) {
@@ -183,8 +185,7 @@ Experiment load_experiment(const fs::path& file, const ExperimentOverrides& over
 
   const YamlView runs = root["runs"];
   if (runs.items().empty()) runs.fail("expected at least one run (scenarios and methods)");
-  std::set<std::string> used_overrides;
-  std::set<std::pair<std::string, std::string>> seen;
+  std::set<std::string> used_overrides, seen;
   for (const YamlView& run : runs.items()) {
     run.expect_keys({"scenarios", "methods", "participants"});
     std::vector<abstraction::Method> methods;
@@ -203,9 +204,12 @@ Experiment load_experiment(const fs::path& file, const ExperimentOverrides& over
       r.scenario = Scenario::load(path, catalog, over == scenario_overrides.end() ? nullptr : &over->second);
       if (over != scenario_overrides.end()) used_overrides.insert(stem);
       r.methods = methods;
-      for (auto m : methods)
-        if (!seen.insert({r.scenario.name, abstraction::name_of(m)}).second)
-          entry.fail("scenario '" + r.scenario.name + "' with method '" + abstraction::name_of(m) + "' is listed twice");
+      r.given = entry.as_string();
+      if (!seen.insert(r.scenario.name).second)
+        entry.fail("scenario '" + r.scenario.name + "' is in two runs; give it one run with all its methods");
+      for (std::size_t i = 0; i < methods.size(); ++i)
+        for (std::size_t j = 0; j < i; ++j)
+          if (methods[i] == methods[j]) method_list.fail("method '" + abstraction::name_of(methods[i]) + "' is listed twice");
       if (auto p = run.get("participants")) {
         if (!r.scenario.personal)
           p->fail("scenario '" + r.scenario.name + "' is generic; participants belong to personalised scenarios (give them a run of their own)");
@@ -213,7 +217,11 @@ Experiment load_experiment(const fs::path& file, const ExperimentOverrides& over
         if (p->is_scalar() && p->as_string() == "all") {
           r.participants = names;
         } else {
-          for (const auto& who : p->items()) r.participants.push_back(who.as_choice(names));
+          for (const auto& who : p->items()) {
+            r.participants.push_back(who.as_choice(names));
+            if (std::count(r.participants.begin(), r.participants.end(), r.participants.back()) > 1)
+              who.fail("participant '" + r.participants.back() + "' is listed twice");
+          }
           if (r.participants.empty()) p->fail("expected at least one participant, or 'all'");
         }
       } else if (r.scenario.personal) {
@@ -261,16 +269,27 @@ Scenario Experiment::scenario_for(const WorkItem& item) const {
   throw InternalError("work item " + item.id() + " names a scenario the experiment does not have");
 }
 
+namespace {
+nlohmann::json train_json(const policy::TrainSettings& t) {
+  return {{"epochs", t.epochs}, {"batch", t.batch}, {"learning_rate", t.learning_rate}, {"threads", t.threads}};
+}
+}  // namespace
+
 nlohmann::json Experiment::item_config(const WorkItem& item) const {
   const Scenario s = scenario_for(item);
-  nlohmann::json assets = {{"catalog", file_sha256(Catalog::standard().file())}};
+  // the files answers come from; the cache, timeouts and retries change how, never what
+  nlohmann::json assets = {{"catalog", file_sha256(Catalog::standard().file())},
+                           {"prompts", file_sha256(assets_dir() / "prompts" / "plga.yaml")}};
   if (!item.participant.empty()) assets["participant"] = file_sha256(Participants::standard().get(item.participant).file);
+  nlohmann::json model = {{"backend", lm.backend}, {"model", lm.model}, {"base_url", lm.base_url}};
+  if (lm.backend == "offline" && fs::exists(lm::Embeddings::standard_path().string() + ".sha256"))
+    model["vectors_sha256"] = read_text_file(lm::Embeddings::standard_path().string() + ".sha256", "vector checksum");
   return {{"scenario", plga::to_json(s)},
           {"method", abstraction::name_of(item.method)},
           {"seed", item.seed},
-          {"lm", lm::to_json(lm)},
+          {"lm", model},
           {"human", human},
-          {"train", {{"epochs", train.epochs}, {"batch", train.batch}, {"learning_rate", train.learning_rate}, {"threads", train.threads}}},
+          {"train", train_json(train)},
           {"abstraction", {{"kappa", abstraction.kappa}, {"epsilon", abstraction.epsilon}}},
           {"assets", assets}};
 }
@@ -281,22 +300,24 @@ nlohmann::json Experiment::to_json() const {
     nlohmann::json methods = nlohmann::json::array();
     for (auto m : r.methods) methods.push_back(abstraction::name_of(m));
     run_list.push_back({{"scenario", r.scenario.name},
-                        {"file", r.scenario.file.lexically_normal().string()},
+                        {"given_as", r.given},
                         {"personal", r.scenario.personal},
                         {"family", r.scenario.family},
                         {"methods", methods},
-                        {"participants", r.participants}});
+                        {"participants", r.participants},
+                        {"scenario_sha256", sha256_hex(plga::to_json(r.scenario).dump())},
+                        {"effective", plga::to_json(r.scenario)}});
   }
   for (const WorkItem& w : items())
     item_list.push_back({{"id", w.id()}, {"scenario", w.scenario}, {"participant", w.participant},
                          {"method", abstraction::name_of(w.method)}, {"seed", w.seed}});
   return {{"name", name},
           {"description", description},
-          {"file", file.lexically_normal().string()},
+          {"file", file.filename().string()},
           {"lm", lm::to_json(lm)},
           {"human", human},
           {"seeds", seeds},
-          {"train", {{"epochs", train.epochs}, {"batch", train.batch}, {"learning_rate", train.learning_rate}, {"threads", train.threads}}},
+          {"train", train_json(train)},
           {"abstraction", {{"kappa", abstraction.kappa}, {"epsilon", abstraction.epsilon}}},
           {"runs", run_list},
           {"items", item_list}};

@@ -33,6 +33,7 @@ struct ScenarioRun {
   Scenario scenario;
   std::vector<abstraction::Method> methods;
   std::vector<std::string> participants;  ///< personalised scenarios only; never empty for them
+  std::string given;                      ///< as the experiment file names it ("ripe" or a path)
 };
 
 struct Experiment {

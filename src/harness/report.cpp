@@ -222,19 +222,24 @@ void write_report(const fs::path& out, const Aggregate& a) {
   // claims and verdicts
   heading("Claims");
   std::vector<std::vector<std::string>> claims = {{"claim", "this run", "paper", "verdict"}};
+  // holds: as often as the paper; partly: at least half as often; otherwise it does not hold
   auto verdict = [](int ours, int of, int paper_k) {
     if (of == 0) return std::string("not run");
     if (ours >= paper_k) return std::string("holds");
-    return ours == 0 ? std::string("does not hold") : std::string("partly");
+    return 2 * ours >= paper_k && ours > 0 ? std::string("partly") : std::string("does not hold");
   };
   if (any_generic) {
-    int n = 0, higher = 0, sig = 0, sig_holm = 0, over_gcbc = 0, lga_over_gcbc = 0;
+    int n = 0, paper_sig = 0, higher = 0, sig = 0, sig_holm = 0, testable = 0, over_gcbc = 0, lga_over_gcbc = 0;
+    std::string untestable;
     for (const auto& [s, numbers] : paper["generic"].items()) {
       const Cell *p = a.cell(s, "plga"), *l = a.cell(s, "lga"), *g = a.cell(s, "gcbc");
       if (!p || !l) continue;
       ++n;
+      paper_sig += numbers["p_plga_gt_lga"].get<double>() < 0.05;
+      if (const TestRow* t = find_test(a, "generic: plga > lga", s); t && !t->test.testable) untestable = t->test.note;
       higher += p->mean > l->mean;
       if (const TestRow* t = find_test(a, "generic: plga > lga", s); t && t->test.testable) {
+        ++testable;
         sig += t->test.p < 0.05;
         sig_holm += t->p_holm < 0.05;
       }
@@ -244,32 +249,51 @@ void write_report(const fs::path& out, const Aggregate& a) {
       }
     }
     const std::string of = " of " + std::to_string(n);
-    claims.push_back({"PLGA > LGA in mean success (generic)", std::to_string(higher) + of, "9 of 9", verdict(higher, n, n)});
-    claims.push_back({"PLGA > LGA significant, p < 0.05 (generic)", std::to_string(sig) + of + " (" + std::to_string(sig_holm) + " after Holm)",
-                      "4 of 9", verdict(sig, n, std::min(n, 4))});
-    claims.push_back({"PLGA > GCBC in mean success (generic)", std::to_string(over_gcbc) + of, "9 of 9", verdict(over_gcbc, n, n)});
-    claims.push_back({"LGA > GCBC in mean success (generic)", std::to_string(lga_over_gcbc) + of, "9 of 9", verdict(lga_over_gcbc, n, n)});
+    claims.push_back({"PLGA > LGA in mean success (generic)", std::to_string(higher) + of, std::to_string(n) + of, verdict(higher, n, n)});
+    claims.push_back({"PLGA > LGA significant, p < 0.05 (generic)",
+                      std::to_string(sig) + of + " (" + std::to_string(sig_holm) + " after Holm; " + std::to_string(testable) + " testable)",
+                      std::to_string(paper_sig) + of, testable ? verdict(sig, n, paper_sig) : "not testable: " + untestable});
+    claims.push_back({"PLGA > GCBC in mean success (generic)", std::to_string(over_gcbc) + of, std::to_string(n) + of, verdict(over_gcbc, n, n)});
+    claims.push_back({"LGA > GCBC in mean success (generic)", std::to_string(lga_over_gcbc) + of, std::to_string(n) + of, verdict(lga_over_gcbc, n, n)});
   }
   if (any_personal) {
-    int n = 0, sig = 0, over_passive = 0;
+    int n = 0, sig = 0, testable = 0, over_passive = 0;
+    std::string untestable;
     for (const auto& [s, numbers] : paper["personalised"].items()) {
       const Cell *ap = a.cell(s, "active-plga"), *pp = a.cell(s, "plga");
       if (!ap) continue;
       ++n;
       if (pp) over_passive += ap->mean > pp->mean;
-      if (const TestRow* t = find_test(a, "personalised: active-plga > lga", s); t && t->test.testable) sig += t->test.p < 0.05;
+      if (const TestRow* t = find_test(a, "personalised: active-plga > lga", s); t && t->test.testable) {
+        ++testable;
+        sig += t->test.p < 0.05;
+      } else if (t) {
+        untestable = t->test.note;
+      }
     }
     const std::string of = " of " + std::to_string(n);
-    claims.push_back({"active PLGA > LGA significant, p < 0.05 (personalised)", std::to_string(sig) + of, "3 of 3", verdict(sig, n, n)});
-    claims.push_back({"active PLGA > passive PLGA in mean success (personalised)", std::to_string(over_passive) + of, "3 of 3", verdict(over_passive, n, n)});
+    claims.push_back({"active PLGA > LGA significant, p < 0.05 (personalised)", std::to_string(sig) + of + " (" + std::to_string(testable) + " testable)",
+                      std::to_string(n) + of, testable ? verdict(sig, n, n) : "not testable: " + untestable});
+    claims.push_back({"active PLGA > passive PLGA in mean success (personalised)", std::to_string(over_passive) + of, std::to_string(n) + of, verdict(over_passive, n, n)});
   }
   if (const TestRow* t = find_test(a, "entropy: personalised > generic", "(per-scenario mean, plga)")) {
     const bool holds = t->test.testable && t->test.p < 0.05;
     claims.push_back({"LM preference entropy higher on personalised than generic scenarios",
-                      num(t->mean_a) + " vs " + num(t->mean_b) + " bits, p " + p_text(t->test.p),
-                      "1.38 vs 0.89 bits, p 0.0057", t->test.testable ? (holds ? "holds" : "does not hold") : "not testable"});
+                      num(t->mean_a) + " vs " + num(t->mean_b) + " bits, one-sided Welch p " + p_text(t->test.p),
+                      "1.38 vs 0.89 bits, t(10) = -3.49, p 0.0057 (Student)", t->test.testable ? (holds ? "holds" : "does not hold") : "not testable"});
   }
   table(claims);
+  int errors = 0;
+  for (const Cell& c : a.cells) errors += c.errors;
+  if (errors)
+    para("Warning: " + std::to_string(errors) + " items failed with an error and count as 0 success in everything above "
+         "(listed under Failed items; plga-bench run --retry-failed reruns them).");
+  if (a.context["git_revisions"].size() > 1)
+    para("Warning: the items were made by " + std::to_string(a.context["git_revisions"].size()) +
+         " builds (git revisions " + a.context["git_revisions"].dump() + "): a rerun resumed a directory with a newer build.");
+  if (any_personal)
+    para("The personalised cells pool participants and seeds (n = participants x seeds), treating the seeds of one "
+         "participant as independent; their standard errors and p values are therefore on the optimistic side.");
 
   if (any_generic) {
     heading("Generic scenarios");
@@ -300,7 +324,8 @@ void write_report(const fs::path& out, const Aggregate& a) {
         return t ? (t->test.testable ? p_text(t->test.p) + " (" + p_text(t->p_holm) + ")" : t->test.note) : std::string();
       };
       const json* pn = paper["personalised"].contains(s) ? &paper["personalised"][s] : nullptr;
-      rows.push_back({s + " (" + std::to_string(run["participants"].size()) + " participants)", cell_text(a.cell(s, "gcbc")),
+      const std::size_t people = run["participants"].size();
+      rows.push_back({s + " (" + std::to_string(people) + (people == 1 ? " participant)" : " participants)"), cell_text(a.cell(s, "gcbc")),
                       cell_text(a.cell(s, "lga")), cell_text(a.cell(s, "plga")), cell_text(a.cell(s, "active-plga")),
                       cell_text(a.cell(s, "active-lga")), p_of("personalised: active-plga > lga"), p_of("personalised: active-plga > plga"),
                       pn ? num((*pn)["active-plga"]) + " / " + num((*pn)["plga"]) + " / " + num((*pn)["lga"]) + " / " + num((*pn)["gcbc"]) : "",
@@ -321,7 +346,7 @@ void write_report(const fs::path& out, const Aggregate& a) {
     }
     table(effort);
     para("Active PLGA asks only when the entropy exceeds epsilon and takes one sentence; active LGA asks every time and has "
-         "the participant tick every relevant feature. The paper measured the difference with NASA-TLX in a user study (" +
+         "the participant tick every relevant feature. The paper measured the difference in a user study (" +
          paper["effort"].get<std::string>() + "); simulated participants cannot fill in a questionnaire, so this run reports the work asked of them instead.");
   }
 

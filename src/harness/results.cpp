@@ -29,6 +29,8 @@ nlohmann::json failed_record(const WorkItem& item, const std::string& error) {
           {"error", error}};
 }
 
+bool has_error(const nlohmann::json& record) { return !record.value("error", nlohmann::json(nullptr)).is_null(); }
+
 const Cell* Aggregate::cell(const std::string& scenario, const std::string& method) const {
   for (const Cell& c : cells)
     if (c.scenario == scenario && c.method == method) return &c;
@@ -54,8 +56,6 @@ std::string fixed(double v, int digits = 4) {
 
 nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
-bool has_error(const nlohmann::json& record) { return !record.value("error", nlohmann::json(nullptr)).is_null(); }
-
 std::vector<double> sample(const Cell* c) { return c ? c->rates : std::vector<double>{}; }
 
 void add_test(std::vector<TestRow>& rows, const std::string& family, const std::string& scenario, const std::string& a,
@@ -74,6 +74,15 @@ void add_test(std::vector<TestRow>& rows, const std::string& family, const std::
 }
 
 std::vector<std::string> sorted_set(const std::set<std::string>& s) { return {s.begin(), s.end()}; }
+
+// the first top-level field in which two experiment.json differ, "" when they agree
+std::string first_difference(const json& a, const json& b) {
+  for (const auto& [key, value] : a.items())
+    if (!b.contains(key) || b[key] != value) return key;
+  for (const auto& [key, value] : b.items())
+    if (!a.contains(key)) return key;
+  return "";
+}
 
 }  // namespace
 
@@ -107,6 +116,8 @@ Aggregate aggregate(const fs::path& out) {
       c.personal = run["personal"];
       a.cells.push_back(c);
     }
+  std::map<std::string, int> test_states;
+  for (const auto& run : a.experiment["runs"]) test_states[run["scenario"]] = run["effective"]["counts"]["test_states"];
   const auto& items = a.experiment["items"];
   for (std::size_t i = 0; i < a.records.size(); ++i) {
     const nlohmann::json& r = a.records[i];
@@ -114,10 +125,10 @@ Aggregate aggregate(const fs::path& out) {
     if (!c) throw InternalError("item without a cell: " + items[i]["id"].get<std::string>());
     c->rates.push_back(r.value("success_rate", 0.0));
     c->errors += has_error(r);
-    for (const auto& t : r.value("tests", nlohmann::json::array())) {
-      ++c->trials;
-      c->successes += t.value("success", false);
-    }
+    const auto tests = r.value("tests", nlohmann::json::array());
+    for (const auto& t : tests) c->successes += t.value("success", false);
+    // an item that failed before its tests counts all of them as failed trials, as its rate counts 0
+    c->trials += has_error(r) && tests.empty() ? test_states.at(c->scenario) : static_cast<int>(tests.size());
     if (r.contains("abstraction")) {
       const auto& ab = r["abstraction"];
       if (ab.contains("inference") && ab["inference"].is_object()) c->entropies.push_back(ab["inference"]["entropy_bits"]);
@@ -267,14 +278,15 @@ std::size_t merge_results(const std::vector<fs::path>& inputs, const fs::path& o
     if (experiment.is_null()) {
       experiment = e;
       first = in;
-    } else if (e != experiment) {
-      throw UserError("merge: " + in.string() + " holds experiment '" + e.value("name", "?") + "' with settings or items that differ from " +
+    } else if (const std::string key = first_difference(e, experiment); !key.empty()) {
+      throw UserError("merge: " + in.string() + " holds experiment '" + e.value("name", "?") + "' whose '" + key + "' differs from " +
                       first.string() + " ('" + experiment.value("name", "?") + "'); only shards of one experiment can be merged");
     }
   }
   ensure_output_dir(out);
-  if (fs::exists(out / "experiment.json") && read_json(out / "experiment.json", "experiment") != experiment)
-    throw UserError("merge: " + out.string() + " holds a different experiment; give another --out");
+  if (fs::exists(out / "experiment.json"))
+    if (const std::string key = first_difference(read_json(out / "experiment.json", "experiment"), experiment); !key.empty())
+      throw UserError("merge: " + out.string() + " holds a different experiment (its '" + key + "' differs); give another --out");
   ensure_output_dir(out / "items");
   ensure_output_dir(out / "images");
   write_json_atomic(out / "experiment.json", experiment);
@@ -302,12 +314,17 @@ std::size_t merge_results(const std::vector<fs::path>& inputs, const fs::path& o
     }
     have += chosen.has_value();
   }
-  for (const fs::path& in : inputs)
-    if (!fs::equivalent(in, out) && fs::exists(in / "runs.jsonl")) runs_log += read_text_file(in / "runs.jsonl", "run log");
-  if (!runs_log.empty()) {
-    if (fs::exists(out / "runs.jsonl")) runs_log = read_text_file(out / "runs.jsonl", "run log") + runs_log;
-    write_file_atomic(out / "runs.jsonl", runs_log);
+  // the invocations of every input, each line once, so merging twice counts nothing twice
+  std::vector<fs::path> logs = {out};
+  logs.insert(logs.end(), inputs.begin(), inputs.end());
+  std::set<std::string> seen_lines;
+  for (const fs::path& dir : logs) {
+    if (!fs::exists(dir / "runs.jsonl")) continue;
+    std::istringstream lines(read_text_file(dir / "runs.jsonl", "run log"));
+    for (std::string line; std::getline(lines, line);)
+      if (!line.empty() && seen_lines.insert(line).second) runs_log += line + "\n";
   }
+  if (!runs_log.empty()) write_file_atomic(out / "runs.jsonl", runs_log);
   return have;
 }
 
@@ -331,21 +348,23 @@ nlohmann::json make_reference(const fs::path& out, double tolerance) {
           {"cells", cells}};
 }
 
-std::vector<std::string> check_against(const fs::path& out, const fs::path& reference) {
+namespace {
+std::vector<std::string> check_summary(const fs::path& out, const fs::path& reference) {
   if (!fs::exists(out / "summary.json"))
     throw UserError("check: " + (out / "summary.json").string() + " does not exist; is " + out.string() + " a finished run?");
-  const nlohmann::json summary = read_json(out / "summary.json", "summary");
-  const nlohmann::json ref = read_json(reference, "reference");
+  // not const: a missing field reads as null and fails as a type error, which check_against reports
+  nlohmann::json summary = read_json(out / "summary.json", "summary");
+  nlohmann::json ref = read_json(reference, "reference");
   for (const char* key : {"experiment", "tolerance", "cells"})
     if (!ref.contains(key)) throw UserError("check: " + reference.string() + " has no field '" + key + "'; is it a reference written by plga-bench check --write-reference?");
   if (ref["experiment"] != summary["experiment"])
     throw UserError("check: " + reference.string() + " is a reference for experiment '" + ref["experiment"].get<std::string>() +
                     "', but " + out.string() + " ran '" + summary["experiment"].get<std::string>() + "'");
-  const double default_tolerance = ref["tolerance"];
+  const double default_tolerance = ref.at("tolerance");
   std::vector<std::string> problems;
   for (const auto& want : ref["cells"]) {
-    const std::string s = want["scenario"], m = want["method"];
-    const double tolerance = want.value("tolerance", default_tolerance), expected = want["success"];
+    const std::string s = want.at("scenario"), m = want.at("method");
+    const double tolerance = want.value("tolerance", default_tolerance), expected = want.at("success");
     const nlohmann::json* got = nullptr;
     for (const auto& c : summary["cells"])
       if (c["scenario"] == s && c["method"] == m) got = &c;
@@ -363,13 +382,24 @@ std::vector<std::string> check_against(const fs::path& out, const fs::path& refe
   if (ref.contains("overall") && !summary["cells"].empty()) {
     double total = 0;
     for (const auto& c : summary["cells"]) total += c["mean"].get<double>();
-    const double actual = total / static_cast<double>(summary["cells"].size()), expected = ref["overall"]["success"];
-    const double tolerance = ref["overall"]["tolerance"];
+    const double actual = total / static_cast<double>(summary["cells"].size()), expected = ref.at("overall").at("success");
+    const double tolerance = ref.at("overall").at("tolerance");
     if (std::abs(actual - expected) > tolerance + 1e-9)
       problems.push_back("overall: mean success over all cells " + fixed(actual, 3) + ", reference " + fixed(expected, 3) +
                          " +- " + fixed(tolerance, 3) + (actual < expected ? " (regression)" : " (better: update the reference)"));
   }
   return problems;
+}
+
+}  // namespace
+
+std::vector<std::string> check_against(const fs::path& out, const fs::path& reference) {
+  try {
+    return check_summary(out, reference);
+  } catch (const json::exception& e) {  // a field missing or of the wrong type
+    throw UserError("check: " + reference.string() + " or " + (out / "summary.json").string() +
+                    " is not in the shape plga-bench writes (docs/results.md): " + e.what());
+  }
 }
 
 }  // namespace plga::harness

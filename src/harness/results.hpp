@@ -24,6 +24,9 @@ std::filesystem::path timing(const std::filesystem::path& out, const std::string
 std::filesystem::path image(const std::filesystem::path& out, const std::string& id, const std::string& what);
 }  // namespace results_layout
 
+/// Whether a record says its item failed (its `error` is not null).
+bool has_error(const nlohmann::json& record);
+
 /// The record of an item that could not run at all (no model, a dead worker): success 0 and why.
 nlohmann::json failed_record(const WorkItem& item, const std::string& error);
 

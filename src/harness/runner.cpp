@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include <poll.h>
+#include <sched.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -70,14 +71,6 @@ std::string clock_text(double seconds) {
   return out.str();
 }
 
-// the first-seed, first-participant items keep pictures of test 0 for the report's panels
-bool keeps_images(const Experiment& x, const WorkItem& item) {
-  if (item.seed != x.seeds.front()) return false;
-  for (const ScenarioRun& r : x.runs)
-    if (r.scenario.name == item.scenario) return r.participants.empty() || item.participant == r.participants.front();
-  return false;
-}
-
 nlohmann::json item_header(const Experiment& x, const WorkItem& item) {
   return {{"schema_version", kRecordSchemaVersion},
           {"item", item.id()},
@@ -113,7 +106,13 @@ void run_item(const Experiment& x, const WorkItem& item, const fs::path& out) {
     record = r.record;
     seconds = r.timing;
     renderer = r.renderer;
-    if (r.error.empty() && !r.tests.empty() && keeps_images(x, item)) write_images(out, item, s, r.tests.front());
+    if (r.error.empty() && !r.tests.empty()) {
+      try {  // pictures for the report's panels; a picture that cannot be written does not fail the item
+        write_images(out, item, s, r.tests.front());
+      } catch (const std::exception& e) {
+        record["images_error"] = e.what();
+      }
+    }
   } catch (const std::exception& e) {  // the model or the human could not even be made: a recorded failure
     record = failed_record(item, e.what());
   }
@@ -132,11 +131,13 @@ struct Worker {
   std::string buffer;
 };
 
-[[noreturn]] void worker_main(const Experiment& x, const std::vector<WorkItem>& all, const fs::path& out, int in, int reply) {
+[[noreturn]] void worker_main(const Experiment& x, const std::vector<WorkItem>& all, const fs::path& out, int in, int reply,
+                              pid_t parent) {
   // the parent decides when to stop; a terminal's Ctrl-C reaches the whole group
   std::signal(SIGINT, SIG_IGN);
   std::signal(SIGTERM, SIG_IGN);
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (::getppid() != parent) ::_exit(0);  // the parent died before prctl took effect
   std::string line;
   char c = 0;
   for (;;) {
@@ -149,7 +150,14 @@ struct Worker {
     }
     const std::size_t index = std::stoul(line);
     line.clear();
-    run_item(x, all.at(index), out);
+    try {
+      run_item(x, all.at(index), out);
+    } catch (const std::exception& e) {  // e.g. the disk is full: say why, then let the parent record it
+      std::cerr << "\nplga-bench worker: " << all.at(index).id() << ": " << e.what() << std::endl;
+      ::_exit(3);
+    } catch (...) {
+      ::_exit(3);
+    }
     const std::string done = std::to_string(index) + "\n";
     if (::write(reply, done.data(), done.size()) != static_cast<ssize_t>(done.size())) break;
   }
@@ -190,23 +198,28 @@ void check_out_dir(const Experiment& x, const fs::path& out, const std::vector<W
   }
 }
 
+nlohmann::json read_json_or_null(const fs::path& file) {
+  if (!fs::exists(file)) return nullptr;
+  const nlohmann::json j = nlohmann::json::parse(read_text_file(file, "record"), nullptr, false);
+  return j.is_discarded() ? nlohmann::json(nullptr) : j;
+}
+
+// an item needs running unless it has a readable record (without an error, when retrying failures)
 bool needs_run(const fs::path& out, const WorkItem& item, bool retry_failed) {
-  const fs::path record = results_layout::record(out, item.id());
-  if (!fs::exists(record)) return true;
-  const nlohmann::json r = nlohmann::json::parse(read_text_file(record, "record"), nullptr, false);
-  if (r.is_discarded()) return true;
-  return retry_failed && !r.value("error", nlohmann::json(nullptr)).is_null();
+  const nlohmann::json r = read_json_or_null(results_layout::record(out, item.id()));
+  if (!r.is_object()) return true;
+  return retry_failed && has_error(r);
 }
 
 class Progress {
  public:
   Progress(std::ostream& log, bool bar, std::size_t total, std::size_t reused)
-      : log_(log), bar_(bar), total_(total), done_(reused), reused_(reused), start_(Clock::now()) {}
+      : log_(log), bar_(bar), total_(total), done_(reused), start_(Clock::now()) {}
 
   void finished(const WorkItem& item, const nlohmann::json& record, double seconds) {
     ++done_;
     ++ran_;
-    const bool failed = !record.value("error", nlohmann::json(nullptr)).is_null();
+    const bool failed = has_error(record);
     if (bar_) {
       if (failed) {
         clear();
@@ -250,14 +263,24 @@ class Progress {
   }
   std::ostream& log_;
   bool bar_;
-  std::size_t total_, done_, reused_, ran_ = 0;
+  std::size_t total_, done_, ran_ = 0;
   Clock::time_point start_;
   bool drawn_ = false;
 };
 
+// the CPUs this process may use (Slurm and containers restrict them), not all the machine has
 int core_count() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (::sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0) return CPU_COUNT(&set);
   const long n = ::sysconf(_SC_NPROCESSORS_ONLN);
   return n > 0 ? static_cast<int>(n) : 1;
+}
+
+void reap(pid_t pid) {
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
 }
 
 }  // namespace
@@ -271,6 +294,12 @@ RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::o
   ensure_output_dir(out / "items");
   ensure_output_dir(out / "images");
   write_json_atomic(out / "experiment.json", x.to_json());
+  // make the language model once before any work: a bad endpoint, a missing replay cache or missing data
+  // is refused here, and the offline model's lexicon, loaded now, is shared by every forked worker
+  {
+    const Scenario first = x.scenario_for(all.front());
+    (void)lm::make_model(x.lm, &first);
+  }
 
   RunOutcome result;
   std::deque<std::size_t> queue;
@@ -280,7 +309,7 @@ RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::o
     if (needs_run(out, item, options.retry_failed)) queue.push_back(item.index);
     else ++result.reused;
   }
-  const int wanted = options.workers > 0 ? options.workers : x.workers > 0 ? x.workers : core_count();
+  const int wanted = x.workers > 0 ? x.workers : core_count();
   result.workers = std::max(1, std::min<int>(wanted, static_cast<int>(std::max<std::size_t>(queue.size(), 1))));
   log << "experiment " << x.name << (options.shard.whole() ? "" : " shard " + options.shard.text()) << ": "
       << result.planned << " items, " << result.reused << " already complete in " << out.string() << ", "
@@ -288,13 +317,15 @@ RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::o
 
   g_signals = 0;
   struct sigaction stop {};
-  stop.sa_handler = on_stop_signal;  // no SA_RESTART: poll() returns at once
+  stop.sa_handler = on_stop_signal;
+  stop.sa_flags = SA_RESTART;  // poll() still returns EINTR; writes and waitpid resume
   struct sigaction old_int {}, old_term {};
   ::sigaction(SIGINT, &stop, &old_int);
   ::sigaction(SIGTERM, &stop, &old_term);
   std::signal(SIGPIPE, SIG_IGN);
 
   std::vector<Worker> workers;
+  const pid_t parent = ::getpid();
   auto spawn = [&]() {
     int down[2], up[2];
     if (::pipe(down) != 0 || ::pipe(up) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
@@ -304,13 +335,14 @@ RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::o
     const pid_t pid = ::fork();
     if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
     if (pid == 0) {
-      for (const Worker& w : workers) {
-        ::close(w.to);
-        ::close(w.from);
-      }
+      for (const Worker& w : workers)
+        if (w.pid > 0) {
+          ::close(w.to);
+          ::close(w.from);
+        }
       ::close(down[1]);
       ::close(up[0]);
-      worker_main(x, all, out, down[0], up[1]);
+      worker_main(x, all, out, down[0], up[1], parent);
     }
     ::close(down[0]);
     ::close(up[1]);
@@ -330,7 +362,7 @@ RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::o
     const double seconds = std::chrono::duration<double>(Clock::now() - started[*w.item]).count();
     const nlohmann::json record = nlohmann::json::parse(read_text_file(results_layout::record(out, item.id()), "record"));
     ++result.ran;
-    if (!record.value("error", nlohmann::json(nullptr)).is_null()) ++result.failed;
+    if (has_error(record)) ++result.failed;
     progress.finished(item, record, seconds);
     w.item.reset();
   };
@@ -343,7 +375,8 @@ RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::o
     }
     if (g_signals >= 2) {
       abandoned = true;
-      for (Worker& w : workers) ::kill(w.pid, SIGKILL);
+      for (Worker& w : workers)
+        if (w.pid > 0) ::kill(w.pid, SIGKILL);
       break;
     }
     for (Worker& w : workers) {
@@ -373,7 +406,7 @@ RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::o
       Worker& w = workers[i];
       if (w.pid < 0) continue;
       const pollfd& p = fds[k++];
-      if (!(p.revents & (POLLIN | POLLHUP | POLLERR))) continue;
+      if (!(p.revents & (POLLIN | POLLHUP | POLLERR | POLLNVAL))) continue;
       char buf[256];
       const ssize_t n = ::read(w.from, buf, sizeof buf);
       if (n > 0) {
@@ -385,12 +418,16 @@ RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::o
         continue;
       }
       // the worker died: its item becomes a recorded failure (unless we are stopping), and it is replaced
-      int status = 0;
-      ::waitpid(w.pid, &status, 0);
       ::close(w.to);
       ::close(w.from);
+      int status = 0;
+      while (::waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
+      }
       w.pid = -1;
-      if (w.item && !stopping) {
+      w.to = w.from = -1;
+      if (w.item && !needs_run(out, all[*w.item], true)) {  // it wrote its record, then died before replying
+        finish(w);
+      } else if (w.item && !stopping) {
         const WorkItem& item = all[*w.item];
         const std::string why = WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")"
                                                     : "exit status " + std::to_string(WEXITSTATUS(status));
@@ -405,11 +442,10 @@ RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::o
   }
   progress.clear();
   for (Worker& w : workers)
-    if (w.pid >= 0) {
+    if (w.pid > 0) {
       ::close(w.to);  // end of input: an idle worker exits
       ::close(w.from);
-      int status = 0;
-      ::waitpid(w.pid, &status, 0);
+      reap(w.pid);
     }
   ::sigaction(SIGINT, &old_int, nullptr);
   ::sigaction(SIGTERM, &old_term, nullptr);

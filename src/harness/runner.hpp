@@ -3,8 +3,8 @@
 //   OUT/experiment.json         the effective experiment and its item list
 //   OUT/items/ID.json           one record per finished item (written atomically; deterministic bytes)
 //   OUT/items/ID.timing.json    its wall seconds per stage, renderer and host (not deterministic)
-//   OUT/images/ID.*.png         observation, policy input and executed action of test 0 (first seed only)
-//   OUT/runs.jsonl              one line per invocation: when, how long, how many workers, which shard
+//   OUT/images/ID.*.png         observation, policy input and executed action of test 0
+//   OUT/runs.jsonl              one line per invocation: how long, how many workers, which shard, what ran
 // Workers are forked before anything touches OpenGL or libtorch; an item whose worker dies becomes a
 // recorded failure and the worker is replaced.
 #include <cstddef>
@@ -28,7 +28,6 @@ Shard parse_shard(const std::string& text);
 
 struct RunOptions {
   std::filesystem::path out;
-  int workers = 0;            ///< 0: the experiment's setting, and if that is 0 too, one per core
   Shard shard;
   bool retry_failed = false;  ///< rerun items whose record holds an error (a crash, an LM that was down)
   bool progress_bar = false;  ///< redraw one status line (a terminal); otherwise one log line per item
@@ -41,7 +40,7 @@ struct RunOutcome {
   std::size_t failed = 0;   ///< of those, records with an error
   bool interrupted = false;  ///< stopped by SIGINT or SIGTERM before the end
   bool complete = false;     ///< every item of the experiment (all shards) has a record in OUT
-  int workers = 0;
+  int workers = 0;  ///< the experiment's `workers`, or one per usable core when it is 0
   double wall_seconds = 0;
 };
 

@@ -36,12 +36,34 @@ std::string without_context(const fs::path& dir, const std::string& file) {
   return text.substr(0, text.find("## Wall time per stage"));  // timing and context differ by design
 }
 
+// wait until `dir` holds at least `n` records; false if the process `pid` ended first or a minute passed
+bool wait_for_records(const fs::path& dir, int n, pid_t pid);
+
 int count_records(const fs::path& dir) {
   int n = 0;
   if (fs::exists(dir / "items"))
     for (const auto& e : fs::directory_iterator(dir / "items"))
       n += e.path().extension() == ".json" && e.path().string().find(".timing.") == std::string::npos;
   return n;
+}
+
+bool wait_for_records(const fs::path& dir, int n, pid_t pid) {
+  for (int i = 0; i < 3000; ++i) {
+    if (count_records(dir) >= n) return true;
+    int status = 0;
+    if (::waitpid(pid, &status, WNOHANG) == pid) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
+}
+
+pid_t start_run(const fs::path& experiment, const fs::path& out, const char* workers) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::execl(PLGA_CLI, PLGA_CLI, "run", experiment.c_str(), "--workers", workers, "--out", out.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  return pid;
 }
 
 }  // namespace
@@ -93,12 +115,8 @@ TEST_CASE("run: a rerun after Ctrl-C or kill -9 finishes the rest, and ends with
 
   for (int signal : {SIGINT, SIGKILL}) {
     const fs::path out = dir / ("stopped" + std::to_string(signal));
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-      ::execl(PLGA_CLI, PLGA_CLI, "run", x.c_str(), "--workers", "1", "--out", out.c_str(), static_cast<char*>(nullptr));
-      ::_exit(127);
-    }
-    while (count_records(out) < 2) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    const pid_t pid = start_run(x, out, "1");
+    REQUIRE(wait_for_records(out, 2, pid));
     ::kill(pid, signal);
     int status = 0;
     ::waitpid(pid, &status, 0);
@@ -112,6 +130,27 @@ TEST_CASE("run: a rerun after Ctrl-C or kill -9 finishes the rest, and ends with
     INFO(rerun.output);
     REQUIRE(rerun.status == 0);
     REQUIRE_THAT(rerun.output, Contains(std::to_string(kept) + " already complete"));
+    for (const auto& f : kDeterministic) REQUIRE(without_context(out, f) == without_context(dir / "clean", f));
+  }
+  // a worker killed mid-item: its item is a recorded failure, the run goes on; --retry-failed redoes it
+  {
+    const fs::path out = dir / "crashed";
+    const pid_t pid = start_run(x, out, "2");
+    REQUIRE(wait_for_records(out, 1, pid));
+    const std::string children = read_file("/proc/" + std::to_string(pid) + "/task/" + std::to_string(pid) + "/children");
+    const pid_t worker = static_cast<pid_t>(std::stol(children));
+    ::kill(worker, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    REQUIRE((WIFEXITED(status) && WEXITSTATUS(status) == 0));
+    REQUIRE(count_records(out) == 16);
+    const std::string records = read_file(out / "records.jsonl");
+    REQUIRE_THAT(records, Contains("the worker process died (signal 9 (Killed)) while running this item"));
+    REQUIRE_THAT(read_file(out / "report.md"), Contains("Warning: 1 items failed with an error"));
+    const auto retried = run_cli("run " + x.string() + " --retry-failed --out " + out.string());
+    INFO(retried.output);
+    REQUIRE(retried.status == 0);
+    REQUIRE_THAT(retried.output, Contains("15 already complete") && Contains("1 to run"));
     for (const auto& f : kDeterministic) REQUIRE(without_context(out, f) == without_context(dir / "clean", f));
   }
   // a third run has nothing left to do
@@ -138,6 +177,9 @@ TEST_CASE("run: an output directory of another experiment or other settings is r
   const auto bad = run_cli("run " + tiny_experiment(dir).string() + " --shard 3/2");
   REQUIRE(bad.status == 2);
   REQUIRE_THAT(bad.output, Contains("--shard '3/2' must be K/N"));
+  const auto valued = run_cli("run " + tiny_experiment(dir).string() + " --retry-failed=yes");
+  REQUIRE(valued.status == 2);
+  REQUIRE_THAT(valued.output, Contains("run: --retry-failed takes no value"));
 }
 
 TEST_CASE("bench/quick.yaml passes the regression gate against the committed reference") {

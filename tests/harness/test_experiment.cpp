@@ -1,6 +1,8 @@
 // Experiment files: strict loading, every refusal with its message, and the work items they expand into.
 #include <catch2/catch.hpp>
 
+#include <set>
+
 #include "core/error.hpp"
 #include "harness/experiment.hpp"
 #include "harness/runner.hpp"
@@ -69,7 +71,10 @@ TEST_CASE("bad experiments are refused before any work, naming the field and wha
              Contains("'p99'") && Contains("p01"));
   CHECK_THAT(refusal("seeds: 1\nruns:\n  - {scenarios: [ripe], methods: [plga], participants: [p01]}\n"),
              Contains("'ripe' is generic"));
-  CHECK_THAT(refusal("seeds: 1\nruns:\n  - {scenarios: [ripe, ripe], methods: [plga]}\n"), Contains("listed twice"));
+  CHECK_THAT(refusal("seeds: 1\nruns:\n  - {scenarios: [ripe, ripe], methods: [plga]}\n"), Contains("'ripe' is in two runs"));
+  CHECK_THAT(refusal("seeds: 1\nruns:\n  - {scenarios: [ripe], methods: [plga, plga]}\n"), Contains("method 'plga' is listed twice"));
+  CHECK_THAT(refusal("seeds: 1\nruns:\n  - {scenarios: [favorite-food], methods: [plga], participants: [p01, p01]}\n"),
+             Contains("participant 'p01' is listed twice"));
   CHECK_THAT(refusal("seeds: [0, 0]\n" + kRuns), Contains("seed 0 is listed twice"));
   CHECK_THAT(refusal("seeds: 1\nhuman: tty\n" + kRuns), Contains("set workers: 1"));
   CHECK_THAT(refusal("seeds: 1\ntrain: {epochs: -1}\n" + kRuns), Contains("field 'train'") && Contains("epochs"));
@@ -94,4 +99,21 @@ TEST_CASE("seed lists and shards from the command line") {
   REQUIRE(s.has(item));
   REQUIRE_THROWS_WITH(plga::harness::parse_shard("4/3"), Contains("1 <= K <= N"));
   REQUIRE_THROWS_WITH(plga::harness::parse_shard("1"), Contains("K/N"));
+}
+
+TEST_CASE("the committed experiment files load, with the paper's shape") {
+  const auto paper = load_experiment(plga::test::source_dir() / "bench" / "paper.yaml");
+  REQUIRE(paper.items().size() == 9 * 3 * 3 + 3 * 5 * 3 * 12);
+  REQUIRE(paper.seeds == std::vector<std::uint64_t>{0, 1, 2});
+  REQUIRE(paper.lm.backend == "offline");
+  const auto oracle = load_experiment(plga::test::source_dir() / "bench" / "paper-oracle.yaml");
+  REQUIRE(oracle.items().size() == paper.items().size());
+  REQUIRE(oracle.lm.backend == "oracle");
+  const auto quick = load_experiment(plga::test::source_dir() / "bench" / "quick.yaml");
+  REQUIRE(quick.items().size() == 9 * 3 + 3 * 5);
+  // the same shape: every scenario and method of the paper's sweep
+  std::set<std::string> a, b;
+  for (const auto& i : paper.items()) a.insert(i.scenario + "/" + plga::abstraction::name_of(i.method));
+  for (const auto& i : quick.items()) b.insert(i.scenario + "/" + plga::abstraction::name_of(i.method));
+  REQUIRE(a == b);
 }
