@@ -1,5 +1,5 @@
 # The paper's experiment in miniature, for CI and a first look: every scenario and method of bench/paper.yaml,
-# one seed, one participant, the same training settings. About a minute on two cores. The committed regression
+# one seed, one participant, the same training settings. About 40 s on two cores. The committed regression
 # reference is results/reference/quick.json (plga-bench check RUN_DIR --against results/reference/quick.json).
 name: quick
 description: >-

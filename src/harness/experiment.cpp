@@ -110,7 +110,7 @@ void load_abstraction(abstraction::AbstractionSettings& a, const YamlView& v) {
 // a name from scenario_dir (ripe -> DIR/ripe.yaml) or a path relative to the experiment file
 fs::path scenario_path(const YamlView& v, const fs::path& base, const fs::path& scenario_dir) {
   const std::string text = v.as_string();
-  const fs::path path = text.ends_with(".yaml") ? base / text : scenario_dir / (text + ".yaml");
+  const fs::path path = (text.ends_with(".yaml") ? base / text : scenario_dir / (text + ".yaml")).lexically_normal();
   if (fs::is_regular_file(path)) return path;
   std::vector<std::string> known;
   if (fs::is_directory(scenario_dir))
