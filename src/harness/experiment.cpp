@@ -152,8 +152,8 @@ std::vector<std::uint64_t> parse_seeds(const std::string& text, const std::strin
 
 Experiment load_experiment(const fs::path& file, const ExperimentOverrides& overrides) {
   const YamlView root = YamlView::load_file(file);
-  root.expect_keys({"name", "description", "scenario_dir", "lm", "human", "workers", "seeds", "train", "abstraction",
-                    "runs", "overrides"});
+  root.expect_keys({"name", "description", "scenario_dir", "lm", "human", "workers", "item_timeout", "seeds", "train",
+                    "abstraction", "runs", "overrides"});
   const Catalog& catalog = Catalog::standard();
   const fs::path base = file.parent_path();
   Experiment x;
@@ -169,6 +169,10 @@ Experiment load_experiment(const fs::path& file, const ExperimentOverrides& over
   if (auto v = root.get("workers")) {
     x.workers = v->as_int();
     if (x.workers < 0 || x.workers > 256) v->fail("must be in 0..256 (0: one per core)");
+  }
+  if (auto v = root.get("item_timeout")) {
+    x.item_timeout_s = v->as_double();
+    if (!(x.item_timeout_s >= 0 && x.item_timeout_s <= 1e6)) v->fail("must be in [0, 1e6] s (0: no limit)");
   }
   x.seeds = load_seeds(root["seeds"]);
   if (auto v = root.get("train")) load_train(x.train, *v);
@@ -316,6 +320,7 @@ nlohmann::json Experiment::to_json() const {
           {"file", file.filename().string()},
           {"lm", lm::to_json(lm)},
           {"human", human},
+          {"item_timeout_s", item_timeout_s},
           {"seeds", seeds},
           {"train", train_json(train)},
           {"abstraction", {{"kappa", abstraction.kappa}, {"epsilon", abstraction.epsilon}}},

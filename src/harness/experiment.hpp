@@ -43,6 +43,9 @@ struct Experiment {
   lm::BackendSpec lm;
   std::string human = "simulated";  ///< simulated (assets/participants) or tty (a person; needs one worker)
   int workers = 0;                  ///< 0: one per core
+  /// s; an item still running after this long is stopped and recorded as failed (0: no limit). Not part of
+  /// an item's configuration: it decides whether an item finishes, never what it finds.
+  double item_timeout_s = 0;
   std::vector<std::uint64_t> seeds;
   policy::TrainSettings train;
   abstraction::AbstractionSettings abstraction;

@@ -129,6 +129,7 @@ struct Worker {
   int to = -1, from = -1;
   std::optional<std::size_t> item;  ///< index into the plan
   std::string buffer;
+  bool timed_out = false;  ///< killed by the parent for running over item_timeout
 };
 
 [[noreturn]] void worker_main(const Experiment& x, const std::vector<WorkItem>& all, const fs::path& out, int in, int reply,
@@ -399,6 +400,14 @@ RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::o
         if (w.item) running.push_back(all[*w.item].id());
       }
     if (running.empty() && (queue.empty() || stopping)) break;
+    // an item over its time limit: kill its worker; the death below records why
+    if (x.item_timeout_s > 0)
+      for (Worker& w : workers)
+        if (w.pid > 0 && w.item && !w.timed_out &&
+            std::chrono::duration<double>(Clock::now() - started[*w.item]).count() > x.item_timeout_s) {
+          w.timed_out = true;
+          ::kill(w.pid, SIGKILL);
+        }
     progress.draw(running);
     const int ready = ::poll(fds.data(), fds.size(), 500);
     if (ready < 0 && errno == EINTR) continue;
@@ -431,7 +440,12 @@ RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::o
         const WorkItem& item = all[*w.item];
         const std::string why = WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")"
                                                     : "exit status " + std::to_string(WEXITSTATUS(status));
-        nlohmann::json record = failed_record(item, "the worker process died (" + why + ") while running this item; rerun with --retry-failed to try it again");
+        std::ostringstream limit;
+        limit << x.item_timeout_s;
+        nlohmann::json record = failed_record(
+            item, (w.timed_out ? "the item ran longer than item_timeout (" + limit.str() + " s) and its worker was stopped"
+                               : "the worker process died (" + why + ") while running this item") +
+                      "; rerun with --retry-failed to try it again");
         record.update(item_header(x, item));
         write_json_atomic(results_layout::record(out, item.id()), record);
         finish(w);

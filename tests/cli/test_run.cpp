@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <csignal>
+#include <sstream>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -132,25 +133,31 @@ TEST_CASE("run: a rerun after Ctrl-C or kill -9 finishes the rest, and ends with
     REQUIRE_THAT(rerun.output, Contains(std::to_string(kept) + " already complete"));
     for (const auto& f : kDeterministic) REQUIRE(without_context(out, f) == without_context(dir / "clean", f));
   }
-  // a worker killed mid-item: its item is a recorded failure, the run goes on; --retry-failed redoes it
+  // workers killed mid-item: their items are recorded failures, the run goes on; --retry-failed redoes them
   {
     const fs::path out = dir / "crashed";
     const pid_t pid = start_run(x, out, "2");
-    REQUIRE(wait_for_records(out, 1, pid));
-    const std::string children = read_file("/proc/" + std::to_string(pid) + "/task/" + std::to_string(pid) + "/children");
-    const pid_t worker = static_cast<pid_t>(std::stol(children));
-    ::kill(worker, SIGKILL);
+    REQUIRE(wait_for_records(out, 2, pid));
+    // a moment after two records appeared both workers are inside their next items (each takes over 0.3 s);
+    // right at that moment they may have written a record and not yet replied, which counts as finished
+    std::this_thread::sleep_for(std::chrono::milliseconds(150));
+    std::istringstream children(read_file("/proc/" + std::to_string(pid) + "/task/" + std::to_string(pid) + "/children"));
+    int killed = 0;
+    for (long worker; children >> worker; ++killed) ::kill(static_cast<pid_t>(worker), SIGKILL);
+    INFO("workers killed: " << killed);
     int status = 0;
     ::waitpid(pid, &status, 0);
     REQUIRE((WIFEXITED(status) && WEXITSTATUS(status) == 0));
     REQUIRE(count_records(out) == 16);
     const std::string records = read_file(out / "records.jsonl");
-    REQUIRE_THAT(records, Contains("the worker process died (signal 9 (Killed)) while running this item"));
-    REQUIRE_THAT(read_file(out / "report.md"), Contains("Warning: 1 items failed with an error"));
+    int died = 0;
+    for (std::size_t at = 0; (at = records.find("the worker process died (signal 9 (Killed)) while running this item", at)) != std::string::npos; ++at) ++died;
+    REQUIRE(died >= 1);
+    REQUIRE_THAT(read_file(out / "report.md"), Contains("Warning: " + std::to_string(died) + " items failed with an error"));
     const auto retried = run_cli("run " + x.string() + " --retry-failed --out " + out.string());
     INFO(retried.output);
     REQUIRE(retried.status == 0);
-    REQUIRE_THAT(retried.output, Contains("15 already complete") && Contains("1 to run"));
+    REQUIRE_THAT(retried.output, Contains(std::to_string(16 - died) + " already complete") && Contains(std::to_string(died) + " to run"));
     for (const auto& f : kDeterministic) REQUIRE(without_context(out, f) == without_context(dir / "clean", f));
   }
   // a third run has nothing left to do
@@ -180,6 +187,17 @@ TEST_CASE("run: an output directory of another experiment or other settings is r
   const auto valued = run_cli("run " + tiny_experiment(dir).string() + " --retry-failed=yes");
   REQUIRE(valued.status == 2);
   REQUIRE_THAT(valued.output, Contains("run: --retry-failed takes no value"));
+}
+
+TEST_CASE("run: an item over item_timeout is stopped and recorded as failed, and the sweep goes on") {
+  const fs::path dir = plga::test::temp_dir("run-timeout");
+  const fs::path out = dir / "out";
+  const auto r = run_cli("run " + tiny_experiment(dir, "tiny", "item_timeout: 0.05\n").string() + " --seeds 1 --out " + out.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  REQUIRE_THAT(r.output, Contains("ran 8 items (8 failed)") && Contains("warning: 8 items failed"));
+  REQUIRE_THAT(read_file(out / "records.jsonl"), Contains("the item ran longer than item_timeout (0.05 s) and its worker was stopped"));
+  REQUIRE_THAT(read_file(out / "report.md"), Contains("Warning: 8 items failed with an error"));
 }
 
 TEST_CASE("bench/quick.yaml passes the regression gate against the committed reference") {
