@@ -38,11 +38,6 @@ std::string p_text(double p) {
   return p < 0.0001 ? "<0.0001" : num(p, 4);
 }
 
-const std::vector<std::string>& method_order() {
-  static const std::vector<std::string> order = {"gcbc", "lga", "plga", "active-plga", "active-lga"};
-  return order;
-}
-
 cv::Scalar method_color(const std::string& m) {
   if (m == "gcbc") return {160, 160, 160};
   if (m == "lga") return {86, 180, 233};
@@ -167,7 +162,7 @@ figures::BarChart success_chart(const Aggregate& a, bool personal, const std::st
   chart.title = title;
   chart.y_label = "test success";
   std::vector<std::string> methods;
-  for (const auto& m : method_order())
+  for (const auto& m : abstraction::method_names())
     for (const Cell& c : a.cells)
       if (c.personal == personal && c.method == m) {
         methods.push_back(m);

@@ -167,6 +167,12 @@ struct Worker {
   ::_exit(0);  // no static destructors: OpenGL and libtorch state belongs to this process only
 }
 
+nlohmann::json read_json_or_null(const fs::path& file) {
+  if (!fs::exists(file)) return nullptr;
+  const nlohmann::json j = nlohmann::json::parse(read_text_file(file, "record"), nullptr, false);
+  return j.is_discarded() ? nlohmann::json(nullptr) : j;
+}
+
 // refuse an OUT that holds another experiment, or records of these items made with other settings
 void check_out_dir(const Experiment& x, const fs::path& out, const std::vector<WorkItem>& all) {
   const fs::path saved = out / "experiment.json";
@@ -181,10 +187,8 @@ void check_out_dir(const Experiment& x, const fs::path& out, const std::vector<W
   }
   const nlohmann::json now = x.to_json();
   for (const WorkItem& item : all) {
-    const fs::path record = results_layout::record(out, item.id());
-    if (!fs::exists(record)) continue;
-    const nlohmann::json r = nlohmann::json::parse(read_text_file(record, "record"), nullptr, false);
-    if (r.is_discarded()) continue;  // rerun it
+    const nlohmann::json r = read_json_or_null(results_layout::record(out, item.id()));
+    if (!r.is_object()) continue;  // rerun it
     if (r.value("config_sha256", "") == config_sha256(x, item)) continue;
     std::string fields;
     for (const char* key : {"lm", "human", "train", "abstraction"})
@@ -194,15 +198,9 @@ void check_out_dir(const Experiment& x, const fs::path& out, const std::vector<W
         if (old["scenario"] == run["scenario"] && old.value("scenario_sha256", "") != run.value("scenario_sha256", ""))
           fields += (fields.empty() ? "scenario " : ", scenario ") + run["scenario"].get<std::string>();
     throw UserError(out.string() + " holds a record of " + item.id() + " made with different settings" +
-                    (fields.empty() ? std::string(" (the scenario, catalog or participant files changed)") : " (" + fields + " differ)") +
+                    (fields.empty() ? std::string(" (the scenario, catalog, prompt, participant or vector files changed)") : " (" + fields + " differ)") +
                     "; give another --out to keep both, or remove " + out.string());
   }
-}
-
-nlohmann::json read_json_or_null(const fs::path& file) {
-  if (!fs::exists(file)) return nullptr;
-  const nlohmann::json j = nlohmann::json::parse(read_text_file(file, "record"), nullptr, false);
-  return j.is_discarded() ? nlohmann::json(nullptr) : j;
 }
 
 // an item needs running unless it has a readable record (without an error, when retrying failures)
