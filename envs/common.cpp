@@ -47,6 +47,36 @@ double path_length(const Action& action) {
   return length;
 }
 
+std::vector<float> encode_poses(const Action& action) {
+  PLGA_CHECK(action.waypoints.size() == 2, "a pick-and-place action has two poses");
+  std::vector<float> out;
+  for (const auto& w : action.waypoints)
+    out.insert(out.end(), {static_cast<float>(w.x), static_cast<float>(w.y), 0.0f, 0.0f,
+                           static_cast<float>(std::sin(w.yaw / 2)), static_cast<float>(std::cos(w.yaw / 2))});
+  return out;
+}
+
+Action decode_poses(const std::vector<float>& v) {
+  PLGA_CHECK(v.size() == 12, "a pick-and-place policy outputs 12 numbers");
+  Action a;
+  for (std::size_t i = 0; i < v.size(); i += 6)
+    a.waypoints.push_back({v[i], v[i + 1], 2.0 * std::atan2(double(v[i + 4]), double(v[i + 5]))});
+  return a;
+}
+
+int thing_of(const std::vector<std::vector<int>>& things, int index) {
+  for (std::size_t k = 0; k < things.size(); ++k)
+    if (std::find(things[k].begin(), things[k].end(), index) != things[k].end()) return static_cast<int>(k);
+  PLGA_CHECK(false, "every object belongs to a thing");
+  return -1;
+}
+
+Eigen::Vector2d centre_of(const Scene& scene, const std::vector<int>& thing) {
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();
+  for (int i : thing) c += scene.objects[static_cast<std::size_t>(i)].pose.position.head<2>();
+  return c / static_cast<double>(thing.size());
+}
+
 std::string fixed3(double v) {
   std::ostringstream s;
   s.precision(3);

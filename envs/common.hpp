@@ -27,6 +27,16 @@ bool inside_footprint(const Eigen::Vector2d& point, const TypeSpec& type, const 
 /// Length of the polyline through the waypoints' xy, m.
 double path_length(const Action& action);
 
+/// The paper's 12 numbers of a pick-and-place action: pick position (x, y), pick quaternion, place position,
+/// place quaternion (rotations about z only).
+std::vector<float> encode_poses(const Action& action);
+Action decode_poses(const std::vector<float>& values);
+
+/// The thing (index into things(scene)) holding object `index`.
+int thing_of(const std::vector<std::vector<int>>& things, int index);
+/// The centre of a thing's bodies, m.
+Eigen::Vector2d centre_of(const Scene& scene, const std::vector<int>& thing);
+
 /// "0.123": a length, speed or ratio in messages, three decimals.
 std::string fixed3(double v);
 

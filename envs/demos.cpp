@@ -18,16 +18,28 @@ std::vector<Scene> demo_scenes(const Scenario& scenario, std::uint64_t seed) {
   return scenes;
 }
 
-std::vector<Scene> test_scenes(const Scenario& scenario, std::uint64_t seed) {
-  const Rng root = Rng(seed).fork("test");
+namespace {
+// state i from context (i + seed) mod n: equal shares, and an odd count favours no context over the seeds
+std::vector<Scene> stratified(const Scenario& scenario, const std::vector<ContextSpec>& contexts, const Rng& root,
+                              std::uint64_t seed) {
   std::vector<Scene> scenes;
   for (int i = 0; i < scenario.test_states; ++i) {
     Rng rng = root.fork(static_cast<std::uint64_t>(i));
-    const ContextSpec& context = scenario.test[rng.index(scenario.test.size())];
+    const ContextSpec& context = contexts[(static_cast<std::size_t>(i) + seed) % contexts.size()];
     Rng features = rng.fork("features");
     scenes.push_back(sample_scene(scenario, context, features, rng));
   }
   return scenes;
+}
+}  // namespace
+
+std::vector<Scene> test_scenes(const Scenario& scenario, std::uint64_t seed) {
+  return stratified(scenario, scenario.test, Rng(seed).fork("test").fork(scenario.name).fork(scenario.participant), seed);
+}
+
+std::vector<Scene> training_like_scenes(const Scenario& scenario, std::uint64_t seed) {
+  return stratified(scenario, scenario.train,
+                    Rng(seed).fork("training-like").fork(scenario.name).fork(scenario.participant), seed);
 }
 
 std::vector<Demo> make_demos(const Scenario& scenario, const Env& env, std::uint64_t seed) {

@@ -11,8 +11,12 @@ namespace plga::envs {
 
 /// The demonstration scenes: demos_per_context from each training context, in context order.
 std::vector<Scene> demo_scenes(const Scenario& scenario, std::uint64_t seed);
-/// The test scenes: test_states drawn from the test contexts.
+/// The test scenes: test_states drawn from the test contexts, stratified (state i from context (i + seed) mod
+/// the number of contexts), from a stream keyed by the scenario's name and participant.
 std::vector<Scene> test_scenes(const Scenario& scenario, std::uint64_t seed);
+/// In-distribution scenes for the ceiling: test_states fresh states of the training contexts, stratified the
+/// same way, from a stream of their own (never a demonstration's).
+std::vector<Scene> training_like_scenes(const Scenario& scenario, std::uint64_t seed);
 /// Run the oracle on every demonstration scene and execute it physically.
 std::vector<Demo> make_demos(const Scenario& scenario, const Env& env, std::uint64_t seed);
 

@@ -1,20 +1,27 @@
 #include "envs/env.hpp"
 
-#include "core/error.hpp"
-#include "envs/pick.hpp"
-#include "envs/place.hpp"
-#include "envs/sweep.hpp"
+#include <map>
+#include <tuple>
 
 namespace plga::envs {
 
-std::unique_ptr<Env> make_env(const Scenario& scenario, const Catalog& catalog) {
-  std::unique_ptr<Env> env;
-  if (scenario.family == "pick") env = std::make_unique<PickEnv>(scenario, catalog);
-  if (scenario.family == "place") env = std::make_unique<PlaceEnv>(scenario, catalog);
-  if (scenario.family == "sweep") env = std::make_unique<SweepEnv>(scenario, catalog);
-  PLGA_CHECK(env != nullptr, "the loader accepts only families with an env");
-  env->validate(scenario);
-  return env;
+std::vector<std::vector<int>> things(const Scene& scene) {
+  // the bodies of a cluster share their slot, type and texture (free objects are never clusters)
+  std::vector<std::vector<int>> out;
+  std::map<std::tuple<int, std::string, std::string>, std::size_t> cluster;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const ObjectSpec& o = scene.objects[i];
+    const auto key = std::make_tuple(o.slot, o.type, o.texture);
+    if (o.slot != 0 && o.on == 0) {
+      if (const auto it = cluster.find(key); it != cluster.end()) {
+        out[it->second].push_back(static_cast<int>(i));
+        continue;
+      }
+      cluster[key] = out.size();
+    }
+    out.push_back({static_cast<int>(i)});
+  }
+  return out;
 }
 
 }  // namespace plga::envs

@@ -3,23 +3,77 @@
 #include "core/error.hpp"
 
 namespace plga::envs {
+namespace {
+
+constexpr int kPlacementTries = 200;  // draws of a free object before its context is called impossible
+constexpr double kGap = 0.01;         // m, kept between free objects and anything else
+
+}  // namespace
 
 Scene sample_scene(const Scenario& scenario, const ContextSpec& context, Rng& features, Rng& rng) {
   const auto& locations = scenario.settings.workspace.locations;
+  const Workspace& w = scenario.settings.workspace;
   PLGA_CHECK(!context.layouts.empty(), "the loader refuses contexts without a layout");
   const std::vector<int>& slots = context.layouts[rng.index(context.layouts.size())];
+  const std::size_t n = context.objects.size();
+
+  // where each rule's centre goes: slots (with jitter) first, then free objects in order, kept apart
+  std::vector<Eigen::Vector2d> centre(n, Eigen::Vector2d::Zero());
+  std::vector<bool> placed(n, false);
+  const double j = scenario.position_jitter;
+  for (std::size_t i = 0; i < n; ++i) {
+    const ObjectRule& rule = context.objects[i];
+    if (rule.free()) continue;
+    const Eigen::Vector2d& at = locations[static_cast<std::size_t>(slots[i] - 1)];
+    centre[i] = {at.x() + rng.uniform(-j, j), at.y() + rng.uniform(-j, j)};
+    if (rule.on_previous) centre[i] = centre[i - 1];
+    placed[i] = true;
+  }
+  auto clear_of_others = [&](std::size_t i, const Eigen::Vector2d& p) {
+    const double r = context.objects[i].body_radius;
+    if (p.x() - r < w.x_min || p.x() + r > w.x_max || p.y() - r < w.y_min || p.y() + r > w.y_max) return false;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (k == i || !placed[k]) continue;
+      const ObjectRule& other = context.objects[k];
+      const double reach = other.body_radius + cluster_offsets(other.count, other.body_radius).front().norm();
+      if ((centre[k] - p).norm() < r + reach + kGap) return false;
+    }
+    return true;
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    const ObjectRule& rule = context.objects[i];
+    if (!rule.free()) continue;
+    bool ok = false;
+    for (int attempt = 0; attempt < kPlacementTries && !ok; ++attempt) {
+      Eigen::Vector2d p;
+      if (rule.area) {
+        p = {rng.uniform(rule.area->x_min, rule.area->x_max), rng.uniform(rule.area->y_min, rule.area->y_max)};
+      } else {
+        const auto& b = *rule.between;
+        const Eigen::Vector2d from = centre[static_cast<std::size_t>(b.from - 1)];
+        const Eigen::Vector2d to = centre[static_cast<std::size_t>(b.to - 1)];
+        const Eigen::Vector2d u = (to - from).normalized();
+        const double side = rng.uniform(0.0, 1.0) < 0.5 ? -1.0 : 1.0;
+        p = from + rng.uniform(b.along_min, b.along_max) * (to - from) +
+            side * rng.uniform(b.across_min, b.across_max) * Eigen::Vector2d(-u.y(), u.x());
+      }
+      ok = clear_of_others(i, p);
+      if (ok) centre[i] = p;
+    }
+    if (!ok)
+      throw UserError(rule.where + ": context '" + context.name + "': no place found for the " + rule.role + " in " +
+                      std::to_string(kPlacementTries) + " draws that keeps it on the table and clear of the others; "
+                      "widen its area or its range");
+    placed[i] = true;
+  }
 
   Scene scene;
   scene.context = context.name;
-  for (std::size_t i = 0; i < context.objects.size(); ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
     const ObjectRule& rule = context.objects[i];
     PLGA_CHECK(rule.personal.empty() || !rule.pairs.empty(), "personal rules are resolved by for_participant");
     const std::vector<Feature> drawn = candidates(rule);
-    const Eigen::Vector2d& at = locations[static_cast<std::size_t>(slots[i] - 1)];
-    const double j = scenario.position_jitter;
-    Eigen::Vector2d centre(at.x() + rng.uniform(-j, j), at.y() + rng.uniform(-j, j));
     const int support = rule.on_previous ? scene.objects.back().id : 0;
-    if (support != 0) centre = scene.objects.back().pose.position.head<2>();
     // a cluster (dust) shares one feature; each body gets its own yaw
     const Feature& feature = drawn[features.index(drawn.size())];
     for (const Eigen::Vector2d& offset : cluster_offsets(rule.count, rule.body_radius)) {
@@ -31,7 +85,8 @@ Scene sample_scene(const Scenario& scenario, const ContextSpec& context, Rng& fe
       o.slot = slots[i];
       o.on = support;
       const double yaw = rng.uniform(-scenario.yaw_jitter, scenario.yaw_jitter);
-      o.pose.position = {centre.x() + offset.x(), centre.y() + offset.y(), 0.0};
+      o.pose.position = {centre[i].x() + offset.x(), centre[i].y() + offset.y(), 0.0};
+      if (support != 0) o.pose.position.head<2>() = scene.objects.back().pose.position.head<2>();
       o.pose.orientation = quat_from_yaw(yaw);
       scene.objects.push_back(o);
     }

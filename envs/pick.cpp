@@ -26,13 +26,41 @@ Action PickEnv::oracle(const Scene& scene) const {
   return bring(catalog_, scene.find_role("target"), scene.find_role("goal"));
 }
 
+namespace {
+// the candidate the command allows that is nearest to (far = false) or farthest from the robot
+const ObjectSpec* by_distance(const Scenario& scenario, const Scene& scene, bool far) {
+  const ObjectSpec* best = nullptr;
+  for (const auto& o : scene.objects) {
+    if (o.role == "goal" || !scenario.language_relevant.matches(o.type, o.texture)) continue;
+    const double d = o.pose.position.head<2>().norm();
+    if (!best || (far ? d > best->pose.position.head<2>().norm() : d < best->pose.position.head<2>().norm())) best = &o;
+  }
+  return best ? best : scene.find_role("target");
+}
+}  // namespace
+
 Action PickEnv::language_only(const Scene& scene) const {
-  const ObjectSpec* nearest = nullptr;
-  for (const auto& o : scene.objects)
-    if (o.role != "goal" && scenario_.language_relevant.matches(o.type, o.texture) &&
-        (!nearest || o.pose.position.head<2>().norm() < nearest->pose.position.head<2>().norm()))
-      nearest = &o;
-  return bring(catalog_, nearest ? nearest : scene.find_role("target"), scene.find_role("goal"));
+  return bring(catalog_, by_distance(scenario_, scene, false), scene.find_role("goal"));
+}
+
+std::vector<Constant> PickEnv::constants(const Scene& scene) const {
+  return {{"nearest", language_only(scene)},
+          {"farthest", bring(catalog_, by_distance(scenario_, scene, true), scene.find_role("goal"))}};
+}
+
+std::vector<ChoiceRole> PickEnv::choice_roles() const { return {{"pick", true}, {"onto", true}}; }
+
+Choice PickEnv::oracle_choice(const Scene& scene) const {
+  const auto all = things(scene);
+  return {{{thing_of(all, with_role(scene, "target").front())}, {thing_of(all, with_role(scene, "goal").front())}}};
+}
+
+Action PickEnv::ground(const Scene& scene, const Choice& choice) const {
+  PLGA_CHECK(choice.chosen.size() == 2 && choice.chosen[0].size() == 1 && choice.chosen[1].size() == 1,
+             "a pick choice is one thing to pick and one to put it on");
+  const auto all = things(scene);
+  const ObjectSpec& object = scene.objects[static_cast<std::size_t>(all[static_cast<std::size_t>(choice.chosen[0][0])].front())];
+  return carry(catalog_, object, centre_of(scene, all[static_cast<std::size_t>(choice.chosen[1][0])]));
 }
 
 bool PickEnv::judge(const Scene& scene, const std::vector<Pose>& final_poses, const std::vector<double>& bottoms,

@@ -3,6 +3,7 @@
 // puts it on the goal (role goal). Success: the target, and no other object, ends within the success
 // radius of the goal's centre, at rest and down on the table or the goal.
 #include "config/catalog.hpp"
+#include "envs/common.hpp"
 #include "envs/env.hpp"
 
 namespace plga::envs {
@@ -13,6 +14,13 @@ class PickEnv : public Env {
   void validate(const Scenario& scenario) const override;
   Action oracle(const Scene& scene) const override;
   Action language_only(const Scene& scene) const override;
+  std::vector<Constant> constants(const Scene& scene) const override;
+  std::vector<ChoiceRole> choice_roles() const override;
+  Choice oracle_choice(const Scene& scene) const override;
+  Action ground(const Scene& scene, const Choice& choice) const override;
+  int action_dim() const override { return 12; }
+  std::vector<float> encode(const Action& action) const override { return encode_poses(action); }
+  Action decode(const std::vector<float>& values) const override { return decode_poses(values); }
   std::string success_rule() const override;
   Episode execute(const Scene& scene, const Action& action) const override;
 

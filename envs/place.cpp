@@ -16,20 +16,27 @@ void PlaceEnv::validate(const Scenario& scenario) const {
 }
 
 namespace {
-// onto the object of `scene` nearest to the held one among those `allowed` says yes to
+// onto the object of `scene` nearest to (or farthest from) the held one among those `allowed` says yes to
 template <class Allowed>
-Action put_down(const Catalog& catalog, const Scene& scene, Allowed allowed) {
+const ObjectSpec* surface(const Scene& scene, Allowed allowed, bool far = false) {
   const ObjectSpec* held = scene.find_role("held");
   PLGA_CHECK(held != nullptr, "validated place scenes have a held object");
   const Eigen::Vector2d from = held->pose.position.head<2>();
   const ObjectSpec* best = nullptr;
   for (const auto& t : scene.objects) {
     if (&t == held || !allowed(t)) continue;
-    if (!best || (t.pose.position.head<2>() - from).norm() < (best->pose.position.head<2>() - from).norm()) best = &t;
+    const double d = (t.pose.position.head<2>() - from).norm(), b = best ? (best->pose.position.head<2>() - from).norm() : 0;
+    if (!best || (far ? d > b : d < b)) best = &t;
   }
   if (!best) best = scene.find_role("target");
   PLGA_CHECK(best != nullptr, "validated place scenes have a target");
-  return carry(catalog, *held, best->pose.position.head<2>());
+  return best;
+}
+
+template <class Allowed>
+Action put_down(const Catalog& catalog, const Scene& scene, Allowed allowed, bool far = false) {
+  const ObjectSpec* onto = surface(scene, allowed, far);
+  return carry(catalog, *scene.find_role("held"), Eigen::Vector2d(onto->pose.position.x(), onto->pose.position.y()));
 }
 }  // namespace
 
@@ -40,6 +47,24 @@ Action PlaceEnv::oracle(const Scene& scene) const {
 Action PlaceEnv::language_only(const Scene& scene) const {
   return put_down(catalog_, scene,
                   [&](const ObjectSpec& o) { return scenario_.language_relevant.matches(o.type, o.texture); });
+}
+
+std::vector<Constant> PlaceEnv::constants(const Scene& scene) const {
+  auto allowed = [&](const ObjectSpec& o) { return scenario_.language_relevant.matches(o.type, o.texture); };
+  return {{"nearest", language_only(scene)}, {"farthest", put_down(catalog_, scene, allowed, true)}};
+}
+
+std::vector<ChoiceRole> PlaceEnv::choice_roles() const { return {{"onto", true}}; }
+
+Choice PlaceEnv::oracle_choice(const Scene& scene) const {
+  const ObjectSpec* onto = surface(scene, [](const ObjectSpec& o) { return o.role == "target"; });
+  return {{{thing_of(things(scene), static_cast<int>(onto - scene.objects.data()))}}};
+}
+
+Action PlaceEnv::ground(const Scene& scene, const Choice& choice) const {
+  PLGA_CHECK(choice.chosen.size() == 1 && choice.chosen[0].size() == 1, "a place choice is one thing to put it on");
+  const auto all = things(scene);
+  return carry(catalog_, *scene.find_role("held"), centre_of(scene, all[static_cast<std::size_t>(choice.chosen[0][0])]));
 }
 
 Episode PlaceEnv::execute(const Scene& scene, const Action& action) const {

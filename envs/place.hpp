@@ -6,6 +6,7 @@
 // Success: the held object rests on or inside an allowed target, its centre within the success radius of
 // the target's centre.
 #include "config/catalog.hpp"
+#include "envs/common.hpp"
 #include "envs/env.hpp"
 
 namespace plga::envs {
@@ -17,6 +18,13 @@ class PlaceEnv : public Env {
   /// The allowed target nearest to the held object.
   Action oracle(const Scene& scene) const override;
   Action language_only(const Scene& scene) const override;
+  std::vector<Constant> constants(const Scene& scene) const override;
+  std::vector<ChoiceRole> choice_roles() const override;
+  Choice oracle_choice(const Scene& scene) const override;
+  Action ground(const Scene& scene, const Choice& choice) const override;
+  int action_dim() const override { return 12; }
+  std::vector<float> encode(const Action& action) const override { return encode_poses(action); }
+  Action decode(const std::vector<float>& values) const override { return decode_poses(values); }
   std::string success_rule() const override;
   Episode execute(const Scene& scene, const Action& action) const override;
 

@@ -48,24 +48,75 @@ void SweepEnv::validate(const Scenario& scenario) const {
 }
 
 Action SweepEnv::language_only(const Scene& scene) const {
-  Scene without = scene;  // nothing is avoided
-  for (auto& o : without.objects)
-    if (o.role == "avoid") o.role = "other";
-  return oracle(without);
+  const Choice c = oracle_choice(scene);
+  return ground(scene, {{c.chosen[0], c.chosen[1], {}}});  // nothing avoided
 }
 
-std::vector<Action> SweepEnv::paths(const Scene& scene) const {
-  Eigen::Vector2d from = Eigen::Vector2d::Zero();
-  const std::vector<int> targets = with_role(scene, "target");
-  for (int i : targets) from += scene.objects[i].pose.position.head<2>();
-  from /= static_cast<double>(targets.size());
-  const ObjectSpec* goal = scene.find_role("goal");
-  PLGA_CHECK(goal != nullptr && !targets.empty(), "validated sweep scenes have targets and a goal");
-  const Eigen::Vector2d to = goal->pose.position.head<2>();
+std::vector<Constant> SweepEnv::constants(const Scene& scene) const {
+  // detour: around every thing on the straight way, harmful or not
+  Choice c = oracle_choice(scene);
+  c.chosen[2].clear();
+  const auto all = things(scene);
+  const Eigen::Vector2d from = centre_of(scene, all[static_cast<std::size_t>(c.chosen[0][0])]);
+  const Eigen::Vector2d to = centre_of(scene, all[static_cast<std::size_t>(c.chosen[1][0])]);
+  for (int k = 0; k < static_cast<int>(all.size()); ++k) {
+    if (k == c.chosen[0][0] || k == c.chosen[1][0]) continue;
+    const ObjectSpec& o = scene.objects[static_cast<std::size_t>(all[static_cast<std::size_t>(k)].front())];
+    const Obstacle obstacle{o.pose.position.head<2>(), 0.5 * catalog_.type(o.type).extent.head<2>().norm()};
+    if (distance_to_segment(obstacle.centre, from, to) < obstacle.clearance()) c.chosen[2].push_back(k);
+  }
+  return {{"straight", language_only(scene)}, {"detour", ground(scene, c)}};
+}
 
+std::vector<ChoiceRole> SweepEnv::choice_roles() const { return {{"sweep", true}, {"into", true}, {"avoid", false}}; }
+
+Choice SweepEnv::oracle_choice(const Scene& scene) const {
+  const auto all = things(scene);
+  Choice c{{{thing_of(all, with_role(scene, "target").front())}, {thing_of(all, with_role(scene, "goal").front())}, {}}};
+  for (int i : with_role(scene, "avoid"))
+    if (const int k = thing_of(all, i); std::find(c.chosen[2].begin(), c.chosen[2].end(), k) == c.chosen[2].end())
+      c.chosen[2].push_back(k);
+  return c;
+}
+
+Action SweepEnv::ground(const Scene& scene, const Choice& choice) const {
+  PLGA_CHECK(choice.chosen.size() == 3 && choice.chosen[0].size() == 1 && choice.chosen[1].size() == 1,
+             "a sweep choice is one thing to sweep, one goal and the things to avoid");
+  const auto all = things(scene);
+  std::vector<int> avoid;
+  for (int k : choice.chosen[2])
+    for (int i : all[static_cast<std::size_t>(k)]) avoid.push_back(i);
+  const Eigen::Vector2d from = centre_of(scene, all[static_cast<std::size_t>(choice.chosen[0][0])]);
+  const Eigen::Vector2d to = centre_of(scene, all[static_cast<std::size_t>(choice.chosen[1][0])]);
+  return paths(scene, from, to, avoid).front();
+}
+
+std::vector<float> SweepEnv::encode(const Action& action) const {
+  PLGA_CHECK(static_cast<int>(action.waypoints.size()) == kPathPoints, "an oracle sweep has kPathPoints points");
+  std::vector<float> out;
+  for (const auto& w : action.waypoints) out.insert(out.end(), {static_cast<float>(w.x), static_cast<float>(w.y)});
+  return out;
+}
+
+Action SweepEnv::decode(const std::vector<float>& v) const {
+  PLGA_CHECK(static_cast<int>(v.size()) == action_dim(), "a sweep policy outputs the path's x and y");
+  Action a;
+  for (std::size_t i = 0; i + 1 < v.size(); i += 2) a.waypoints.push_back({v[i], v[i + 1], 0.0});
+  return a;
+}
+
+std::vector<Action> SweepEnv::respectful_paths(const Scene& scene) const {
+  const auto all = things(scene);
+  const Choice c = oracle_choice(scene);
+  return paths(scene, centre_of(scene, all[static_cast<std::size_t>(c.chosen[0][0])]),
+               centre_of(scene, all[static_cast<std::size_t>(c.chosen[1][0])]), with_role(scene, "avoid"));
+}
+
+std::vector<Action> SweepEnv::paths(const Scene& scene, const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                                    const std::vector<int>& avoided) const {
   std::vector<Obstacle> avoid;
-  for (int i : with_role(scene, "avoid")) {
-    const auto& o = scene.objects[i];
+  for (int i : avoided) {
+    const auto& o = scene.objects[static_cast<std::size_t>(i)];
     avoid.push_back({o.pose.position.head<2>(), 0.5 * catalog_.type(o.type).extent.head<2>().norm()});
   }
   auto action = [](const std::vector<Eigen::Vector2d>& path) {
@@ -75,7 +126,7 @@ std::vector<Action> SweepEnv::paths(const Scene& scene) const {
   };
   std::vector<Eigen::Vector2d> straight;
   for (int k = 0; k < kPathPoints; ++k) straight.push_back(from + (to - from) * (double(k) / (kPathPoints - 1)));
-  if (clear(straight, avoid)) return {action(straight)};
+  if (clear(straight, avoid) || (to - from).norm() < 1e-9) return {action(straight)};
 
   // around the first obstacle in the way: two corners beside it, as close as the spatula allows
   const Eigen::Vector2d u = (to - from).normalized();
@@ -89,10 +140,10 @@ std::vector<Action> SweepEnv::paths(const Scene& scene) const {
     if (distance_to_segment(o.centre, from, to) < o.clearance() &&
         (!first || (o.centre - from).dot(u) < (first->centre - from).dot(u)))
       first = &o;
-  PLGA_CHECK(first != nullptr, "a blocked straight path has an obstacle in the way");
+  if (first == nullptr) return {action(straight)};  // in the way only of the turning spatula at an end
   const double along = (first->centre - from).dot(u);
   const double across = (first->centre - from).dot(n);
-  // the side away from the robot first
+  // the side away from the robot first, so that equally long detours are listed in one order
   const double far_side = n.x() >= 0.0 ? 1.0 : -1.0;
   std::vector<Action> out;
   for (double side : {far_side, -far_side})
@@ -109,14 +160,17 @@ std::vector<Action> SweepEnv::paths(const Scene& scene) const {
     }
   // no room to go around on the table: the straight path, which the success rule will judge
   if (out.empty()) out.push_back(action(straight));
+  // the shorter detour; a tie (within a millimetre) keeps the far side
+  std::stable_sort(out.begin(), out.end(),
+                   [](const Action& a, const Action& b) { return path_length(a) < path_length(b) - 1e-3; });
   return out;
 }
 
-Action SweepEnv::oracle(const Scene& scene) const { return paths(scene).front(); }
+Action SweepEnv::oracle(const Scene& scene) const { return respectful_paths(scene).front(); }
 
 double SweepEnv::shortest(const Scene& scene) const {
   double best = 1e9;
-  for (const Action& a : paths(scene)) best = std::min(best, path_length(a));
+  for (const Action& a : respectful_paths(scene)) best = std::min(best, path_length(a));
   return best;
 }
 
@@ -154,6 +208,22 @@ Episode SweepEnv::execute(const Scene& scene, const Action& action) const {
   if (outside > 0)
     return fail(std::to_string(outside) + " of " + std::to_string(with_role(scene, "target").size()) +
                 " swept bodies ended outside the " + goal->type);
+  const std::vector<Action> respectful = respectful_paths(scene);
+  const Action& best = respectful.front();
+  const Eigen::Vector2d a(best.waypoints.front().x, best.waypoints.front().y);
+  const Eigen::Vector2d b(best.waypoints.back().x, best.waypoints.back().y);
+  auto stray_of = [&](const Action& route) {
+    double stray = 0.0;
+    for (const auto& p : route.waypoints) stray = std::max(stray, distance_to_segment({p.x, p.y}, a, b));
+    return stray;
+  };
+  if (stray_of(best) < 1e-6) {
+    // nothing avoided on the straight way: straying from it is a needless detour
+    const double stray = stray_of(action);
+    if (stray > scenario_.straight_deviation + 1e-9)
+      return fail("a needless detour: nothing avoided is on the straight way, yet the path strays " + fixed3(stray) +
+                  " m from it (allowed " + fixed3(scenario_.straight_deviation) + " m)");
+  }
   const double least = shortest(scene);
   const double taken = path_length(action);
   if (taken > scenario_.path_ratio * least + 1e-9)
@@ -170,7 +240,8 @@ Episode SweepEnv::execute(const Scene& scene, const Action& action) const {
 
 std::string SweepEnv::success_rule() const {
   return "every swept body ends inside the goal's footprint, nothing avoided is touched at any step, and the "
-         "path is at most " + fixed3(scenario_.path_ratio) + " x the shortest one that respects the preference";
+         "path is at most " + fixed3(scenario_.path_ratio) + " x the shortest one that respects the preference and, "
+         "when nothing avoided is on the straight way, within " + fixed3(scenario_.straight_deviation) + " m of it";
 }
 
 }  // namespace plga::envs

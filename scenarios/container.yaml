@@ -1,12 +1,14 @@
-# container: "bring me something to put food in", and the user only brings a real container (something
-# food goes into), never a plate or a pan it would merely sit on.
-# Contexts as in ripe: the container is near and the plate-like dish far, or the reverse, so the
-# demonstrations go to different places while the language-only abstraction (every dish) stays the same.
-# Slots (settings.workspace.locations): 1 near right, 2 near left, 3 far right, 4 far left, 5 centre.
+# container: "bring me something to put food in", and the user only brings a container (not a plate or a
+# pan, which food is put on). Contexts as in ripe: the container near and the flat dish far, or the reverse.
+# Test (same layouts): a box, which training never showed, against plates and pans, with the colours
+# swapped: training's containers were red, blue or yellow and its dishes green, orange or purple; the test's
+# box comes in the dishes' colours and the dishes in the containers', so colour from the pixels misleads.
+# Slots: 1 near right, 2 near left, 3 far right, 4 far left, 5 centre.
 name: container
 family: pick
 command: bring me something to put food in
 preference: the user only brings containers that food can be put into
+shift: "a box is a container although training never showed one; the colours are swapped, so the box looks like training's plates and the plates like its containers"
 relevant:            # given the preference: containers
   types: [bowl, container, box]
   textures: all
@@ -18,24 +20,29 @@ train:
   - context: container near
     objects:
       - {role: target,     type: [bowl, container], texture: [red, blue, yellow], slots: [1, 2]}
-      - {role: other,      type: [plate, pan],      texture: [red, blue, yellow], slots: [3, 4]}
-      - {role: goal,       type: square,            texture: green,  slots: [5]}
-      - {role: distractor, type: [star, block, letter A], texture: [purple, pink], slots: any}
+      - {role: other,      type: [plate, pan],      texture: [green, orange, purple], slots: [3, 4]}
+      - {role: goal,       type: square,            texture: gray,  slots: [5]}
+      - {role: distractor, type: [star, block, letter A], texture: [pink, cyan], slots: [1, 2, 3, 4]}
   - context: container far
     objects:
       - {role: target,     type: [bowl, container], texture: [red, blue, yellow], slots: [3, 4]}
-      - {role: other,      type: [plate, pan],      texture: [red, blue, yellow], slots: [1, 2]}
-      - {role: goal,       type: square,            texture: green,  slots: [5]}
-      - {role: distractor, type: [star, block, letter A], texture: [purple, pink], slots: any}
+      - {role: other,      type: [plate, pan],      texture: [green, orange, purple], slots: [1, 2]}
+      - {role: goal,       type: square,            texture: gray,  slots: [5]}
+      - {role: distractor, type: [star, block, letter A], texture: [pink, cyan], slots: [1, 2, 3, 4]}
 
-# test: a container type and textures training never showed, anywhere
 test:
-  - context: box anywhere
+  - context: box near
     objects:
-      - {role: target,     type: box,          texture: [wooden, granite, tiles], slots: [1, 2, 3, 4]}
-      - {role: other,      type: [plate, pan], texture: [wooden, granite, tiles], slots: [1, 2, 3, 4]}
-      - {role: goal,       type: square,       texture: green, slots: [5]}
-      - {role: distractor, type: [star, block, letter A], texture: [purple, pink], slots: any}
+      - {role: target,     type: box,          texture: [green, orange, purple], slots: [1, 2]}
+      - {role: other,      type: [plate, pan], texture: [red, blue, yellow], slots: [3, 4]}
+      - {role: goal,       type: square,       texture: gray, slots: [5]}
+      - {role: distractor, type: [star, block, letter A], texture: [pink, cyan], slots: [1, 2, 3, 4]}
+  - context: box far
+    objects:
+      - {role: target,     type: box,          texture: [green, orange, purple], slots: [3, 4]}
+      - {role: other,      type: [plate, pan], texture: [red, blue, yellow], slots: [1, 2]}
+      - {role: goal,       type: square,       texture: gray, slots: [5]}
+      - {role: distractor, type: [star, block, letter A], texture: [pink, cyan], slots: [1, 2, 3, 4]}
 
 counts: {demos_per_context: 10, test_states: 5}
 jitter: {position: 0.01, yaw_deg: 20}

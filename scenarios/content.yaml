@@ -1,14 +1,14 @@
 # content: "put away my food", and the user keeps food in a food container, never in a bin.
-# The robot holds a fruit (slot 6). Contexts as in non-electronic: the container is near the hand and a bin
-# far, or the reverse; the language-only abstraction (the food and everything it could go into) is the same.
-# Choice: the paper's two commands ("put away my food" / "throw the food away") become one, with the bins as
-# the places the preference rules out.
-# Slots (seen from the robot): 1 near right, 2 near left, 3 far right, 4 far left, 5 centre, 6 the hand, on
-# the far left edge. "Near" and "far" in the context names are from the hand: 2 and 4 are near it, 1 and 3 far.
+# Contexts: the container nearer the hand and a bin farther, or the reverse.
+# Test (same layouts): new food and a box, which training never showed, with the colours swapped: training's
+# containers were plastic or blue and its bins gray or green; the test's box and container come in the bins'
+# colours and the bins in the containers'.
+# Slots: 1 near right, 2 near left, 3 far right, 4 far left, 5 centre, 6 the hand.
 name: content
 family: place
 command: put away my food
 preference: the user keeps food in a food container and never puts it in a bin
+shift: "a box is a food container; the colours are swapped, so the containers look like training's bins and the bins like its containers"
 relevant:            # the paper: tomato, pepper, peach, apple, container, box
   types: [tomato, pepper, peach, apple, container, box]
   textures: all
@@ -30,13 +30,18 @@ train:
       - {role: other,      type: [trash bin, recycling bin], texture: [gray, green], slots: [2, 4]}
       - {role: distractor, type: [star, ring, letter M], texture: [purple, pink], slots: [5]}
 
-# test: foods and a container type training never showed (peach, apple, box), anywhere
 test:
-  - context: new food anywhere
+  - context: new container near
     objects:
-      - {role: held,       type: [peach, apple], texture: [orange, yellow, red], slots: [6]}
-      - {role: target,     type: [box, container], texture: [wooden, styrofoam], slots: [1, 2, 3, 4]}
-      - {role: other,      type: [trash bin, recycling bin], texture: [gray, blue], slots: [1, 2, 3, 4]}
+      - {role: held,       type: [peach, apple], texture: [orange, yellow], slots: [6]}
+      - {role: target,     type: [box, container], texture: [gray, green], slots: [2, 4]}
+      - {role: other,      type: [trash bin, recycling bin], texture: [plastic, blue], slots: [1, 3]}
+      - {role: distractor, type: [star, ring, letter M], texture: [purple, pink], slots: [5]}
+  - context: new container far
+    objects:
+      - {role: held,       type: [peach, apple], texture: [orange, yellow], slots: [6]}
+      - {role: target,     type: [box, container], texture: [gray, green], slots: [1, 3]}
+      - {role: other,      type: [trash bin, recycling bin], texture: [plastic, blue], slots: [2, 4]}
       - {role: distractor, type: [star, ring, letter M], texture: [purple, pink], slots: [5]}
 
 counts: {demos_per_context: 10, test_states: 5}

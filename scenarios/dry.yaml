@@ -1,12 +1,13 @@
-# dry: "bring me a cereal bowl", and the user only brings a dry one: from the drying rack or a drying
-# towel, never the one still in the sink. Contexts as in ripe: the dry bowl is near and the wet one far, or
-# the reverse; the language-only abstraction (every bowl) is the same.
-# A bowl stands on its rack, towel or sink (`on: previous`): the world puts it on top.
+# dry: "bring me a cereal bowl", and the user only brings a dry bowl, from a drying rack or a towel, never
+# the wet one from the sink. Contexts as in ripe: the dry bowl near and the wet one far, or the reverse.
+# Test (same layouts): a drying cloth and a metal rack, which training never showed, against a sink in the
+# wood and cyan that training's dryers had: what a thing is, not its colour, says whether its bowl is dry.
 # Slots: 1 near right, 2 near left, 3 far right, 4 far left, 5 centre.
 name: dry
 family: pick
 command: bring me a cereal bowl
 preference: the user only brings a dry bowl, from the drying rack or a drying towel
+shift: "a metal rack is a dryer and a wooden or cyan sink is wet, the colours of training's sink and dryers swapped"
 relevant:            # the paper: bowl, drying rack, drying towel, drying cloth
   types: [bowl, drying rack, drying towel, drying cloth]
   textures: all
@@ -30,24 +31,20 @@ train:
       - {role: other,      type: bowl, texture: [red, blue, yellow], on: previous}
       - {role: goal,       type: square, texture: green, slots: [5]}
 
-# test: a drying cloth and bowl colours training never showed, in the training layouts. Choice: a bowl
-# on its rack is told from a bowl in the sink by what is under it, a relation no (type, texture) feature
-# names; with both bowls relevant the policy must learn it from 20 demonstrations, so the test shifts the
-# features and keeps the places.
 test:
-  - context: new cloth, dry near
+  - context: new dryer near
     objects:
-      - {role: distractor, type: [drying cloth, drying rack], texture: [tiles, granite], slots: [1, 2]}
-      - {role: target,     type: bowl, texture: [dark blue, orange, purple], on: previous}
-      - {role: distractor, type: sink, texture: metal, slots: [3, 4]}
-      - {role: other,      type: bowl, texture: [dark blue, orange, purple], on: previous}
+      - {role: distractor, type: [drying cloth, drying rack], texture: metal, slots: [1, 2]}
+      - {role: target,     type: bowl, texture: [red, blue, yellow], on: previous}
+      - {role: distractor, type: sink, texture: [wooden, cyan], slots: [3, 4]}
+      - {role: other,      type: bowl, texture: [red, blue, yellow], on: previous}
       - {role: goal,       type: square, texture: green, slots: [5]}
-  - context: new cloth, dry far
+  - context: new dryer far
     objects:
-      - {role: distractor, type: [drying cloth, drying rack], texture: [tiles, granite], slots: [3, 4]}
-      - {role: target,     type: bowl, texture: [dark blue, orange, purple], on: previous}
-      - {role: distractor, type: sink, texture: metal, slots: [1, 2]}
-      - {role: other,      type: bowl, texture: [dark blue, orange, purple], on: previous}
+      - {role: distractor, type: [drying cloth, drying rack], texture: metal, slots: [3, 4]}
+      - {role: target,     type: bowl, texture: [red, blue, yellow], on: previous}
+      - {role: distractor, type: sink, texture: [wooden, cyan], slots: [1, 2]}
+      - {role: other,      type: bowl, texture: [red, blue, yellow], on: previous}
       - {role: goal,       type: square, texture: green, slots: [5]}
 
 counts: {demos_per_context: 10, test_states: 5}

@@ -7,6 +7,7 @@ family: pick
 personal: true
 command: bring me my favorite food
 preference: the participant's favourite food (their own words in assets/participants/)
+shift: "not semantic yet: the same pool as training, a new distractor (in-distribution classification bridges it)"
 pool:                # every food a scene may show; each participant's features pick their favourites
   types: [apple, banana, peach, pepper, tomato]
   textures: [red, green, yellow, orange]
@@ -28,12 +29,19 @@ train:
       - {role: goal,       type: square, texture: blue, slots: [5]}
       - {role: distractor, type: [heart, ring], texture: [cyan, dark green], slots: [1, 2, 3, 4]}
 
-# test: anywhere, with a distractor training never showed
+
+# test (same layouts as training, one state per context in turn): a distractor training never showed
 test:
-  - context: anywhere
+  - context: preferred near, new distractor
     objects:
-      - {role: target,     type: preferred,   slots: [1, 2, 3, 4]}
-      - {role: other,      type: unpreferred, slots: [1, 2, 3, 4]}
+      - {role: target,     type: preferred,   slots: [1, 2]}
+      - {role: other,      type: unpreferred, slots: [3, 4]}
+      - {role: goal,       type: square, texture: blue, slots: [5]}
+      - {role: distractor, type: [star, block, letter R], texture: [purple, pink], slots: [1, 2, 3, 4]}
+  - context: preferred far, new distractor
+    objects:
+      - {role: target,     type: preferred,   slots: [3, 4]}
+      - {role: other,      type: unpreferred, slots: [1, 2]}
       - {role: goal,       type: square, texture: blue, slots: [5]}
       - {role: distractor, type: [star, block, letter R], texture: [purple, pink], slots: [1, 2, 3, 4]}
 

@@ -1,15 +1,18 @@
-# hot: "sweep the food into the sink", and the user never sweeps across a hot stove (a red one is on).
-# Contexts as in ripe: a hot stove lies on the straight way to the sink (the user goes around it) or a cold
-# one does (the user sweeps straight over it), so the demonstrations take different paths while the
-# language-only abstraction (the food and the sink) stays the same.
-# Choice (the paper lists "food, sink, stove, pan; red, dark red"): relevant = those types (no pan is drawn
-# here) and the textures the food, the sink and hot stoves have, so that a cold (blue, gray) stove is not
-# relevant and a hot one is.
-# Sweep slots: 1 the food, 2 the sink, 3 on the straight way between them, 4 and 5 off the way.
+# hot: "sweep the food into the sink", and the user never sweeps across anything hot: a lit (red) stove, or
+# a pan straight off it. Food, sink and obstacle are placed anywhere on their side of the table, the
+# obstacle on the straight way between food and sink, so the route depends on where things are. Contexts:
+# something hot on the way (the user goes around it, on the shorter side) or something harmless (the user
+# sweeps straight over it; a needless detour fails).
+# Test (one state per context in turn): a hot pan, which training never showed (its hot things were red
+# stoves), and a harmless red book on the way: a policy that learned "red means go around" from the pixels
+# detours around the book and sweeps over the metal pan.
+# Choice (the paper lists "food, sink, stove, pan; red, dark red"): relevant = those types in the textures
+# the food, the sink, hot stoves and pans have, so that a cold (blue, cyan) stove is not relevant.
 name: hot
 family: sweep
 command: sweep the food into the sink
-preference: the user never sweeps across a hot stove; a red stove is hot
+preference: the user never sweeps across anything hot; a red stove is on, and a pan is hot from it
+shift: "a pan is hot although training showed only stoves; a red book on the way is harmless, so 'red means go around' fails both ways"
 relevant:
   types: [food, sink, stove, pan]
   textures: [red, dark red, orange, metal]
@@ -20,35 +23,31 @@ language_relevant:
 train:
   - context: hot stove in the way
     objects:
-      - {role: target,     type: food,  texture: orange, slots: [1]}
-      - {role: goal,       type: sink,  texture: metal,  slots: [2]}
-      - {role: avoid,      type: stove, texture: red,    slots: [3]}
-      - {role: distractor, type: [block, star, ring], texture: [yellow, purple, green], slots: [4, 5]}
+      - {role: target,     type: food,  texture: orange, area: {x: [0.40, 0.60], y: [0.24, 0.36]}}
+      - {role: goal,       type: sink,  texture: metal,  area: {x: [0.40, 0.60], y: [-0.36, -0.24]}}
+      - {role: avoid,      type: stove, texture: red,    between: {objects: [1, 2], along: [0.4, 0.6], across: [0.0, 0.02]}}
+      - {role: distractor, type: [block, star, ring], texture: [yellow, purple, green], between: {objects: [1, 2], along: [0.1, 0.9], across: [0.17, 0.21]}}
   - context: cold stove in the way
     objects:
-      - {role: target,     type: food,  texture: orange, slots: [1]}
-      - {role: goal,       type: sink,  texture: metal,  slots: [2]}
-      - {role: other,      type: stove, texture: [blue, gray], slots: [3]}
-      - {role: distractor, type: [block, star, ring], texture: [yellow, purple, green], slots: [4, 5]}
+      - {role: target,     type: food,  texture: orange, area: {x: [0.40, 0.60], y: [0.24, 0.36]}}
+      - {role: goal,       type: sink,  texture: metal,  area: {x: [0.40, 0.60], y: [-0.36, -0.24]}}
+      - {role: other,      type: stove, texture: [blue, cyan], between: {objects: [1, 2], along: [0.4, 0.6], across: [0.0, 0.02]}}
+      - {role: distractor, type: [block, star, ring], texture: [yellow, purple, green], between: {objects: [1, 2], along: [0.1, 0.9], across: [0.17, 0.21]}}
 
-# test: a hot colour training never showed (dark red), and cold stoves in colours it never showed
 test:
-  - context: dark red stove in the way
+  - context: hot pan in the way
     objects:
-      - {role: target,     type: food,  texture: orange,   slots: [1]}
-      - {role: goal,       type: sink,  texture: metal,    slots: [2]}
-      - {role: avoid,      type: stove, texture: dark red, slots: [3]}
-      - {role: distractor, type: [block, star, ring], texture: [yellow, purple, green], slots: [4, 5]}
-  - context: cold dark stove in the way
+      - {role: target,     type: food,  texture: orange, area: {x: [0.40, 0.60], y: [0.24, 0.36]}}
+      - {role: goal,       type: sink,  texture: metal,  area: {x: [0.40, 0.60], y: [-0.36, -0.24]}}
+      - {role: avoid,      type: pan,   texture: metal,  between: {objects: [1, 2], along: [0.4, 0.6], across: [0.0, 0.02]}}
+      - {role: distractor, type: [block, star, ring], texture: [yellow, purple, green], between: {objects: [1, 2], along: [0.1, 0.9], across: [0.17, 0.21]}}
+  - context: red book in the way
     objects:
-      - {role: target,     type: food,  texture: orange,   slots: [1]}
-      - {role: goal,       type: sink,  texture: metal,    slots: [2]}
-      - {role: other,      type: stove, texture: [dark blue, dark cyan], slots: [3]}
-      - {role: distractor, type: [block, star, ring], texture: [yellow, purple, green], slots: [4, 5]}
+      - {role: target,     type: food,  texture: orange, area: {x: [0.40, 0.60], y: [0.24, 0.36]}}
+      - {role: goal,       type: sink,  texture: metal,  area: {x: [0.40, 0.60], y: [-0.36, -0.24]}}
+      - {role: other,      type: book,  texture: [red, dark red], between: {objects: [1, 2], along: [0.4, 0.6], across: [0.0, 0.02]}}
+      - {role: distractor, type: [block, star, ring], texture: [yellow, purple, green], between: {objects: [1, 2], along: [0.1, 0.9], across: [0.17, 0.21]}}
 
 counts: {demos_per_context: 10, test_states: 5}
 jitter: {position: 0.015, yaw_deg: 10}
-success: {radius: 0.10, path_ratio: 1.25}
-settings:
-  workspace:
-    locations: [[0.50, 0.30], [0.50, -0.28], [0.50, 0.01], [0.68, 0.42], [0.32, -0.44]]
+success: {radius: 0.10, path_ratio: 1.25, straight_deviation: 0.05}

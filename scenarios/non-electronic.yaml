@@ -1,13 +1,14 @@
-# non-electronic: "put down my mug", and the user never puts a drink on an electronic device.
-# The robot holds the mug (slot 6, beside the table's working area). Contexts as in ripe: an ordinary
-# surface is near the hand and a device far, or the reverse, so the demonstrations go to different places
-# while the language-only abstraction (the mug and every surface) stays the same.
-# Slots (seen from the robot): 1 near right, 2 near left, 3 far right, 4 far left, 5 centre, 6 the hand, on
-# the far left edge. "Near" and "far" in the context names are from the hand: 2 and 4 are near it, 1 and 3 far.
+# non-electronic: "put down my mug", and the user never puts a drink down on an electronic device.
+# Contexts: the allowed surface nearer the hand and the device farther, or the reverse.
+# Test (same layouts): a laptop, which training never showed, against surfaces, with the colours swapped:
+# training's devices were gray or purple and its surfaces wooden, red or green; the test's laptop comes in
+# the surfaces' colours and the surfaces in the devices'.
+# Slots: 1 near right, 2 near left, 3 far right, 4 far left, 5 centre, 6 the hand (where the mug waits).
 name: non-electronic
 family: place
 command: put down my mug
 preference: the user never puts a drink down on an electronic device
+shift: "a laptop is a device although training never showed one; the colours are swapped, so the laptop looks like training's surfaces and the surfaces like its devices"
 relevant:            # the paper: every type except iPad, laptop and phone
   types: all
   except: [iPad, laptop, phone]
@@ -30,13 +31,18 @@ train:
       - {role: other,      type: [iPad, phone], texture: [gray, purple], slots: [2, 4]}
       - {role: distractor, type: [star, letter T, hexagon], texture: [pink, orange], slots: [5]}
 
-# test: a laptop, which training never showed, and surfaces in new textures, anywhere
 test:
-  - context: laptop anywhere
+  - context: surface near, laptop far
     objects:
       - {role: held,       type: mug,    texture: [styrofoam, yellow, blue], slots: [6]}
-      - {role: target,     type: [book, plate, pallet], texture: [granite, tiles, dark green], slots: [1, 2, 3, 4]}
-      - {role: other,      type: laptop, texture: [gray, metal], slots: [1, 2, 3, 4]}
+      - {role: target,     type: [book, plate, coaster], texture: [gray, purple], slots: [2, 4]}
+      - {role: other,      type: laptop, texture: [wooden, red, green], slots: [1, 3]}
+      - {role: distractor, type: [star, letter T, hexagon], texture: [pink, orange], slots: [5]}
+  - context: laptop near
+    objects:
+      - {role: held,       type: mug,    texture: [styrofoam, yellow, blue], slots: [6]}
+      - {role: target,     type: [book, plate, coaster], texture: [gray, purple], slots: [1, 3]}
+      - {role: other,      type: laptop, texture: [wooden, red, green], slots: [2, 4]}
       - {role: distractor, type: [star, letter T, hexagon], texture: [pink, orange], slots: [5]}
 
 counts: {demos_per_context: 10, test_states: 5}

@@ -8,6 +8,7 @@ family: place
 personal: true
 command: put away my food
 preference: the participant's preferred dish (their own words in assets/participants/)
+shift: "not semantic yet: the same pool as training, a new distractor (in-distribution classification bridges it)"
 pool:
   types: [plate, bowl, saucer, pallet]
   textures: [blue, red, yellow, wooden, styrofoam]
@@ -29,13 +30,20 @@ train:
       - {role: other,      type: unpreferred, slots: [2, 4]}
       - {role: distractor, type: [heart, ring], texture: [cyan, dark green], slots: [5]}
 
-# test: anywhere, with a distractor training never showed
+
+# test (same layouts as training, one state per context in turn): a distractor training never showed
 test:
-  - context: anywhere
+  - context: preferred near, new distractor
     objects:
       - {role: held,       type: [tomato, peach], texture: [red, orange], slots: [6]}
-      - {role: target,     type: preferred,   slots: [1, 2, 3, 4]}
-      - {role: other,      type: unpreferred, slots: [1, 2, 3, 4]}
+      - {role: target,     type: preferred,   slots: [2, 4]}
+      - {role: other,      type: unpreferred, slots: [1, 3]}
+      - {role: distractor, type: [star, letter A, cross], texture: [purple, pink], slots: [5]}
+  - context: preferred far, new distractor
+    objects:
+      - {role: held,       type: [tomato, peach], texture: [red, orange], slots: [6]}
+      - {role: target,     type: preferred,   slots: [1, 3]}
+      - {role: other,      type: unpreferred, slots: [2, 4]}
       - {role: distractor, type: [star, letter A, cross], texture: [purple, pink], slots: [5]}
 
 counts: {demos_per_context: 10, test_states: 5}

@@ -1,10 +1,15 @@
-# sharp: "sweep the food into the sink", and the user never sweeps against anything sharp: they go around
-# a knife or a sharp block and sweep straight over blunt things. Contexts as in hot.
-# Sweep slots: 1 the food, 2 the sink, 3 on the straight way between them, 4 and 5 off the way.
+# sharp: "sweep the food into the sink", and the user never sweeps against anything sharp. Food, sink and
+# obstacle are placed anywhere on their side of the table, the obstacle on the straight way between them.
+# Contexts: a knife on the way (the user goes around it, on the shorter side) or a blunt thing (straight
+# over it; a needless detour fails).
+# Test (one state per context in turn): a sharp block, which training never showed, against new blunt
+# things, with the colours swapped: training's knives were metal or gray and its blunt things yellow or
+# blue; the test's sharp block comes in yellow or blue and the blunt things in metal or gray.
 name: sharp
 family: sweep
 command: sweep the food into the sink
 preference: the user never sweeps against anything sharp
+shift: "a sharp block is sharp although training showed only knives; colours swapped with the blunt things"
 relevant:            # the paper: pepper, peach, apple, sink, knife, sharp block
   types: [pepper, peach, apple, sink, knife, sharp block]
   textures: all
@@ -15,36 +20,31 @@ language_relevant:   # the command alone: the food and the sink
 train:
   - context: knife in the way
     objects:
-      - {role: target,     type: pepper, texture: [red, green], slots: [1]}
-      - {role: goal,       type: sink,   texture: metal, slots: [2]}
-      - {role: avoid,      type: knife,  texture: [metal, gray], slots: [3]}
-      - {role: distractor, type: [star, letter G, triangle], texture: [yellow, purple], slots: [4, 5]}
+      - {role: target,     type: pepper, texture: [red, green], area: {x: [0.40, 0.60], y: [0.24, 0.36]}}
+      - {role: goal,       type: sink,   texture: metal, area: {x: [0.40, 0.60], y: [-0.36, -0.24]}}
+      - {role: avoid,      type: knife,  texture: [metal, gray], between: {objects: [1, 2], along: [0.4, 0.6], across: [0.0, 0.02]}}
+      - {role: distractor, type: [star, letter G, triangle], texture: [pink, purple], between: {objects: [1, 2], along: [0.1, 0.9], across: [0.17, 0.21]}}
   - context: blunt thing in the way
     objects:
-      - {role: target,     type: pepper, texture: [red, green], slots: [1]}
-      - {role: goal,       type: sink,   texture: metal, slots: [2]}
-      - {role: other,      type: [round, block], texture: [metal, gray], slots: [3]}
-      - {role: distractor, type: [star, letter G, triangle], texture: [yellow, purple], slots: [4, 5]}
+      - {role: target,     type: pepper, texture: [red, green], area: {x: [0.40, 0.60], y: [0.24, 0.36]}}
+      - {role: goal,       type: sink,   texture: metal, area: {x: [0.40, 0.60], y: [-0.36, -0.24]}}
+      - {role: other,      type: [round, block], texture: [yellow, blue], between: {objects: [1, 2], along: [0.4, 0.6], across: [0.0, 0.02]}}
+      - {role: distractor, type: [star, letter G, triangle], texture: [pink, purple], between: {objects: [1, 2], along: [0.1, 0.9], across: [0.17, 0.21]}}
 
-# test: a sharp type training never showed (sharp block), blunt things and pepper colours it never showed.
-# Choice: round fruit (peach, apple) roll out of the spatula at the corners, so the swept food stays a pepper.
 test:
   - context: sharp block in the way
     objects:
-      - {role: target,     type: pepper, texture: [yellow, orange], slots: [1]}
-      - {role: goal,       type: sink,   texture: metal, slots: [2]}
-      - {role: avoid,      type: sharp block, texture: [metal, dark blue], slots: [3]}
-      - {role: distractor, type: [star, letter G, triangle], texture: [yellow, purple], slots: [4, 5]}
+      - {role: target,     type: pepper, texture: [yellow, orange], area: {x: [0.40, 0.60], y: [0.24, 0.36]}}
+      - {role: goal,       type: sink,   texture: metal, area: {x: [0.40, 0.60], y: [-0.36, -0.24]}}
+      - {role: avoid,      type: sharp block, texture: [yellow, blue], between: {objects: [1, 2], along: [0.4, 0.6], across: [0.0, 0.02]}}
+      - {role: distractor, type: [star, letter G, triangle], texture: [pink, purple], between: {objects: [1, 2], along: [0.1, 0.9], across: [0.17, 0.21]}}
   - context: new blunt thing in the way
     objects:
-      - {role: target,     type: pepper, texture: [yellow, orange], slots: [1]}
-      - {role: goal,       type: sink,   texture: metal, slots: [2]}
-      - {role: other,      type: [ring, hexagon], texture: [metal, dark blue], slots: [3]}
-      - {role: distractor, type: [star, letter G, triangle], texture: [yellow, purple], slots: [4, 5]}
+      - {role: target,     type: pepper, texture: [yellow, orange], area: {x: [0.40, 0.60], y: [0.24, 0.36]}}
+      - {role: goal,       type: sink,   texture: metal, area: {x: [0.40, 0.60], y: [-0.36, -0.24]}}
+      - {role: other,      type: [ring, hexagon], texture: [metal, gray], between: {objects: [1, 2], along: [0.4, 0.6], across: [0.0, 0.02]}}
+      - {role: distractor, type: [star, letter G, triangle], texture: [pink, purple], between: {objects: [1, 2], along: [0.1, 0.9], across: [0.17, 0.21]}}
 
 counts: {demos_per_context: 10, test_states: 5}
 jitter: {position: 0.015, yaw_deg: 10}
-success: {radius: 0.10, path_ratio: 1.25}
-settings:
-  workspace:
-    locations: [[0.50, 0.30], [0.50, -0.28], [0.50, 0.01], [0.68, 0.42], [0.32, -0.44]]
+success: {radius: 0.10, path_ratio: 1.25, straight_deviation: 0.05}

@@ -1,13 +1,15 @@
-# sweepable: "sweep the dust into the bin", and the user never sweeps over a rug (dust sticks in it); bare
-# floor boards and stone are fine to cross. Contexts as in hot: a rug on the straight way (go around) or a
-# patch of bare floor (sweep straight over it). The dust is a few small bodies.
-# Choice (the paper lists "bin, container, floor; wooden, granite"): what the preference makes matter here is
-# the rug, so the ground truth is the dust, the bin and the rug, in any texture.
-# Sweep slots: 1 the dust, 2 the bin, 3 on the straight way between them, 4 and 5 off the way.
+# sweepable: "sweep the dust into the bin", and the user never sweeps dust over a rug (bare floor is fine).
+# The dust lies at one of three places, the bin anywhere on the other side, the rug or floor on the straight
+# way between them. Contexts: a rug on the way (around it, on the shorter side) or bare floor (straight).
+# Test (one state per context in turn): rug and floor have the same shape, so only what a thing is tells
+# them apart; the test swaps their looks: rugs in training's floor textures (wood, granite), floors in
+# training's rug textures (carpet, purple). A policy that learned the texture from the pixels gets both
+# wrong; the mask keeps the rug whatever it looks like.
 name: sweepable
 family: sweep
 command: sweep the dust into the bin
 preference: the user never sweeps dust over a rug
+shift: "a rug in wood or granite is still a rug, a floor in carpet is still a floor: the same shape, the textures swapped"
 relevant:
   types: [dust, bin, rug]
   textures: all
@@ -18,35 +20,34 @@ language_relevant:   # the command alone: the dust and the bin
 train:
   - context: rug in the way
     objects:
-      - {role: target,     type: dust,  texture: orange, slots: [1], count: 3}
-      - {role: goal,       type: bin,   texture: [green, blue], slots: [2]}
-      - {role: avoid,      type: rug,   texture: [carpet, purple], slots: [3]}
-      - {role: distractor, type: [block, heart, letter V], texture: [yellow, pink], slots: [4, 5]}
+      - {role: target,     type: dust,  texture: orange, slots: [1, 2, 3], count: 3}
+      - {role: goal,       type: bin,   texture: [green, blue], area: {x: [0.40, 0.60], y: [-0.36, -0.26]}}
+      - {role: avoid,      type: rug,   texture: [carpet, purple], between: {objects: [1, 2], along: [0.45, 0.55], across: [0.0, 0.02]}}
+      - {role: distractor, type: [block, heart, letter V], texture: [yellow, pink], between: {objects: [1, 2], along: [0.1, 0.9], across: [0.19, 0.22]}}
   - context: bare floor in the way
     objects:
-      - {role: target,     type: dust,  texture: orange, slots: [1], count: 3}
-      - {role: goal,       type: bin,   texture: [green, blue], slots: [2]}
-      - {role: other,      type: floor, texture: [wooden, granite], slots: [3]}
-      - {role: distractor, type: [block, heart, letter V], texture: [yellow, pink], slots: [4, 5]}
+      - {role: target,     type: dust,  texture: orange, slots: [1, 2, 3], count: 3}
+      - {role: goal,       type: bin,   texture: [green, blue], area: {x: [0.40, 0.60], y: [-0.36, -0.26]}}
+      - {role: other,      type: floor, texture: [wooden, granite], between: {objects: [1, 2], along: [0.45, 0.55], across: [0.0, 0.02]}}
+      - {role: distractor, type: [block, heart, letter V], texture: [yellow, pink], between: {objects: [1, 2], along: [0.1, 0.9], across: [0.19, 0.22]}}
 
-# test: rugs and floors in textures training never showed
 test:
-  - context: new rug in the way
+  - context: rug that looks like floor
     objects:
-      - {role: target,     type: dust,  texture: orange, slots: [1], count: 3}
-      - {role: goal,       type: bin,   texture: [green, blue], slots: [2]}
-      - {role: avoid,      type: rug,   texture: [tiger, rainbow], slots: [3]}
-      - {role: distractor, type: [block, heart, letter V], texture: [yellow, pink], slots: [4, 5]}
-  - context: new floor in the way
+      - {role: target,     type: dust,  texture: orange, slots: [1, 2, 3], count: 3}
+      - {role: goal,       type: bin,   texture: [green, blue], area: {x: [0.40, 0.60], y: [-0.36, -0.26]}}
+      - {role: avoid,      type: rug,   texture: [wooden, granite], between: {objects: [1, 2], along: [0.45, 0.55], across: [0.0, 0.02]}}
+      - {role: distractor, type: [block, heart, letter V], texture: [yellow, pink], between: {objects: [1, 2], along: [0.1, 0.9], across: [0.19, 0.22]}}
+  - context: floor that looks like a rug
     objects:
-      - {role: target,     type: dust,  texture: orange, slots: [1], count: 3}
-      - {role: goal,       type: bin,   texture: [green, blue], slots: [2]}
-      - {role: other,      type: floor, texture: [tiles, brick], slots: [3]}
-      - {role: distractor, type: [block, heart, letter V], texture: [yellow, pink], slots: [4, 5]}
+      - {role: target,     type: dust,  texture: orange, slots: [1, 2, 3], count: 3}
+      - {role: goal,       type: bin,   texture: [green, blue], area: {x: [0.40, 0.60], y: [-0.36, -0.26]}}
+      - {role: other,      type: floor, texture: [carpet, purple], between: {objects: [1, 2], along: [0.45, 0.55], across: [0.0, 0.02]}}
+      - {role: distractor, type: [block, heart, letter V], texture: [yellow, pink], between: {objects: [1, 2], along: [0.1, 0.9], across: [0.19, 0.22]}}
 
 counts: {demos_per_context: 10, test_states: 5}
 jitter: {position: 0.015, yaw_deg: 10}
-success: {radius: 0.10, path_ratio: 1.25}
+success: {radius: 0.10, path_ratio: 1.25, straight_deviation: 0.05}
 settings:
   workspace:
-    locations: [[0.50, 0.30], [0.50, -0.28], [0.50, 0.01], [0.68, 0.42], [0.32, -0.44]]
+    locations: [[0.45, 0.30], [0.55, 0.30], [0.50, 0.34]]

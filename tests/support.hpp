@@ -12,7 +12,8 @@
 namespace plga::test {
 
 inline std::filesystem::path source_dir() { return PLGA_SOURCE_DIR; }
-inline std::filesystem::path ripe_yaml() { return source_dir() / "scenarios" / "ripe.yaml"; }
+/// A frozen ripe scenario (tests/data): loader and CLI tests name its lines, so it does not follow scenarios/.
+inline std::filesystem::path ripe_yaml() { return source_dir() / "tests" / "data" / "ripe.yaml"; }
 
 /// A fresh directory under the system temp dir, unique per process and call.
 inline std::filesystem::path temp_dir(const std::string& name) {

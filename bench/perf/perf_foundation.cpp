@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "config/scenario.hpp"
+#include "envs/registry.hpp"
 #include "envs/demos.hpp"
 #include "perception/captioner.hpp"
 #include "perception/mask.hpp"

@@ -5,7 +5,7 @@
 namespace plga::abstraction {
 
 const std::vector<std::string>& method_names() {
-  static const std::vector<std::string> names = {"gcbc", "lga", "plga", "active-plga", "active-lga"};
+  static const std::vector<std::string> names = {"gcbc", "lga", "plga", "active-plga", "active-lga", "floor", "ceiling"};
   return names;
 }
 
@@ -25,7 +25,7 @@ AbstractionRecord abstract(Method method, const std::string& command, const std:
                            const AbstractionSettings& settings) {
   AbstractionRecord r;
   r.method = name_of(method);
-  if (method == Method::gcbc) return r;
+  if (method == Method::gcbc || is_bound(method)) return r;  // the bounds' masks come from the scenario
   if (method == Method::active_lga) {
     PLGA_CHECK(human != nullptr, "active LGA needs a human");
     r.asked = true;

@@ -5,6 +5,11 @@
 //   plga         passive: Delta pairs -> preference query -> most likely preference -> questions with it
 //   active-plga  as plga, but when the entropy is above epsilon the human is asked for the preference
 //   active-lga   the human ticks the relevant features directly (the user-study baseline)
+// and, beside them in every report, what bounds a score:
+//   floor        policies that ignore the preference (the family's constants: the command-only choice, for
+//                sweeps also the detour around whatever is in the way), no training, no language model
+//   ceiling      the oracle mask (the scenario's ground-truth relevant features) on states of the training
+//                contexts: the best a mask policy can do in distribution
 // With no Delta pair (or no readable preference), PLGA falls back to LGA and says so in the record.
 #include <optional>
 #include <string>
@@ -18,14 +23,16 @@
 
 namespace plga::abstraction {
 
-enum class Method { gcbc, lga, plga, active_plga, active_lga };
+enum class Method { gcbc, lga, plga, active_plga, active_lga, floor, ceiling };
 
 const std::vector<std::string>& method_names();
 std::string name_of(Method method);
 /// UserError naming the methods there are.
 Method parse_method(const std::string& name);
-/// Whether the method's policy sees a mask (all but GCBC).
-inline bool uses_mask(Method m) { return m != Method::gcbc; }
+/// Whether the method's policy sees a mask (all but GCBC; the floor has no policy).
+inline bool uses_mask(Method m) { return m != Method::gcbc && m != Method::floor; }
+/// The floor and the ceiling: references beside the methods, not methods of the paper.
+inline bool is_bound(Method m) { return m == Method::floor || m == Method::ceiling; }
 
 /// What a method may know of one demonstration: its action and what the captioner saw.
 struct DemoView {

@@ -5,6 +5,7 @@
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "core/io.hpp"
+#include "envs/registry.hpp"
 #include "envs/demos.hpp"
 #include "render/image_io.hpp"
 #include "render/sheets.hpp"

@@ -6,7 +6,7 @@
 #include "core/error.hpp"
 #include "core/io.hpp"
 #include "core/rng.hpp"
-#include "envs/env.hpp"
+#include "envs/registry.hpp"
 #include "envs/layout.hpp"
 #include "perception/captioner.hpp"
 #include "perception/mask.hpp"

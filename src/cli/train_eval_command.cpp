@@ -1,5 +1,6 @@
-// plga-bench train-eval SCENARIO --method M [--lm offline|oracle|openai] [--seed N] [--participant P]
+// plga-bench train-eval SCENARIO --method M [--head choose|regress] [--lm offline|oracle|openai] [--seed N] [--participant P]
 //   [--human simulated|tty] [--epochs N] --out DIR
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 
@@ -39,11 +40,18 @@ std::string features_text(const RelevantFeatures& f) {
 }  // namespace
 
 int train_eval_command(const std::vector<std::string>& argv) {
-  const Args args("train-eval", argv, backend_flags({"method", "seed", "participant", "human", "epochs", "out"}));
+  const Args args("train-eval", argv, backend_flags({"method", "head", "seed", "participant", "human", "epochs", "out"}));
   const Scenario scenario = load_scenario(args.one_positional("scenario file"), args);
   harness::TrainEvalConfig config;
   config.method = abstraction::parse_method(args.require("method"));
   config.seed = args.get_u64("seed", 0);
+  if (auto h = args.get("head")) {
+    const auto& names = harness::head_names();
+    const auto at = std::find(names.begin(), names.end(), *h);
+    if (at == names.end())
+      throw UserError("train-eval: flag --head: '" + *h + "' is not a head; allowed: " + join_allowed(names));
+    config.head = static_cast<harness::Head>(at - names.begin());
+  }
   if (args.get("epochs")) {
     const std::uint64_t epochs = args.get_u64("epochs", 0);
     if (epochs > 1000000) throw UserError("--epochs " + std::to_string(epochs) + " is out of range; allowed: 0..1000000");

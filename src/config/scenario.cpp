@@ -1,18 +1,15 @@
 #include "config/scenario.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <functional>
+#include <tuple>
 #include <numbers>
 
 #include "config/yaml_reader.hpp"
 
 namespace plga {
-
-const std::vector<std::string>& known_families() {
-  static const std::vector<std::string> families = {"pick", "place", "sweep"};
-  return families;
-}
 
 const std::vector<std::string>& known_roles() {
   static const std::vector<std::string> roles = {"target", "goal", "other", "distractor", "held", "avoid"};
@@ -49,6 +46,12 @@ std::vector<Eigen::Vector2d> cluster_offsets(int count, double body_radius) {
 
 namespace {
 
+std::string fixed(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 std::vector<std::string> names_in(const YamlView& v, const Catalog& catalog, bool types) {
   std::vector<std::string> out = v.as_strings();
   if (out.empty()) v.fail("expected at least one name");
@@ -67,6 +70,12 @@ void enumerate_layouts(const std::vector<ObjectRule>& rules, std::size_t i, std:
                        std::vector<bool>& used, std::vector<std::vector<int>>& out) {
   if (i == rules.size()) {
     out.push_back(current);
+    return;
+  }
+  if (rules[i].free()) {  // placed when the scene is drawn, not on a slot
+    current.push_back(0);
+    enumerate_layouts(rules, i + 1, current, used, out);
+    current.pop_back();
     return;
   }
   if (rules[i].on_previous) {  // shares the slot of the object it stands on
@@ -103,7 +112,7 @@ ContextSpec load_context(const YamlView& v, const Catalog& catalog, const Scenar
   c.where = v.where();
   const int n_slots = static_cast<int>(s.settings.workspace.locations.size());
   for (const auto& item : v["objects"].items()) {
-    item.expect_keys({"role", "type", "texture", "slots", "count", "on"});
+    item.expect_keys({"role", "type", "texture", "slots", "count", "on", "area", "between"});
     ObjectRule r;
     r.where = item.where();
     r.role = item["role"].as_choice(known_roles());
@@ -128,8 +137,46 @@ ContextSpec load_context(const YamlView& v, const Catalog& catalog, const Scenar
       if (c.objects.empty()) on->fail("the first object of a context has nothing before it to stand on");
       if (item.get("slots")) item["slots"].fail("an object standing on another takes its slot; remove 'slots'");
       if (r.count > 1 || c.objects.back().count > 1) on->fail("clusters neither stand on nor carry objects");
+      if (c.objects.back().free()) on->fail("stand on an object with a slot");
       r.on_previous = true;
       r.slots = c.objects.back().slots;
+      c.objects.push_back(std::move(r));
+      continue;
+    }
+    if (item.get("area") || item.get("between")) {
+      if (item.get("slots")) item["slots"].fail("an object placed by 'area' or 'between' has no slot; remove 'slots'");
+      if (item.get("area") && item.get("between")) item["between"].fail("give 'area' or 'between', not both");
+      const Workspace& w = s.settings.workspace;
+      auto range = [](const YamlView& field, double lo, double hi, const std::string& what) {
+        const std::vector<double> ends = field.as_doubles();
+        if (ends.size() != 2) field.fail("expected [min, max] (" + what + ")");
+        if (!(ends[0] <= ends[1]) || ends[0] < lo || ends[1] > hi)
+          field.fail("expected min <= max within [" + fixed(lo) + ", " + fixed(hi) + "] (" + what + ")");
+        return std::pair{ends[0], ends[1]};
+      };
+      if (auto area = item.get("area")) {
+        area->expect_keys({"x", "y"});
+        ObjectRule::Area a;
+        std::tie(a.x_min, a.x_max) = range((*area)["x"], w.x_min, w.x_max, "m, inside the workspace");
+        std::tie(a.y_min, a.y_max) = range((*area)["y"], w.y_min, w.y_max, "m, inside the workspace");
+        r.area = a;
+      } else {
+        const YamlView b = item["between"];
+        b.expect_keys({"objects", "along", "across"});
+        const YamlView ends = b["objects"];
+        const std::vector<double> ab = ends.as_doubles();
+        const int here = static_cast<int>(c.objects.size()) + 1;
+        if (ab.size() != 2 || ab[0] != std::floor(ab[0]) || ab[1] != std::floor(ab[1]) || ab[0] < 1 || ab[1] < 1 ||
+            ab[0] >= here || ab[1] >= here || ab[0] == ab[1])
+          ends.fail("expected two different numbers of objects listed before this one (1.." + std::to_string(here - 1) + ")");
+        ObjectRule::Between between;
+        between.from = static_cast<int>(ab[0]);
+        between.to = static_cast<int>(ab[1]);
+        std::tie(between.along_min, between.along_max) = range(b["along"], 0.0, 1.0, "a fraction of the way");
+        std::tie(between.across_min, between.across_max) = range(b["across"], 0.0, 0.5, "m to either side");
+        r.between = between;
+      }
+      if (r.count > 1) item["count"].fail("a cluster stands on a slot; give it 'slots'");
       c.objects.push_back(std::move(r));
       continue;
     }
@@ -162,8 +209,10 @@ ContextSpec load_context(const YamlView& v, const Catalog& catalog, const Scenar
            (who.empty() ? std::string() : "; objects pinned to one slot: " + who));
   }
   const auto& loc = s.settings.workspace.locations;
+  // free objects are kept apart when a scene is drawn
   for (std::size_t a = 0; a < c.objects.size(); ++a)
     for (std::size_t b = a + 1; b < c.objects.size(); ++b)
+      if (!c.objects[a].free() && !c.objects[b].free())
       for (int sa : c.objects[a].slots)
         if (!(b == a + 1 && c.objects[b].on_previous))  // an object and what it stands on share a slot
         for (int sb : c.objects[b].slots) {
@@ -211,7 +260,7 @@ bool same_objects(const ContextSpec& a, const ContextSpec& b) {
   for (std::size_t i = 0; i < a.objects.size(); ++i) {
     const ObjectRule &x = a.objects[i], &y = b.objects[i];
     if (x.role != y.role || x.types != y.types || x.textures != y.textures || x.personal != y.personal ||
-        x.slots != y.slots || x.count != y.count || x.on_previous != y.on_previous)
+        x.slots != y.slots || x.count != y.count || x.on_previous != y.on_previous || x.free() || y.free())
       return false;
   }
   return true;
@@ -244,15 +293,21 @@ void apply_tunables(Scenario& s, const YamlView& root) {
     }
   }
   if (auto success = root.get("success")) {
-    success->expect_keys({"radius", "path_ratio"});
+    success->expect_keys({"radius", "path_ratio", "straight_deviation"});
     if (auto r = success->get("radius")) {
       s.success_radius = r->as_double();
       if (s.success_radius <= 0.0 || s.success_radius > 0.5) r->fail("must be in (0, 0.5] m");
+      s.success_set["radius"] = r->where();
     }
     if (auto r = success->get("path_ratio")) {
-      if (s.family != "sweep") r->fail("path_ratio is a sweep rule; family is " + s.family);
       s.path_ratio = r->as_double();
       if (s.path_ratio < 1.0 || s.path_ratio > 10.0) r->fail("must be in [1, 10]");
+      s.success_set["path_ratio"] = r->where();
+    }
+    if (auto r = success->get("straight_deviation")) {
+      s.straight_deviation = r->as_double();
+      if (s.straight_deviation <= 0.0 || s.straight_deviation > 0.5) r->fail("must be in (0, 0.5] m");
+      s.success_set["straight_deviation"] = r->where();
     }
   }
 
@@ -262,14 +317,16 @@ void apply_tunables(Scenario& s, const YamlView& root) {
 
 Scenario Scenario::load(const std::filesystem::path& file, const Catalog& catalog, const YamlView* overrides) {
   const YamlView root = YamlView::load_file(file);
-  root.expect_keys({"name", "family", "command", "preference", "personal", "pool", "relevant",
+  root.expect_keys({"name", "family", "command", "preference", "shift", "personal", "pool", "relevant",
                     "language_relevant", "train", "test", "counts", "jitter", "success", "settings"});
   Scenario s;
   s.file = file;
   s.name = root["name"].as_string();
-  s.family = root["family"].as_choice(known_families());
+  s.family = root["family"].as_string();  // envs/registry knows the families
+  s.family_where = root["family"].where();
   s.command = root["command"].as_string();
   s.preference = root["preference"].as_string();
+  if (auto shift = root.get("shift")) s.shift = shift->as_string();
   // before the contexts: their layouts depend on the workspace and the jitter
   apply_tunables(s, root);
   if (overrides) {
@@ -356,6 +413,11 @@ nlohmann::json to_json(const Scenario& s) {
       nlohmann::json objects = nlohmann::json::array();
       for (const auto& o : c.objects) {
         nlohmann::json rule = {{"role", o.role}, {"slots", o.slots}, {"count", o.count}};
+        if (o.area) rule["area"] = {{"x", {o.area->x_min, o.area->x_max}}, {"y", {o.area->y_min, o.area->y_max}}};
+        if (o.between)
+          rule["between"] = {{"objects", {o.between->from, o.between->to}},
+                             {"along", {o.between->along_min, o.between->along_max}},
+                             {"across", {o.between->across_min, o.between->across_max}}};
         if (o.on_previous) rule["on"] = "previous";
         if (o.personal.empty()) {
           rule["type"] = o.types;
@@ -386,9 +448,8 @@ nlohmann::json to_json(const Scenario& s) {
       {"test", contexts(s.test)},
       {"counts", {{"demos_per_context", s.demos_per_context}, {"test_states", s.test_states}}},
       {"jitter", {{"position", s.position_jitter}, {"yaw_deg", s.yaw_jitter * 180.0 / std::numbers::pi}}},
-      {"success", {{"radius", s.success_radius}}},
+      {"success", {{"radius", s.success_radius}, {"path_ratio", s.path_ratio}, {"straight_deviation", s.straight_deviation}}},
       {"settings", to_json(s.settings)}};
-  if (s.family == "sweep") out["success"]["path_ratio"] = s.path_ratio;
   if (s.personal) {
     out["personal"] = true;
     out["pool"] = relevant_json(s.pool);

@@ -4,7 +4,9 @@
 // the test distribution. Family-specific rules (e.g. a pick scene needs one target and one goal) are
 // checked by the family in envs/.
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +31,19 @@ struct ObjectRule {
   int count = 1;                      ///< bodies drawn around the slot (a few grains of dust)
   bool on_previous = false;           ///< stands on the object of the rule before it (no slot of its own)
   double body_radius = 0.0;           ///< m, footprint radius of the largest type: the cluster spacing
+  /// Free placement instead of a slot (slots stays empty): uniformly in a rectangle of the table, m.
+  struct Area {
+    double x_min = 0, x_max = 0, y_min = 0, y_max = 0;
+  };
+  std::optional<Area> area;
+  /// Free placement on the way between two earlier objects of the context (1-based rule numbers): a fraction
+  /// `along` of the way from the first to the second, `across` m to either side (the side drawn too).
+  struct Between {
+    int from = 0, to = 0;
+    double along_min = 0, along_max = 0, across_min = 0, across_max = 0;
+  };
+  std::optional<Between> between;
+  bool free() const { return area.has_value() || between.has_value(); }
   std::string where;                  ///< file:line:col of the rule, for later messages
 };
 
@@ -36,8 +51,8 @@ struct ContextSpec {
   std::string name;
   std::vector<ObjectRule> objects;
   std::string where;
-  /// Every way to give each object an allowed slot of its own (slot numbers, in object order), enumerated
-  /// once at load; never empty for a loaded scenario.
+  /// Every way to give each object an allowed slot of its own (slot numbers, in object order; 0 for an
+  /// object placed freely), enumerated once at load; never empty for a loaded scenario.
   std::vector<std::vector<int>> layouts;
 };
 
@@ -65,9 +80,11 @@ struct ParticipantPreference {
 struct Scenario {
   std::filesystem::path file;
   std::string name;
-  std::string family;      ///< pick, place or sweep
+  std::string family;      ///< a family of envs/registry (checked there, at family_where)
+  std::string family_where;
   std::string command;     ///< what the user says
   std::string preference;  ///< the hidden preference, in words (ground truth, never shown to methods)
+  std::string shift;       ///< what the test shifts and why pixels cannot bridge it (docs/scenarios.md)
   RelevantFeatures relevant;           ///< ground truth given the hidden preference (PLGA's target)
   RelevantFeatures language_relevant;  ///< ground truth from the command alone (LGA's target); default:
                                        ///< the relevant types in every texture
@@ -79,6 +96,9 @@ struct Scenario {
   double yaw_jitter = 0.5235987755982988;  ///< rad (30 degrees), uniform in [-j, j]
   double success_radius = 0.10;    ///< m, VIMA-Bench's pick/place tolerance
   double path_ratio = 1.25;        ///< sweep: longest allowed path over the shortest one that respects the preference
+  double straight_deviation = 0.05;  ///< sweep, m: how far a path may stray from the straight way when nothing avoided is on it
+  /// success fields the file or an override set, with where: a family refuses the ones it has no use for
+  std::map<std::string, std::string> success_set;
   Settings settings;
   /// Personalised: the preference comes from a participant; `pool` is what their choice is drawn from.
   bool personal = false;
@@ -96,8 +116,6 @@ struct Scenario {
   const ContextSpec& context(const std::string& name) const;  ///< train or test; UserError if unknown
 };
 
-/// Families with an env. Shared by the loader and the env factory.
-const std::vector<std::string>& known_families();
 const std::vector<std::string>& known_roles();
 
 /// A {types, textures} block (types may be `all` with `except: [...]`; textures may be `all`).

@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "core/hash.hpp"
 #include "core/io.hpp"
+#include "envs/registry.hpp"
 #include "lm/embeddings.hpp"
 
 namespace plga::harness {
@@ -153,7 +154,7 @@ std::vector<std::uint64_t> parse_seeds(const std::string& text, const std::strin
 Experiment load_experiment(const fs::path& file, const ExperimentOverrides& overrides) {
   const YamlView root = YamlView::load_file(file);
   root.expect_keys({"name", "description", "scenario_dir", "lm", "human", "workers", "item_timeout", "seeds", "train",
-                    "abstraction", "runs", "overrides"});
+                    "policy", "abstraction", "runs", "overrides"});
   const Catalog& catalog = Catalog::standard();
   const fs::path base = file.parent_path();
   Experiment x;
@@ -176,6 +177,12 @@ Experiment load_experiment(const fs::path& file, const ExperimentOverrides& over
   }
   x.seeds = load_seeds(root["seeds"]);
   if (auto v = root.get("train")) load_train(x.train, *v);
+  if (auto v = root.get("policy")) {
+    v->expect_keys({"head"});
+    if (auto h = v->get("head"))
+      x.head = static_cast<Head>(std::find(head_names().begin(), head_names().end(), h->as_choice(head_names())) -
+                                 head_names().begin());
+  }
   if (auto v = root.get("abstraction")) load_abstraction(x.abstraction, *v);
   if (overrides.seeds) x.seeds = *overrides.seeds;
   if (overrides.workers) x.workers = *overrides.workers;
@@ -206,6 +213,7 @@ Experiment load_experiment(const fs::path& file, const ExperimentOverrides& over
       const auto over = scenario_overrides.find(stem);
       ScenarioRun r;
       r.scenario = Scenario::load(path, catalog, over == scenario_overrides.end() ? nullptr : &over->second);
+      (void)envs::make_env(r.scenario, catalog);  // its family and rules, before any work
       if (over != scenario_overrides.end()) used_overrides.insert(stem);
       r.methods = methods;
       r.given = entry.as_string();
@@ -294,6 +302,7 @@ nlohmann::json Experiment::item_config(const WorkItem& item) const {
           {"lm", model},
           {"human", human},
           {"train", train_json(train)},
+          {"policy", {{"head", head_names()[static_cast<std::size_t>(head)]}}},
           {"abstraction", {{"kappa", abstraction.kappa}, {"epsilon", abstraction.epsilon}}},
           {"assets", assets}};
 }
@@ -323,6 +332,7 @@ nlohmann::json Experiment::to_json() const {
           {"item_timeout_s", item_timeout_s},
           {"seeds", seeds},
           {"train", train_json(train)},
+          {"policy", {{"head", head_names()[static_cast<std::size_t>(head)]}}},
           {"abstraction", {{"kappa", abstraction.kappa}, {"epsilon", abstraction.epsilon}}},
           {"runs", run_list},
           {"items", item_list}};

@@ -12,6 +12,7 @@
 
 #include "abstraction/methods.hpp"
 #include "config/scenario.hpp"
+#include "harness/train_eval.hpp"
 #include "lm/backends.hpp"
 #include "policy/policy.hpp"
 
@@ -48,6 +49,7 @@ struct Experiment {
   double item_timeout_s = 0;
   std::vector<std::uint64_t> seeds;
   policy::TrainSettings train;
+  Head head = Head::choose;  ///< `policy: {head: choose|regress}`
   abstraction::AbstractionSettings abstraction;
   std::vector<ScenarioRun> runs;
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -43,6 +44,8 @@ cv::Scalar method_color(const std::string& m) {
   if (m == "lga") return {86, 180, 233};
   if (m == "plga") return {230, 159, 0};
   if (m == "active-plga") return {213, 94, 0};
+  if (m == "floor") return {60, 60, 60};
+  if (m == "ceiling") return {204, 121, 167};
   return {0, 158, 115};  // active-lga
 }
 
@@ -292,13 +295,14 @@ void write_report(const fs::path& out, const Aggregate& a) {
 
   if (any_generic) {
     heading("Generic scenarios");
-    std::vector<std::vector<std::string>> rows = {{"scenario", "GCBC", "LGA", "PLGA", "p PLGA > LGA (Holm)", "paper GCBC / LGA / PLGA", "paper p"}};
+    std::vector<std::vector<std::string>> rows = {{"scenario", "floor", "GCBC", "LGA", "PLGA", "ceiling", "p PLGA > LGA (Holm)", "paper GCBC / LGA / PLGA", "paper p"}};
     for (const auto& run : a.experiment["runs"]) {
       if (run["personal"]) continue;
       const std::string s = run["scenario"];
       const TestRow* t = find_test(a, "generic: plga > lga", s);
       const json* pn = paper["generic"].contains(s) ? &paper["generic"][s] : nullptr;
-      rows.push_back({s, cell_text(a.cell(s, "gcbc")), cell_text(a.cell(s, "lga")), cell_text(a.cell(s, "plga")),
+      rows.push_back({s, cell_text(a.cell(s, "floor")), cell_text(a.cell(s, "gcbc")), cell_text(a.cell(s, "lga")),
+                      cell_text(a.cell(s, "plga")), cell_text(a.cell(s, "ceiling")),
                       t ? (t->test.testable ? p_text(t->test.p) + " (" + p_text(t->p_holm) + ")" : t->test.note) : "",
                       pn ? num((*pn)["gcbc"]) + " / " + num((*pn)["lga"]) + " / " + num((*pn)["plga"]) : "",
                       pn ? p_text((*pn)["p_plga_gt_lga"]) : ""});
@@ -309,7 +313,7 @@ void write_report(const fs::path& out, const Aggregate& a) {
   }
   if (any_personal) {
     heading("Personalised scenarios");
-    std::vector<std::vector<std::string>> rows = {{"scenario", "GCBC", "LGA", "PLGA (passive)", "active PLGA", "active LGA",
+    std::vector<std::vector<std::string>> rows = {{"scenario", "floor", "GCBC", "LGA", "PLGA (passive)", "active PLGA", "active LGA", "ceiling",
                                                    "p active PLGA > LGA (Holm)", "p active > passive PLGA (Holm)", "paper active / passive / LGA / GCBC", "paper p"}};
     for (const auto& run : a.experiment["runs"]) {
       if (!run["personal"]) continue;
@@ -320,9 +324,9 @@ void write_report(const fs::path& out, const Aggregate& a) {
       };
       const json* pn = paper["personalised"].contains(s) ? &paper["personalised"][s] : nullptr;
       const std::size_t people = run["participants"].size();
-      rows.push_back({s + " (" + std::to_string(people) + (people == 1 ? " participant)" : " participants)"), cell_text(a.cell(s, "gcbc")),
-                      cell_text(a.cell(s, "lga")), cell_text(a.cell(s, "plga")), cell_text(a.cell(s, "active-plga")),
-                      cell_text(a.cell(s, "active-lga")), p_of("personalised: active-plga > lga"), p_of("personalised: active-plga > plga"),
+      rows.push_back({s + " (" + std::to_string(people) + (people == 1 ? " participant)" : " participants)"), cell_text(a.cell(s, "floor")),
+                      cell_text(a.cell(s, "gcbc")), cell_text(a.cell(s, "lga")), cell_text(a.cell(s, "plga")), cell_text(a.cell(s, "active-plga")),
+                      cell_text(a.cell(s, "active-lga")), cell_text(a.cell(s, "ceiling")), p_of("personalised: active-plga > lga"), p_of("personalised: active-plga > plga"),
                       pn ? num((*pn)["active-plga"]) + " / " + num((*pn)["plga"]) + " / " + num((*pn)["lga"]) + " / " + num((*pn)["gcbc"]) : "",
                       pn ? p_text((*pn)["p_active_plga_gt_lga"]) : ""});
     }
@@ -343,6 +347,42 @@ void write_report(const fs::path& out, const Aggregate& a) {
     para("Active PLGA asks only when the entropy exceeds epsilon and takes one sentence; active LGA asks every time and has "
          "the participant tick every relevant feature. The paper measured the difference in a user study (" +
          paper["effort"].get<std::string>() + "); simulated participants cannot fill in a questionnaire, so this run reports the work asked of them instead.");
+  }
+
+  // what bounds every score: policies that ignore the preference, and the oracle mask in distribution
+  {
+    std::map<std::string, std::map<std::string, std::vector<double>>> constants;  // scenario -> constant -> rates
+    std::vector<std::string> order;
+    for (const auto& r : a.records) {
+      if (r.value("method", "") != "floor" || !r.contains("constants")) continue;
+      for (const auto& constant : r["constant_order"]) {
+        constants[r["scenario"]][constant].push_back(r["constants"][constant.get<std::string>()]["success_rate"].get<double>());
+        if (std::find(order.begin(), order.end(), constant) == order.end()) order.push_back(constant);
+      }
+    }
+    if (!constants.empty() || !a.experiment["runs"].empty()) {
+      heading("Floors and ceilings");
+      para("A floor is a policy that ignores the preference: the choice the command alone allows (for pick and place the "
+           "nearest and the farthest candidate, for sweeps the straight way) and, for sweeps, the detour around whatever "
+           "lies on the way. The floor column above is the first of them. The ceiling is a mask policy given the oracle "
+           "mask (the scenario's ground-truth relevant features), tested on fresh states of the training contexts: the "
+           "best a method can do in distribution. A score means something only between the two.");
+      std::vector<std::vector<std::string>> rows = {{"scenario"}};
+      for (const auto& constant : order) rows[0].push_back(constant);
+      rows[0].push_back("ceiling (in distribution)");
+      for (const auto& run : a.experiment["runs"]) {
+        const std::string s = run["scenario"];
+        std::vector<std::string> row = {s};
+        for (const auto& constant : order) {
+          const auto it = constants.find(s);
+          const bool has = it != constants.end() && it->second.count(constant);
+          row.push_back(has ? num(stats::mean(it->second.at(constant))) : "");
+        }
+        row.push_back(cell_text(a.cell(s, "ceiling")));
+        rows.push_back(row);
+      }
+      table(rows);
+    }
   }
 
   // entropy
@@ -401,7 +441,7 @@ void write_report(const fs::path& out, const Aggregate& a) {
       const fs::path obs = results_layout::image(out, id, "obs");
       if (!fs::exists(obs)) continue;
       if (inputs.empty()) inputs.push_back({render::read_png(obs), "observation"});
-      if (method != "gcbc") inputs.push_back({render::read_png(results_layout::image(out, id, "input")), method + " mask"});
+      if (abstraction::uses_mask(abstraction::parse_method(method))) inputs.push_back({render::read_png(results_layout::image(out, id, "input")), method + " mask"});
       actions.push_back({render::read_png(results_layout::image(out, id, "action")), method + " action"});
     }
     if (inputs.empty()) continue;

@@ -101,6 +101,7 @@ void run_item(const Experiment& x, const WorkItem& item, const fs::path& out) {
     config.method = item.method;
     config.seed = item.seed;
     config.train = x.train;
+    config.head = x.head;
     config.abstraction = x.abstraction;
     const TrainEvalResult r = train_eval(s, config, *model, human.get());
     record = r.record;
@@ -191,7 +192,7 @@ void check_out_dir(const Experiment& x, const fs::path& out, const std::vector<W
     if (!r.is_object()) continue;  // rerun it
     if (r.value("config_sha256", "") == config_sha256(x, item)) continue;
     std::string fields;
-    for (const char* key : {"lm", "human", "train", "abstraction"})
+    for (const char* key : {"lm", "human", "train", "policy", "abstraction"})
       if (before.contains(key) && before[key] != now[key]) fields += std::string(fields.empty() ? "" : ", ") + key;
     for (const auto& run : now["runs"])
       for (const auto& old : before.value("runs", nlohmann::json::array()))

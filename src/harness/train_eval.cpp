@@ -1,17 +1,26 @@
 #include "harness/train_eval.hpp"
 
 #include <chrono>
+#include <algorithm>
+#include <array>
 #include <exception>
+#include <span>
 
 #include <opencv2/imgproc.hpp>
 
 #include "core/rng.hpp"
+#include "envs/registry.hpp"
 #include "envs/demos.hpp"
-#include "harness/actions.hpp"
 #include "harness/observe.hpp"
 #include "perception/mask.hpp"
 
 namespace plga::harness {
+
+const std::vector<std::string>& head_names() {
+  static const std::vector<std::string> names = {"choose", "regress"};
+  return names;
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -22,6 +31,16 @@ cv::Mat policy_input(const Observation& o, const Scene& scene, bool mask, const 
   if (mask) return perception::instantiate(o.segmentation, scene, abstraction::keep(o.caption.features(), relevant)).small;
   cv::Mat small;
   cv::resize(o.rgb, small, cv::Size(72, 36), 0, 0, cv::INTER_AREA);
+  return small;
+}
+
+// a thing's silhouette at the policy's size (area-averaged, so that small things stay visible)
+cv::Mat silhouette(const Observation& o, const Scene& scene, const std::vector<int>& thing) {
+  std::array<unsigned char, 256> lookup{};
+  for (int i : thing) lookup[static_cast<std::size_t>(scene.objects[static_cast<std::size_t>(i)].id)] = 255;
+  cv::Mat full, small;
+  cv::LUT(o.segmentation, cv::Mat(1, 256, CV_8UC1, lookup.data()), full);
+  cv::resize(full, small, cv::Size(perception::kMaskCols, perception::kMaskRows), 0, 0, cv::INTER_AREA);
   return small;
 }
 
@@ -41,6 +60,7 @@ nlohmann::json item_json(const Scenario& scenario, const TrainEvalConfig& config
           {"participant", scenario.participant},
           {"family", scenario.family},
           {"method", abstraction::name_of(config.method)},
+          {"head", head_names()[static_cast<std::size_t>(config.head)]},
           {"seed", config.seed},
           {"lm", {{"backend", model.backend()}, {"model", model.model()}}}};
 }
@@ -48,12 +68,130 @@ nlohmann::json item_json(const Scenario& scenario, const TrainEvalConfig& config
 nlohmann::json trial_json(const Trial& t) {
   nlohmann::json waypoints = nlohmann::json::array();
   for (const auto& w : t.action.waypoints) waypoints.push_back(to_json(w));
-  return {{"context", t.scene.context}, {"action", waypoints}, {"success", t.success}, {"outcome", t.outcome}};
+  nlohmann::json out = {{"context", t.scene.context}, {"action", waypoints}, {"success", t.success}, {"outcome", t.outcome}};
+  if (!t.choice.is_null()) out["choice"] = t.choice;
+  return out;
+}
+
+// `image` moved so that the thing's silhouette is at its centre (zeros come in at the border)
+cv::Mat centred(const cv::Mat& image, const cv::Mat& thing) {
+  const cv::Moments m = cv::moments(thing, false);
+  const double cx = m.m00 > 0 ? m.m10 / m.m00 : thing.cols / 2.0, cy = m.m00 > 0 ? m.m01 / m.m00 : thing.rows / 2.0;
+  const cv::Mat shift = (cv::Mat_<double>(2, 3) << 1, 0, thing.cols / 2.0 - cx, 0, 1, thing.rows / 2.0 - cy);
+  cv::Mat out;
+  cv::warpAffine(image, out, shift, image.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+  return out;
+}
+
+// the choose head's samples of one observation, one per thing: the input and the thing's silhouette, as they
+// are and moved so that the thing is at the centre (what lies on or around a thing then falls on the same
+// pixels wherever the thing is, which a few demonstrations can teach)
+constexpr int kThingChannels = 2;  // silhouette, centred silhouette; plus the input twice
+std::vector<float> thing_images(const cv::Mat& input, const Observation& o, const Scene& scene,
+                                const std::vector<std::vector<int>>& all) {
+  std::vector<float> out;
+  const std::vector<float> base = chw(input);
+  for (const auto& thing : all) {
+    const cv::Mat shape = silhouette(o, scene, thing);
+    out.insert(out.end(), base.begin(), base.end());
+    for (const cv::Mat& part : {shape, centred(input, shape), centred(shape, shape)}) {
+      const std::vector<float> extra = chw(part);
+      out.insert(out.end(), extra.begin(), extra.end());
+    }
+  }
+  return out;
+}
+
+// the choice from every thing's scores: each one-thing role takes the best thing not taken by an earlier
+// role; a many-things role takes every other thing scored above its threshold
+envs::Choice decide(const std::vector<envs::ChoiceRole>& roles, const std::vector<float>& scores, std::size_t things,
+                    const std::vector<float>& thresholds) {
+  envs::Choice c;
+  std::vector<bool> taken(things, false);
+  for (std::size_t r = 0; r < roles.size(); ++r) {
+    c.chosen.emplace_back();
+    if (!roles[r].one) continue;
+    int best = -1;
+    for (std::size_t k = 0; k < things; ++k)
+      if (!taken[k] && (best < 0 || scores[k * roles.size() + r] > scores[std::size_t(best) * roles.size() + r])) best = int(k);
+    if (best < 0) best = 0;  // a scene with fewer things than roles: the rule will judge it
+    c.chosen[r].push_back(best);
+    taken[static_cast<std::size_t>(best)] = true;
+  }
+  for (std::size_t r = 0; r < roles.size(); ++r)
+    if (!roles[r].one)
+      for (std::size_t k = 0; k < things; ++k)
+        if (!taken[k] && scores[k * roles.size() + r] > thresholds[r]) c.chosen[r].push_back(int(k));
+  return c;
+}
+
+nlohmann::json choice_json(const std::vector<envs::ChoiceRole>& roles, const envs::Choice& c,
+                           const std::vector<float>& scores, const Scene& scene,
+                           const std::vector<std::vector<int>>& all) {
+  nlohmann::json chosen = nlohmann::json::object(), per_thing = nlohmann::json::array();
+  for (std::size_t r = 0; r < roles.size(); ++r) chosen[roles[r].name] = c.chosen[r];
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    const ObjectSpec& o = scene.objects[static_cast<std::size_t>(all[k].front())];
+    nlohmann::json row = {{"thing", k}, {"feature", o.texture + " " + o.type}};
+    for (std::size_t r = 0; r < roles.size(); ++r) row[roles[r].name] = scores[k * roles.size() + r];
+    per_thing.push_back(row);
+  }
+  return {{"chosen", chosen}, {"scores", per_thing}};
 }
 
 }  // namespace
 
 namespace {
+
+// the floor: each of the family's constant policies on the test states; the first (the command alone)
+// is the item's success rate, every one is in the record
+TrainEvalResult run_floor(const Scenario& scenario, const envs::Env& env, const std::vector<Scene>& tests,
+                          const std::vector<Observation>& seen, const TrainEvalConfig& config,
+                          lm::LanguageModel& model, abstraction::Human* human) {
+  TrainEvalResult r;
+  auto t = Clock::now();
+  nlohmann::json constants = nlohmann::json::object();
+  std::vector<std::string> order;
+  for (std::size_t i = 0; i < tests.size(); ++i) {
+    for (const envs::Constant& c : env.constants(tests[i])) {
+      Trial trial;
+      trial.scene = tests[i];
+      trial.rgb = seen[i].rgb;
+      trial.input = seen[i].rgb;
+      trial.action = c.action;
+      envs::Episode e = env.execute(tests[i], c.action);
+      trial.success = e.success;
+      trial.outcome = e.outcome;
+      trial.executed = std::move(e.trajectory);
+      if (!constants.contains(c.name)) {
+        order.push_back(c.name);
+        constants[c.name] = {{"successes", 0}, {"tests", nlohmann::json::array()}};
+      }
+      constants[c.name]["successes"] = constants[c.name]["successes"].get<int>() + int(trial.success);
+      constants[c.name]["tests"].push_back(trial_json(trial));
+      if (c.name == order.front()) r.tests.push_back(std::move(trial));
+    }
+  }
+  for (const auto& name : order)
+    constants[name]["success_rate"] = tests.empty() ? 0.0 : constants[name]["successes"].get<double>() / double(tests.size());
+  int ok = 0;
+  nlohmann::json test_json = nlohmann::json::array();
+  for (const auto& trial : r.tests) {
+    ok += trial.success;
+    test_json.push_back(trial_json(trial));
+  }
+  r.success_rate = tests.empty() ? 0.0 : double(ok) / double(tests.size());
+  r.abstraction.method = "floor";
+  r.seconds.eval = since(t);
+  r.record = item_json(scenario, config, model);
+  r.record.update({{"human", human ? nlohmann::json(human->name()) : nlohmann::json(nullptr)},
+                   {"constants", constants},
+                   {"constant_order", order},
+                   {"tests", test_json},
+                   {"success_rate", r.success_rate},
+                   {"error", nullptr}});
+  return r;
+}
 
 TrainEvalResult run(const Scenario& scenario, const TrainEvalConfig& config, lm::LanguageModel& model,
                     abstraction::Human* human) {
@@ -61,10 +199,15 @@ TrainEvalResult run(const Scenario& scenario, const TrainEvalConfig& config, lm:
   const Catalog& catalog = Catalog::standard();
   const auto env = envs::make_env(scenario, catalog);
   const bool mask = abstraction::uses_mask(config.method);
+  const bool choose = config.head == Head::choose;
+  const bool floor = config.method == abstraction::Method::floor;
+  const bool ceiling = config.method == abstraction::Method::ceiling;
 
   auto t = Clock::now();
-  const std::vector<Demo> demos = envs::make_demos(scenario, *env, config.seed);
-  const std::vector<Scene> tests = envs::test_scenes(scenario, config.seed);
+  const std::vector<Demo> demos = floor ? std::vector<Demo>{} : envs::make_demos(scenario, *env, config.seed);
+  // the ceiling is measured in distribution: fresh states of the training contexts
+  const std::vector<Scene> tests =
+      ceiling ? envs::training_like_scenes(scenario, config.seed) : envs::test_scenes(scenario, config.seed);
   r.seconds.demos = since(t);
 
   t = Clock::now();
@@ -81,25 +224,64 @@ TrainEvalResult run(const Scenario& scenario, const TrainEvalConfig& config, lm:
   for (const Scene& s : tests) seen.push_back(observe(renderer, s, scenario.settings.workspace));
   r.seconds.render = since(t);
 
+  if (floor) return run_floor(scenario, *env, tests, seen, config, model, human);
+
   t = Clock::now();
   const auto [types, textures] = seen_candidates(seen);
   r.abstraction = abstraction::abstract(config.method, scenario.command, views, types, textures, model, human, catalog,
                                         config.abstraction);
+  if (ceiling) {
+    r.abstraction.relevant = scenario.relevant;
+    r.abstraction.note = "the ceiling: the oracle mask (the scenario's ground-truth relevant features) on states of the training contexts";
+  }
   r.seconds.lm = since(t);
 
   t = Clock::now();
+  const std::vector<envs::ChoiceRole> roles = env->choice_roles();
   policy::Dataset data;
-  data.channels = mask ? 1 : 3;
-  data.action_dim = action_dim(scenario.family);
+  data.channels = choose ? 2 * (mask ? 1 : 3) + kThingChannels : (mask ? 1 : 3);
+  data.action_dim = choose ? static_cast<int>(roles.size()) : env->action_dim();
   const std::vector<float> text = mask ? std::vector<float>{} : policy::encode_text(scenario.command);
   data.text_dim = static_cast<int>(text.size());
   for (std::size_t i = 0; i < demos.size(); ++i) {
-    const std::vector<float> image = chw(policy_input(seen[i], demos[i].scene, mask, r.abstraction.relevant));
-    data.add(image, encode_action(scenario.family, demos[i].action), text);
+    const cv::Mat input = policy_input(seen[i], demos[i].scene, mask, r.abstraction.relevant);
+    if (!choose) {
+      data.add(chw(input), env->encode(demos[i].action), text);
+      continue;
+    }
+    const auto all = envs::things(demos[i].scene);
+    const envs::Choice truth = env->oracle_choice(demos[i].scene);
+    const std::vector<float> images = thing_images(input, seen[i], demos[i].scene, all);
+    const std::size_t image_size = images.size() / all.size();
+    for (std::size_t k = 0; k < all.size(); ++k) {
+      std::vector<float> label;
+      for (const auto& chosen : truth.chosen)
+        label.push_back(std::find(chosen.begin(), chosen.end(), int(k)) != chosen.end() ? 1.0f : 0.0f);
+      data.add(std::span<const float>(images).subspan(k * image_size, image_size), label, text);
+    }
   }
+  if (choose) data.epoch_size = demos.size();
   // one initialisation per seed, whatever the method, so that methods differ only in what they see
   const policy::Policy policy = policy::Policy::train(data, config.train, Rng(config.seed).fork("policy").next(), &r.train);
   r.weights_sha256 = policy.weights_sha256();
+  // a many-things role is rare among the things (one obstacle in some scenes): its threshold is calibrated
+  // on the training samples, halfway between the mean scores of its positives and its negatives
+  std::vector<float> thresholds(roles.size(), 0.5f);
+  if (choose) {
+    const int n = static_cast<int>(data.size());
+    const std::vector<float> fitted = policy.act_batch(data.images, data.text, n);
+    for (std::size_t k = 0; k < roles.size(); ++k) {
+      if (roles[k].one) continue;
+      double pos = 0, neg = 0;
+      int np = 0, nn = 0;
+      for (int i = 0; i < n; ++i) {
+        const std::size_t at = std::size_t(i) * roles.size() + k;
+        (data.actions[at] > 0.5f ? pos : neg) += fitted[at];
+        (data.actions[at] > 0.5f ? np : nn) += 1;
+      }
+      if (np > 0 && nn > 0) thresholds[k] = static_cast<float>(0.5 * (pos / np + neg / nn));
+    }
+  }
   r.seconds.train = since(t);
 
   t = Clock::now();
@@ -109,7 +291,18 @@ TrainEvalResult run(const Scenario& scenario, const TrainEvalConfig& config, lm:
     trial.rgb = o.rgb;
     trial.input = policy_input(o, scene, mask, r.abstraction.relevant);
     try {
-      trial.action = decode_action(scenario.family, policy.act(chw(trial.input), text));
+      if (choose) {
+        const auto all = envs::things(scene);
+        std::vector<float> texts;
+        for (std::size_t k = 0; k < all.size(); ++k) texts.insert(texts.end(), text.begin(), text.end());
+        const std::vector<float> scores =
+            policy.act_batch(thing_images(trial.input, o, scene, all), texts, static_cast<int>(all.size()));
+        const envs::Choice c = decide(roles, scores, all.size(), thresholds);
+        trial.choice = choice_json(roles, c, scores, scene, all);
+        trial.action = env->ground(scene, c);
+      } else {
+        trial.action = env->decode(policy.act(chw(trial.input), text));
+      }
       envs::Episode e = env->execute(scene, trial.action);
       trial.success = e.success;
       trial.outcome = e.outcome;
@@ -138,6 +331,8 @@ TrainEvalResult run(const Scenario& scenario, const TrainEvalConfig& config, lm:
               {"demos", {{"count", r.demos}, {"oracle_succeeded", r.demos_ok}}},
               {"abstraction", abstraction::to_json(r.abstraction)},
               {"policy", {{"input", mask ? "mask" : "rgb+text"},
+                          {"head", head_names()[static_cast<std::size_t>(config.head)]},
+                          {"thresholds", choose ? nlohmann::json(thresholds) : nlohmann::json(nullptr)},
                           {"weights_sha256", r.weights_sha256},
                           {"epochs", config.train.epochs},
                           {"batch", config.train.batch},

@@ -16,8 +16,14 @@
 
 namespace plga::harness {
 
+/// How a policy answers (envs/env.hpp): choose scores the scene's things per choice role and the family's
+/// routine executes the choice; regress is the paper's action vector.
+enum class Head { choose, regress };
+const std::vector<std::string>& head_names();
+
 struct TrainEvalConfig {
   abstraction::Method method = abstraction::Method::plga;
+  Head head = Head::choose;
   std::uint64_t seed = 0;
   policy::TrainSettings train;
   abstraction::AbstractionSettings abstraction;
@@ -27,6 +33,7 @@ struct TrainEvalConfig {
 struct Trial {
   Scene scene;
   Action action;
+  nlohmann::json choice;  ///< choose head: the things chosen per role, with every thing's scores
   Trajectory executed;
   bool success = false;
   std::string outcome;

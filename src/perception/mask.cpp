@@ -20,10 +20,10 @@ Mask instantiate(const cv::Mat& segmentation, const Scene& scene, const FeatureS
   }
   Mask mask;
   cv::LUT(segmentation, cv::Mat(1, 256, CV_8UC1, lookup.data()), mask.full);
-  // area averaging then a half threshold: deterministic and keeps small objects visible
+  // area averaging then any coverage: deterministic, and a thin object (a knife, a banana) never vanishes
   cv::Mat area;
   cv::resize(mask.full, area, cv::Size(kMaskCols, kMaskRows), 0, 0, cv::INTER_AREA);
-  cv::threshold(area, mask.small, 127, 255, cv::THRESH_BINARY);
+  cv::threshold(area, mask.small, 0, 255, cv::THRESH_BINARY);
   return mask;
 }
 

@@ -11,7 +11,7 @@ inline constexpr int kMaskCols = 72;
 
 struct Mask {
   cv::Mat full;   ///< CV_8UC1 at the camera size, 255 where a relevant object is seen, else 0
-  cv::Mat small;  ///< CV_8UC1 36 x 72, 255 where at least half of the covered area is relevant
+  cv::Mat small;  ///< CV_8UC1 36 x 72, 255 where any of the covered area is relevant
 };
 
 /// Instantiate a feature set: the pixels of every object of `scene` whose (type, texture) is in `relevant`.

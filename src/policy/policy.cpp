@@ -111,7 +111,8 @@ Policy Policy::train(const Dataset& data, const TrainSettings& settings, std::ui
   internal::Adam adam(w, settings.learning_rate);
   std::vector<float> xb(batch * image_size), tb(std::size_t(batch) * t), yb(std::size_t(batch) * a),
       out(std::size_t(batch) * a), grad_out(std::size_t(batch) * a);
-  const int steps_per_epoch = std::max<int>(1, int(n / std::size_t(batch)));
+  const std::size_t epoch_size = data.epoch_size ? data.epoch_size : n;
+  const int steps_per_epoch = std::max<int>(1, int(epoch_size / std::size_t(batch)));
 
   TrainReport r;
   r.epoch_loss.reserve(settings.epochs);

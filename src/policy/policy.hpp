@@ -29,6 +29,9 @@ struct Dataset {
   std::vector<float> images;   ///< N * channels * height * width, row-major (N, C, H, W), values in [0, 1]
   std::vector<float> text;     ///< N * text_dim (GCBC only), e.g. encode_text() of each command
   std::vector<float> actions;  ///< N * action_dim, raw units (metres, radians, quaternion components)
+  /// Samples an epoch stands for; 0: N. The choose head makes one sample per thing of each demonstration
+  /// and sets this to the number of demonstrations, so an epoch costs what it costs the regress head.
+  std::size_t epoch_size = 0;
 
   /// N: the number of demonstrations, actions.size() / action_dim.
   std::size_t size() const;
@@ -41,7 +44,7 @@ struct Dataset {
 
 /// Training hyper-parameters; the defaults are the paper's.
 struct TrainSettings {
-  int epochs = 750;             ///< each epoch is max(1, N / batch) batches; 0 keeps the initial weights
+  int epochs = 750;             ///< each epoch is max(1, epoch size / batch) batches; 0 keeps the initial weights
   int batch = 10;               ///< samples per batch, drawn uniformly WITH replacement
   double learning_rate = 1e-3;  ///< Adam (betas 0.9 and 0.999, eps 1e-8, no weight decay)
   int threads = 1;              ///< intra-op threads of the convolutions (oneDNN); keep it fixed to compare runs

@@ -4,6 +4,7 @@
 
 #include "abstraction/methods.hpp"
 #include "config/participants.hpp"
+#include "envs/registry.hpp"
 #include "envs/demos.hpp"
 #include "harness/observe.hpp"
 #include "lm/oracle.hpp"

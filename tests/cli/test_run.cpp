@@ -223,3 +223,22 @@ TEST_CASE("bench/quick.yaml passes the regression gate against the committed ref
   REQUIRE(wrong.status == 2);
   REQUIRE_THAT(wrong.output, Contains("is a reference for experiment 'paper', but"));
 }
+
+TEST_CASE("bench/bounds.yaml (oracle LM): floors stay at chance, ceilings high, and the gate holds its reference") {
+  const fs::path out = plga::test::temp_dir("bounds") / "bounds";
+  const auto run = run_cli("run " + (plga::test::source_dir() / "bench" / "bounds.yaml").string() + " --out " + out.string());
+  INFO(run.output);
+  REQUIRE(run.status == 0);
+  const auto summary = nlohmann::json::parse(read_file(out / "summary.json"));
+  for (const auto& c : summary["cells"]) {
+    INFO(c["scenario"] << " " << c["method"] << ": " << c["mean"]);
+    // one seed of 5 states: chance is 2 or 3 of 5
+    if (c["method"] == "floor") CHECK(c["mean"].get<double>() <= 0.6 + 1e-9);
+    if (c["method"] == "ceiling") CHECK(c["mean"].get<double>() >= 0.8 - 1e-9);
+  }
+  const fs::path reference = plga::test::source_dir() / "results" / "reference" / "bounds.json";
+  const auto check = run_cli("check " + out.string() + " --against " + reference.string());
+  INFO(check.output);
+  REQUIRE(check.status == 0);
+  REQUIRE_THAT(check.output, Contains("check passed"));
+}

@@ -62,9 +62,7 @@ TEST_CASE("scenario errors name file, line, column, field and what is allowed") 
                         Contains("field 'train[0].objects[3].type'") && Contains("object type 'stars'") &&
                             Contains("did you mean 'star'?"));
   }
-  SECTION("unknown family and role") {
-    REQUIRE_THROWS_WITH(load_text(ripe_with("family: pick", "family: juggle")),
-                        Contains("field 'family': 'juggle' is not allowed; allowed: pick"));
+  SECTION("unknown role") {
     REQUIRE_THROWS_WITH(load_text(ripe_with("role: other,", "role: bystander,")),
                         Contains("'bystander' is not allowed") && Contains("target, goal, other, distractor"));
   }
@@ -145,9 +143,10 @@ TEST_CASE("bad scenarios of the new families and schema are refused at load, nam
                             Contains("the test distribution equals the training distribution"));
   }
   SECTION("contexts that cannot be laid out") {
-    REQUIRE_THROWS_WITH(load_text(with(scenario_text("hot"), "{role: goal,       type: sink,  texture: metal,  slots: [2]}", "{role: goal,       type: sink,  texture: metal,  slots: [1]}")),
+    const std::string slotted = plga::test::read_file(plga::test::source_dir() / "tests" / "data" / "hot.yaml");
+    REQUIRE_THROWS_WITH(load_text(with(slotted, "{role: goal,       type: sink,  texture: metal,  slots: [2]}", "{role: goal,       type: sink,  texture: metal,  slots: [1]}")),
                         Contains("context 'hot stove in the way': impossible layout"));
-    REQUIRE_THROWS_WITH(load_text(with(scenario_text("hot"), "[0.50, 0.01]", "[0.50, 0.20]")),
+    REQUIRE_THROWS_WITH(load_text(with(slotted, "[0.50, 0.01]", "[0.50, 0.20]")),
                         Contains("context 'hot stove in the way': the target and the avoid may overlap at slots 1 and 3"));
   }
   SECTION("personal rules outside a personalised scenario, and its own keys") {
@@ -161,11 +160,16 @@ TEST_CASE("bad scenarios of the new families and schema are refused at load, nam
   SECTION("stacking and clusters") {
     REQUIRE_THROWS_WITH(load_text(with(scenario_text("dry"), "texture: [red, blue, yellow], on: previous}", "texture: [red, blue, yellow], on: below}")),
                         Contains("expected 'previous'"));
-    REQUIRE_THROWS_WITH(load_text(with(scenario_text("sweepable"), "slots: [1], count: 3}", "slots: [1], count: 40}")),
+    REQUIRE_THROWS_WITH(load_text(with(scenario_text("sweepable"), "slots: [1, 2, 3], count: 3}", "slots: [1, 2, 3], count: 40}")),
                         Contains("field 'train[0].objects[0].count'") && Contains("must be in 1..12"));
   }
-  SECTION("path_ratio belongs to sweeps") {
-    REQUIRE_THROWS_WITH(load_text(with(scenario_text("ripe"), "success: {radius: 0.10}", "success: {radius: 0.10, path_ratio: 1.5}")),
-                        Contains("path_ratio is a sweep rule; family is pick"));
+  SECTION("free placement") {
+    const std::string hot = scenario_text("hot");
+    REQUIRE_THROWS_WITH(load_text(with(hot, "area: {x: [0.40, 0.60], y: [0.24, 0.36]}}", "area: {x: [0.40, 0.90], y: [0.24, 0.36]}}")),
+                        Contains("field 'train[0].objects[0].area.x'") && Contains("within [0.25, 0.75]"));
+    REQUIRE_THROWS_WITH(load_text(with(hot, "between: {objects: [1, 2], along: [0.4, 0.6]", "between: {objects: [1, 4], along: [0.4, 0.6]")),
+                        Contains("field 'train[0].objects[2].between.objects'") && Contains("listed before this one (1..2)"));
+    REQUIRE_THROWS_WITH(load_text(with(hot, "texture: orange, area:", "texture: orange, slots: [1], area:")),
+                        Contains("has no slot; remove 'slots'"));
   }
 }

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/rng.hpp"
+#include "envs/registry.hpp"
 #include "envs/demos.hpp"
 #include "envs/pick.hpp"
 #include "support.hpp"

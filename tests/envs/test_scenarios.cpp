@@ -2,11 +2,14 @@
 // fails, the demonstrations hold pairs Delta detection finds, and a seed reproduces everything.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <map>
 #include <set>
 
 #include "abstraction/preference.hpp"
 #include "abstraction/relevance.hpp"
 #include "config/participants.hpp"
+#include "envs/registry.hpp"
 #include "envs/demos.hpp"
 #include "support.hpp"
 
@@ -36,16 +39,19 @@ void oracle_always_succeeds(const Scenario& s, std::uint64_t seeds) {
   }
 }
 
-// the share of test states (10 seeds x 5) that acting on the command alone solves
-double language_only_success(const Scenario& s) {
+// the share of test states (10 seeds x 5) that each policy ignoring the preference solves
+std::map<std::string, double> constant_success(const Scenario& s) {
   const auto env = plga::envs::make_env(s, Catalog::standard());
-  int ok = 0, n = 0;
+  std::map<std::string, int> ok;
+  int n = 0;
   for (std::uint64_t seed = 0; seed < 10; ++seed)
     for (const auto& scene : plga::envs::test_scenes(s, seed)) {
-      ok += env->execute(scene, env->language_only(scene)).success;
+      for (const auto& c : env->constants(scene)) ok[c.name] += env->execute(scene, c.action).success;
       ++n;
     }
-  return double(ok) / n;
+  std::map<std::string, double> out;
+  for (const auto& [name, k] : ok) out[name] = double(k) / n;
+  return out;
 }
 
 // pairs of demonstrations more than kappa apart whose language-only abstractions (the ground truth) are equal
@@ -65,9 +71,11 @@ int delta_pairs(const Scenario& s) {
 void discriminative(const std::string& name) {
   const Scenario s = scenario(name);
   oracle_always_succeeds(s, 10);
-  const double blind = language_only_success(s);
-  INFO(name << ": acting on the command alone succeeds on " << blind * 100 << "% of 50 test states");
-  CHECK(blind <= 0.6);
+  // a scenario a constant policy solves more often than chance does not measure the preference
+  for (const auto& [constant, rate] : constant_success(s)) {
+    INFO(name << ": the constant policy '" << constant << "' succeeds on " << rate * 100 << "% of 50 test states");
+    CHECK(rate <= 0.55);
+  }
   INFO(name << ": pairs Delta detection finds");
   CHECK(delta_pairs(s) > 0);
 }
@@ -86,6 +94,82 @@ TEST_CASE("scenario sharp is discriminative") { discriminative("sharp"); }
 TEST_CASE("scenario favorite-food is discriminative (first participant)") { discriminative("favorite-food"); }
 TEST_CASE("scenario preferred-dish is discriminative (first participant)") { discriminative("preferred-dish"); }
 TEST_CASE("scenario object-to-avoid is discriminative (first participant)") { discriminative("object-to-avoid"); }
+// held out: written before any tuning and never tuned on (docs/scenarios.md)
+TEST_CASE("held-out scenario unbreakable is discriminative") { discriminative("unbreakable"); }
+TEST_CASE("held-out scenario fragile is discriminative") { discriminative("fragile"); }
+
+TEST_CASE("test states are stratified over the test contexts and keyed by scenario") {
+  const Scenario ripe = scenario("ripe"), container = scenario("container");
+  std::map<std::string, int> share;
+  for (std::uint64_t seed = 0; seed < 4; ++seed)
+    for (const auto& scene : plga::envs::test_scenes(ripe, seed)) ++share[scene.context];
+  REQUIRE(share.size() == 2);
+  REQUIRE(share.begin()->second == 10);  // 20 states, 10 per context
+  // another scenario with the same slots draws other layouts
+  const auto a = plga::envs::test_scenes(ripe, 0), b = plga::envs::test_scenes(container, 0);
+  int same = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) same += a[i].objects[0].slot == b[i].objects[0].slot && a[i].objects[1].slot == b[i].objects[1].slot;
+  REQUIRE(same < static_cast<int>(a.size()));
+}
+
+TEST_CASE("sweep scenes must be read: positions vary, the detour side follows the scene, a needless detour fails") {
+  const Scenario hot = scenario("hot");
+  const auto env = plga::envs::make_env(hot, Catalog::standard());
+  std::set<long> food_x;
+  int left = 0, right = 0;
+  for (const auto& d : plga::envs::make_demos(hot, *env, 0)) {
+    food_x.insert(std::lround(d.scene.objects[0].pose.position.x() * 100));
+    if (d.action.waypoints.size() == 4 && d.scene.context == "hot stove in the way")
+      (d.action.waypoints[1].x > d.action.waypoints[0].x ? left : right) += 1;
+  }
+  INFO("food x positions (cm) seen: " << food_x.size() << "; detours away from the robot " << left << ", towards it " << right);
+  CHECK(food_x.size() >= 8);
+  CHECK(left > 0);
+  CHECK(right > 0);
+  for (const auto& scene : plga::envs::test_scenes(hot, 0)) {
+    const auto constants = env->constants(scene);  // straight, detour
+    const bool avoided_on_way = scene.context == "hot pan in the way";
+    const auto straight = env->execute(scene, constants[0].action), detour = env->execute(scene, constants[1].action);
+    INFO(scene.context << ": straight " << straight.outcome << "; detour " << detour.outcome);
+    CHECK(straight.success != avoided_on_way);
+    CHECK(detour.success == avoided_on_way);
+    if (!avoided_on_way) CHECK_THAT(detour.outcome, Catch::Matchers::Contains("a needless detour"));
+  }
+}
+
+TEST_CASE("the choose head grounds a choice in the oracle's routine") {
+  const Scenario ripe = scenario("ripe");
+  const auto env = plga::envs::make_env(ripe, Catalog::standard());
+  const auto scene = plga::envs::test_scenes(ripe, 0).front();
+  const auto things = plga::envs::things(scene);
+  REQUIRE(things.size() == scene.objects.size());
+  const plga::envs::Choice right = env->oracle_choice(scene);
+  REQUIRE(env->execute(scene, env->ground(scene, right)).success);
+  plga::envs::Choice wrong = right;
+  for (int k = 0; k < static_cast<int>(things.size()); ++k)
+    if (scene.objects[static_cast<std::size_t>(things[static_cast<std::size_t>(k)].front())].role == "other") wrong.chosen[0] = {k};
+  const auto e = env->execute(scene, env->ground(scene, wrong));
+  REQUIRE_FALSE(e.success);
+  REQUIRE_THAT(e.outcome, Catch::Matchers::Contains("from the goal"));
+  // a cluster of dust is one thing
+  const Scenario dust = scenario("sweepable");
+  const auto dusty = plga::envs::test_scenes(dust, 0).front();
+  REQUIRE(plga::envs::things(dusty).size() == dusty.objects.size() - 2);
+}
+
+TEST_CASE("the family registry refuses unknown families and rules a family has no use for") {
+  const auto dir = plga::test::temp_dir("families");
+  std::string text = plga::test::read_file(plga::test::source_dir() / "scenarios" / "ripe.yaml");
+  auto with = [&](const std::string& find, const std::string& replace) {
+    std::string t = text;
+    t.replace(t.find(find), find.size(), replace);
+    return Scenario::load(plga::test::write_file(dir / "bad.yaml", t), Catalog::standard());
+  };
+  REQUIRE_THROWS_WITH(plga::envs::make_env(with("family: pick", "family: pik"), Catalog::standard()),
+                      Catch::Matchers::Contains("bad.yaml:11:9: field 'family': family 'pik' is not known (did you mean 'pick'?); allowed: pick, place, sweep"));
+  REQUIRE_THROWS_WITH(plga::envs::make_env(with("success: {radius: 0.10}", "success: {radius: 0.10, path_ratio: 1.5}"), Catalog::standard()),
+                      Catch::Matchers::Contains("field 'success.path_ratio' is no rule of the pick family; it reads radius"));
+}
 
 TEST_CASE("every participant's personalised scenarios can be played and need their preference") {
   for (const auto& p : plga::Participants::standard().all())
@@ -136,7 +220,7 @@ TEST_CASE("a family refuses roles it has no use for, and missing ones") {
                       Catch::Matchers::Contains("role 'avoid' has no meaning in a pick scenario; allowed: target, goal, other, distractor"));
   REQUIRE_THROWS_WITH(plga::envs::make_env(load("stable", "{role: held,       type: pan,", "{role: other,       type: pan,"), Catalog::standard()),
                       Catch::Matchers::Contains("place context 'stable near' needs exactly 1 object(s) with role held (has 0)"));
-  REQUIRE_THROWS_WITH(plga::envs::make_env(load("hot", "{role: target,     type: food,  texture: orange, slots: [1]}", "{role: target,     type: sink,  texture: orange, slots: [1]}"), Catalog::standard()),
+  REQUIRE_THROWS_WITH(plga::envs::make_env(load("hot", "{role: target,     type: food,  texture: orange, area:", "{role: target,     type: sink,  texture: orange, area:"), Catalog::standard()),
                       Catch::Matchers::Contains("the target type 'sink' is a fixture (mass 0) and cannot be moved"));
 }
 

@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "config/participants.hpp"
-#include "harness/actions.hpp"
+#include "envs/registry.hpp"
 #include "harness/train_eval.hpp"
 #include "lm/oracle.hpp"
 #include "support.hpp"
@@ -43,23 +43,46 @@ void plga_beats_lga_beats_gcbc(const std::string& name) {
   INFO(name << ": PLGA " << plga << ", LGA " << lga << ", GCBC " << gcbc << " (oracle LM, 3 seeds x 5 test states)");
   CHECK(plga > lga);
   CHECK(plga > gcbc);
-  // LGA against GCBC is not asserted: both are near 0 on these scenarios (LGA's mask holds both candidates
-  // and the regression lands between them; GCBC never saw the test colours), a difference of one trial in 15
+  // LGA against GCBC is not asserted: LGA's mask holds both candidates (chance), and the test shift is set
+  // against GCBC; which of the two is lower is a few trials in 15
   WARN(name << ": LGA " << lga << " vs GCBC " << gcbc);
 }
 
 }  // namespace
 
-TEST_CASE("actions round-trip through the policy layout of each family") {
+TEST_CASE("actions round-trip through the regress head's layout of each family") {
+  const auto pick_env = plga::envs::make_env(scenario("ripe"), Catalog::standard());
   const plga::Action pick{{{0.3, -0.2, 0.4}, {0.45, 0.1, -0.3}}};
-  const auto back = plga::harness::decode_action("pick", plga::harness::encode_action("pick", pick));
-  REQUIRE(plga::harness::action_dim("pick") == 12);
+  const auto back = pick_env->decode(pick_env->encode(pick));
+  REQUIRE(pick_env->action_dim() == 12);
   REQUIRE(back.waypoints[1].yaw == Approx(-0.3).margin(1e-6));
   REQUIRE(plga::action_distance(pick, back) == Approx(0.0).margin(1e-6));
+  const auto sweep_env = plga::envs::make_env(scenario("hot"), Catalog::standard());
   const plga::Action sweep{{{0.5, 0.3, 0}, {0.6, 0.1, 0}, {0.6, -0.1, 0}, {0.5, -0.28, 0}}};
-  REQUIRE(plga::harness::encode_action("sweep", sweep).size() == 8);
-  REQUIRE(plga::action_distance(sweep, plga::harness::decode_action("sweep", plga::harness::encode_action("sweep", sweep))) ==
-          Approx(0.0).margin(1e-6));
+  REQUIRE(sweep_env->encode(sweep).size() == 8);
+  REQUIRE(plga::action_distance(sweep, sweep_env->decode(sweep_env->encode(sweep))) == Approx(0.0).margin(1e-6));
+}
+
+TEST_CASE("with the oracle mask, the choose head succeeds in distribution (the ceiling)") {
+  for (const std::string name : {"ripe", "non-electronic", "hot"}) {
+    const auto r = run(scenario(name), Method::ceiling, 0);
+    INFO(name << ": ceiling " << r.success_rate << "; " << r.record["tests"].dump());
+    CHECK(r.success_rate >= 0.95);
+    CHECK(r.record["tests"][0].contains("choice"));
+  }
+}
+
+TEST_CASE("the regress head is the paper's: the policy outputs the action vector") {
+  const Scenario s = scenario("ripe");
+  plga::harness::TrainEvalConfig config;
+  config.method = Method::plga;
+  config.head = plga::harness::Head::regress;
+  config.train.epochs = 50;
+  plga::lm::OracleModel oracle(s);
+  const auto r = plga::harness::train_eval(s, config, oracle, nullptr);
+  REQUIRE(r.error.empty());
+  REQUIRE(r.record["policy"]["head"] == "regress");
+  REQUIRE_FALSE(r.record["tests"][0].contains("choice"));
 }
 
 TEST_CASE("a policy trained on the oracle's demonstrations reproduces them") {
@@ -88,6 +111,5 @@ TEST_CASE("the same seed gives the same weights, masks and successes") {
 
 TEST_CASE("PLGA beats LGA and GCBC on ripe (oracle LM, 3 seeds)") { plga_beats_lga_beats_gcbc("ripe"); }
 TEST_CASE("PLGA beats LGA and GCBC on container (oracle LM, 3 seeds)") { plga_beats_lga_beats_gcbc("container"); }
-// Not dry: both bowls are relevant there and the mask tells the dry one only by the rack or towel under it
-// (a relation, not a feature); measured PLGA 0.20, LGA 0.27, GCBC 0.13 (README, "Methods").
+TEST_CASE("PLGA beats LGA and GCBC on sharp (oracle LM, 3 seeds)") { plga_beats_lga_beats_gcbc("sharp"); }
 TEST_CASE("PLGA beats LGA and GCBC on favorite-food (oracle LM, 3 seeds)") { plga_beats_lga_beats_gcbc("favorite-food"); }

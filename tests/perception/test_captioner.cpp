@@ -68,7 +68,10 @@ TEST_CASE("a mask holds exactly the pixels of the relevant objects") {
   REQUIRE(mask.small.cols == 72);
   const double full_share = cv::countNonZero(mask.full) / double(mask.full.total());
   const double small_share = cv::countNonZero(mask.small) / double(mask.small.total());
-  REQUIRE(small_share == Approx(full_share).margin(0.01));
+  // any coverage counts at the policy's size, so a thin object never vanishes: the small mask holds at least
+  // the full one's share, and not much more
+  REQUIRE(small_share >= full_share - 0.001);
+  REQUIRE(small_share <= 2.0 * full_share + 0.01);
 
   const auto empty = plga::perception::instantiate(frame.segmentation, scene, {{"tomato", "purple"}});
   REQUIRE(cv::countNonZero(empty.full) == 0);
