@@ -47,7 +47,7 @@ double path_length(const Action& action) {
   return length;
 }
 
-std::vector<float> encode_poses(const Action& action) {
+std::vector<float> PoseActionEnv::encode(const Action& action) const {
   PLGA_CHECK(action.waypoints.size() == 2, "a pick-and-place action has two poses");
   std::vector<float> out;
   for (const auto& w : action.waypoints)
@@ -56,7 +56,7 @@ std::vector<float> encode_poses(const Action& action) {
   return out;
 }
 
-Action decode_poses(const std::vector<float>& v) {
+Action PoseActionEnv::decode(const std::vector<float>& v) const {
   PLGA_CHECK(v.size() == 12, "a pick-and-place policy outputs 12 numbers");
   Action a;
   for (std::size_t i = 0; i < v.size(); i += 6)

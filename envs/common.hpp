@@ -8,6 +8,7 @@
 #include "config/catalog.hpp"
 #include "config/scenario.hpp"
 #include "core/types.hpp"
+#include "envs/env.hpp"
 
 namespace plga::envs {
 
@@ -27,10 +28,14 @@ bool inside_footprint(const Eigen::Vector2d& point, const TypeSpec& type, const 
 /// Length of the polyline through the waypoints' xy, m.
 double path_length(const Action& action);
 
-/// The paper's 12 numbers of a pick-and-place action: pick position (x, y), pick quaternion, place position,
-/// place quaternion (rotations about z only).
-std::vector<float> encode_poses(const Action& action);
-Action decode_poses(const std::vector<float>& values);
+/// The regress head of the pick-and-place families: the paper's 12 numbers, pick position (x, y), pick
+/// quaternion, place position, place quaternion (rotations about z only).
+class PoseActionEnv : public Env {
+ public:
+  int action_dim() const override { return 12; }
+  std::vector<float> encode(const Action& action) const override;
+  Action decode(const std::vector<float>& values) const override;
+};
 
 /// The thing (index into things(scene)) holding object `index`.
 int thing_of(const std::vector<std::vector<int>>& things, int index);

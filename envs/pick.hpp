@@ -4,11 +4,10 @@
 // radius of the goal's centre, at rest and down on the table or the goal.
 #include "config/catalog.hpp"
 #include "envs/common.hpp"
-#include "envs/env.hpp"
 
 namespace plga::envs {
 
-class PickEnv : public Env {
+class PickEnv : public PoseActionEnv {
  public:
   PickEnv(const Scenario& scenario, const Catalog& catalog) : scenario_(scenario), catalog_(catalog) {}
   void validate(const Scenario& scenario) const override;
@@ -18,9 +17,6 @@ class PickEnv : public Env {
   std::vector<ChoiceRole> choice_roles() const override;
   Choice oracle_choice(const Scene& scene) const override;
   Action ground(const Scene& scene, const Choice& choice) const override;
-  int action_dim() const override { return 12; }
-  std::vector<float> encode(const Action& action) const override { return encode_poses(action); }
-  Action decode(const std::vector<float>& values) const override { return decode_poses(values); }
   std::string success_rule() const override;
   Episode execute(const Scene& scene, const Action& action) const override;
 

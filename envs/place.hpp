@@ -7,11 +7,10 @@
 // the target's centre.
 #include "config/catalog.hpp"
 #include "envs/common.hpp"
-#include "envs/env.hpp"
 
 namespace plga::envs {
 
-class PlaceEnv : public Env {
+class PlaceEnv : public PoseActionEnv {
  public:
   PlaceEnv(const Scenario& scenario, const Catalog& catalog) : scenario_(scenario), catalog_(catalog) {}
   void validate(const Scenario& scenario) const override;
@@ -22,9 +21,6 @@ class PlaceEnv : public Env {
   std::vector<ChoiceRole> choice_roles() const override;
   Choice oracle_choice(const Scene& scene) const override;
   Action ground(const Scene& scene, const Choice& choice) const override;
-  int action_dim() const override { return 12; }
-  std::vector<float> encode(const Action& action) const override { return encode_poses(action); }
-  Action decode(const std::vector<float>& values) const override { return decode_poses(values); }
   std::string success_rule() const override;
   Episode execute(const Scene& scene, const Action& action) const override;
 

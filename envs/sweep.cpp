@@ -20,6 +20,10 @@ struct Obstacle {
   double clearance() const { return radius + sim::Spatula::reach() + kMargin; }
 };
 
+Obstacle obstacle_of(const Catalog& catalog, const ObjectSpec& o) {
+  return {o.pose.position.head<2>(), 0.5 * catalog.type(o.type).extent.head<2>().norm()};
+}
+
 double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   const Eigen::Vector2d ab = b - a;
   const double t = ab.squaredNorm() < 1e-12 ? 0.0 : std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
@@ -61,8 +65,8 @@ std::vector<Constant> SweepEnv::constants(const Scene& scene) const {
   const Eigen::Vector2d to = centre_of(scene, all[static_cast<std::size_t>(c.chosen[1][0])]);
   for (int k = 0; k < static_cast<int>(all.size()); ++k) {
     if (k == c.chosen[0][0] || k == c.chosen[1][0]) continue;
-    const ObjectSpec& o = scene.objects[static_cast<std::size_t>(all[static_cast<std::size_t>(k)].front())];
-    const Obstacle obstacle{o.pose.position.head<2>(), 0.5 * catalog_.type(o.type).extent.head<2>().norm()};
+    const Obstacle obstacle =
+        obstacle_of(catalog_, scene.objects[static_cast<std::size_t>(all[static_cast<std::size_t>(k)].front())]);
     if (distance_to_segment(obstacle.centre, from, to) < obstacle.clearance()) c.chosen[2].push_back(k);
   }
   return {{"straight", language_only(scene)}, {"detour", ground(scene, c)}};
@@ -115,10 +119,7 @@ std::vector<Action> SweepEnv::respectful_paths(const Scene& scene) const {
 std::vector<Action> SweepEnv::paths(const Scene& scene, const Eigen::Vector2d& from, const Eigen::Vector2d& to,
                                     const std::vector<int>& avoided) const {
   std::vector<Obstacle> avoid;
-  for (int i : avoided) {
-    const auto& o = scene.objects[static_cast<std::size_t>(i)];
-    avoid.push_back({o.pose.position.head<2>(), 0.5 * catalog_.type(o.type).extent.head<2>().norm()});
-  }
+  for (int i : avoided) avoid.push_back(obstacle_of(catalog_, scene.objects[static_cast<std::size_t>(i)]));
   auto action = [](const std::vector<Eigen::Vector2d>& path) {
     Action a;
     for (const auto& p : path) a.waypoints.push_back({p.x(), p.y(), 0.0});
@@ -167,12 +168,6 @@ std::vector<Action> SweepEnv::paths(const Scene& scene, const Eigen::Vector2d& f
 }
 
 Action SweepEnv::oracle(const Scene& scene) const { return respectful_paths(scene).front(); }
-
-double SweepEnv::shortest(const Scene& scene) const {
-  double best = 1e9;
-  for (const Action& a : respectful_paths(scene)) best = std::min(best, path_length(a));
-  return best;
-}
 
 Episode SweepEnv::execute(const Scene& scene, const Action& action) const {
   Episode episode;
@@ -224,7 +219,8 @@ Episode SweepEnv::execute(const Scene& scene, const Action& action) const {
       return fail("a needless detour: nothing avoided is on the straight way, yet the path strays " + fixed3(stray) +
                   " m from it (allowed " + fixed3(scenario_.straight_deviation) + " m)");
   }
-  const double least = shortest(scene);
+  double least = 1e9;
+  for (const Action& route : respectful) least = std::min(least, path_length(route));
   const double taken = path_length(action);
   if (taken > scenario_.path_ratio * least + 1e-9)
     return fail("the path is " + fixed3(taken) + " m, longer than " + fixed3(scenario_.path_ratio) + " x the " +

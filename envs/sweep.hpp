@@ -22,8 +22,6 @@ class SweepEnv : public Env {
   /// Straight from the swept bodies to the goal when nothing avoided is in the way, else the shorter of the
   /// two detours that keep the spatula clear of everything avoided (the side follows from the scene).
   Action oracle(const Scene& scene) const override;
-  /// Length of the shortest path that respects the preference (either side), m.
-  double shortest(const Scene& scene) const;
   Action language_only(const Scene& scene) const override;
   /// straight (= language_only), and detour: around whatever lies on the straight way, harmful or not.
   std::vector<Constant> constants(const Scene& scene) const override;

@@ -360,7 +360,10 @@ void write_report(const fs::path& out, const Aggregate& a) {
         if (std::find(order.begin(), order.end(), constant) == order.end()) order.push_back(constant);
       }
     }
-    if (!constants.empty() || !a.experiment["runs"].empty()) {
+    const bool bounded = std::any_of(a.cells.begin(), a.cells.end(), [](const Cell& c) {
+      return c.method == "floor" || c.method == "ceiling";
+    });
+    if (bounded) {
       heading("Floors and ceilings");
       para("A floor is a policy that ignores the preference: the choice the command alone allows (for pick and place the "
            "nearest and the farthest candidate, for sweeps the straight way) and, for sweeps, the detour around whatever "
