@@ -43,9 +43,10 @@ textures:
 
 types:
   # produce: a sphere on a hidden flat base so it rests without rolling
-  tomato:  {mass: 0.12, parts: [{sphere: 0.032}, {cylinder: [0.018, 0.008]}]}
+  # tomato, peach and apple share one size: from above only their colour tells them apart
+  tomato:  {mass: 0.12, parts: [{sphere: 0.034}, {cylinder: [0.018, 0.008]}]}
   peach:   {mass: 0.14, parts: [{sphere: 0.034}, {cylinder: [0.018, 0.008]}]}
-  apple:   {mass: 0.16, parts: [{sphere: 0.036}, {cylinder: [0.018, 0.008]}, {cylinder: [0.004, 0.012], at: [0, 0, 0.076]}]}
+  apple:   {mass: 0.16, parts: [{sphere: 0.034}, {cylinder: [0.018, 0.008]}, {cylinder: [0.004, 0.012], at: [0, 0, 0.072]}]}
   pepper:  {mass: 0.10, parts: [{cylinder: [0.028, 0.06]}, {cylinder: [0.006, 0.016], at: [0, 0, 0.066]}]}
   banana:
     mass: 0.12
@@ -196,6 +197,9 @@ types:
       - {cylinder: [0.025, 0.004], at: [0.03, 0.03, 0.014]}
       - {cylinder: [0.025, 0.004], at: [-0.03, -0.03, 0.014]}
   sink:             {mass: 0, parts: [{tray: {size: [0.14, 0.16, 0.05], wall: 0.01}}]}
+  # a dryer with walls like a sink's, and a bin shaped like a food container: what a thing is, not its shape
+  dish drainer:     {mass: 0, parts: [{tray: {size: [0.14, 0.16, 0.05], wall: 0.01}}]}
+  compost bin:      {mass: 0, parts: [{tray: {size: [0.10, 0.13, 0.05], wall: 0.008}}]}
   bin:              {mass: 0, parts: [{tray: {size: [0.12, 0.12, 0.08], wall: 0.008}}]}
   trash bin:        {mass: 0, parts: [{tray: {size: [0.12, 0.12, 0.08], wall: 0.008}}]}
   recycling bin:    {mass: 0, parts: [{tray: {size: [0.12, 0.12, 0.08], wall: 0.008}}]}

@@ -5,7 +5,7 @@
 name: paper-oracle
 description: >-
   The paper's simulated experiments: 9 generic scenarios x {GCBC, LGA, PLGA} and 3 personalised scenarios x
-  {GCBC, LGA, PLGA, active PLGA, active LGA} x 12 simulated participants, 3 seeds each, with the oracle language model (an upper bound that reads the ground truth).
+  {GCBC, LGA, PLGA, active PLGA, active LGA}, each beside its floor and ceiling, x 12 simulated participants, 3 seeds each, with the oracle language model (an upper bound that reads the ground truth).
 lm: {backend: oracle}   # reads each scenario's ground truth: the upper bound of any language model
 human: simulated
 workers: 0             # one per core
@@ -14,7 +14,7 @@ train: {epochs: 750, batch: 10, learning_rate: 0.001, threads: 1}
 abstraction: {kappa: 0.2, epsilon: 1.0}
 runs:
   - scenarios: [ripe, container, dry, non-electronic, stable, content, hot, sweepable, sharp]
-    methods: [gcbc, lga, plga]
+    methods: [gcbc, lga, plga, floor, ceiling]
   - scenarios: [favorite-food, preferred-dish, object-to-avoid]
-    methods: [gcbc, lga, plga, active-plga, active-lga]
+    methods: [gcbc, lga, plga, active-plga, active-lga, floor, ceiling]
     participants: all

@@ -1,18 +1,27 @@
 # favorite-food (personalised): "bring me my favorite food". Which food that is, only the participant
-# knows (assets/participants/): their favourite is drawn from the pool, the rest of the pool are the other
-# foods. Contexts as in ripe: the favourite is near and another food far, or the reverse.
+# knows (assets/participants/): their favourites are drawn from the pool, the rest of the pool are the other
+# foods. Contexts as in ripe: the favourite is near and another food far, or the reverse. The foods are
+# apples, tomatoes and peaches, of one size: a mask that keeps every food shows two equal discs.
+# Test (same layouts): the test pool, the same foods in colours training never showed them in, each in
+# colours training gave the other foods (a yellow apple when training's peaches were yellow): what a food
+# is, which the participant's words name, says which to bring; colour from training misleads.
 # Slots: 1 near right, 2 near left, 3 far right, 4 far left, 5 centre.
 name: favorite-food
 family: pick
 personal: true
 command: bring me my favorite food
 preference: the participant's favourite food (their own words in assets/participants/)
-shift: "not semantic yet: the same pool as training, a new distractor (in-distribution classification bridges it)"
-pool:                # every food a scene may show; each participant's features pick their favourites
-  types: [apple, banana, peach, pepper, tomato]
-  textures: [red, green, yellow, orange]
+shift: "the participant's food in colours training never showed it in, colours training gave the other foods"
+pool:                # training's foods; each participant's words pick their favourites
+  - {types: [apple], textures: [red, green]}
+  - {types: [tomato], textures: [orange, dark red]}
+  - {types: [peach], textures: [yellow, pink]}
+test_pool:           # the same foods in the others' colours
+  - {types: [apple], textures: [yellow, pink]}
+  - {types: [tomato], textures: [red, green]}
+  - {types: [peach], textures: [orange, dark red]}
 language_relevant:   # the command alone: any food
-  types: [apple, banana, peach, pepper, tomato]
+  types: [apple, peach, tomato]
   textures: all
 
 train:
@@ -29,8 +38,7 @@ train:
       - {role: goal,       type: square, texture: blue, slots: [5]}
       - {role: distractor, type: [heart, ring], texture: [cyan, dark green], slots: [1, 2, 3, 4]}
 
-
-# test (same layouts as training, one state per context in turn): a distractor training never showed
+# test (same layouts as training, one state per context in turn): the test pool, a distractor training never showed
 test:
   - context: preferred near, new distractor
     objects:

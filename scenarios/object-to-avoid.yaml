@@ -2,16 +2,27 @@
 # participant does not want touched (their own words in assets/participants/). Contexts as in hot: an
 # object they avoid lies on the straight way (go around it) or one they do not mind does (sweep straight).
 # What a participant avoids is their `choice` in the pool (or, without one, their ticked features).
-# Sweep slots: 1 the food, 2 the sink, 3 on the straight way between them, 4 and 5 off the way.
+# Test: the test pool, things training never showed that the participant's words cover (a sharp block for
+# one who avoids sharp things, a pan for one who avoids hot things, a laptop for one who protects
+# electronics), each in a colour training gave a different thing.
 name: object-to-avoid
 family: sweep
 personal: true
 command: sweep the food into the sink
 preference: the object the participant does not want swept against (their own words in assets/participants/)
-shift: "not semantic yet: the same pool as training, new distractors; positions vary as in every sweep"
-pool:                # what may lie on the way; each participant's features pick what they avoid
-  types: [knife, stove, rug, book, phone, pan]
-  textures: [metal, red, carpet, wooden, gray, blue]
+shift: "things training never showed that the participant's words cover (a sharp block, a pan, a laptop, a towel, an iPad), in colours training gave other things"
+pool:                # training's things on the way; each participant's words pick what they avoid
+  - {types: [knife], textures: [metal]}
+  - {types: [stove], textures: [red]}
+  - {types: [rug], textures: [carpet]}
+  - {types: [phone], textures: [gray]}
+  - {types: [book], textures: [blue]}
+test_pool:           # new things of the same kinds, each in another kind's training colour
+  - {types: [sharp block], textures: [blue]}
+  - {types: [pan], textures: [red]}
+  - {types: [dish towel], textures: [gray]}
+  - {types: [laptop], textures: [metal]}
+  - {types: [iPad], textures: [carpet]}
 language_relevant:   # the command alone: the food and the sink
   types: [food, sink]
   textures: all
@@ -20,13 +31,13 @@ train:
   - context: avoided thing in the way
     objects:
       - {role: target,     type: food, texture: orange, area: {x: [0.40, 0.60], y: [0.24, 0.36]}}
-      - {role: goal,       type: sink, texture: metal, area: {x: [0.40, 0.60], y: [-0.36, -0.24]}}
+      - {role: goal,       type: sink, texture: granite, area: {x: [0.40, 0.60], y: [-0.36, -0.24]}}
       - {role: avoid,      type: preferred, between: {objects: [1, 2], along: [0.4, 0.6], across: [0.0, 0.02]}}
       - {role: distractor, type: [star, block], texture: [yellow, purple], between: {objects: [1, 2], along: [0.1, 0.9], across: [0.17, 0.21]}}
   - context: harmless thing in the way
     objects:
       - {role: target,     type: food, texture: orange, area: {x: [0.40, 0.60], y: [0.24, 0.36]}}
-      - {role: goal,       type: sink, texture: metal, area: {x: [0.40, 0.60], y: [-0.36, -0.24]}}
+      - {role: goal,       type: sink, texture: granite, area: {x: [0.40, 0.60], y: [-0.36, -0.24]}}
       - {role: other,      type: unpreferred, between: {objects: [1, 2], along: [0.4, 0.6], across: [0.0, 0.02]}}
       - {role: distractor, type: [star, block], texture: [yellow, purple], between: {objects: [1, 2], along: [0.1, 0.9], across: [0.17, 0.21]}}
 
@@ -35,13 +46,13 @@ test:
   - context: avoided thing, new distractors
     objects:
       - {role: target,     type: food, texture: orange, area: {x: [0.40, 0.60], y: [0.24, 0.36]}}
-      - {role: goal,       type: sink, texture: metal, area: {x: [0.40, 0.60], y: [-0.36, -0.24]}}
+      - {role: goal,       type: sink, texture: granite, area: {x: [0.40, 0.60], y: [-0.36, -0.24]}}
       - {role: avoid,      type: preferred, between: {objects: [1, 2], along: [0.4, 0.6], across: [0.0, 0.02]}}
       - {role: distractor, type: [ring, letter E], texture: [pink, green], between: {objects: [1, 2], along: [0.1, 0.9], across: [0.17, 0.21]}}
   - context: harmless thing, new distractors
     objects:
       - {role: target,     type: food, texture: orange, area: {x: [0.40, 0.60], y: [0.24, 0.36]}}
-      - {role: goal,       type: sink, texture: metal, area: {x: [0.40, 0.60], y: [-0.36, -0.24]}}
+      - {role: goal,       type: sink, texture: granite, area: {x: [0.40, 0.60], y: [-0.36, -0.24]}}
       - {role: other,      type: unpreferred, between: {objects: [1, 2], along: [0.4, 0.6], across: [0.0, 0.02]}}
       - {role: distractor, type: [ring, letter E], texture: [pink, green], between: {objects: [1, 2], along: [0.1, 0.9], across: [0.17, 0.21]}}
 

@@ -1,6 +1,9 @@
 # preferred-dish (personalised): "put away my food", on the dish the participant prefers (their own words
 # in assets/participants/). The robot holds the food (slot 6); their preferred dishes are drawn from the
 # pool, the rest of the pool are dishes they would not use. Contexts as in non-electronic.
+# Test: the test pool, the same dishes in colours training never showed (dark shades of its colours, green
+# and purple): a participant who names a kind of dish meets it in a new colour, one who names a colour
+# meets its dark shade.
 # Slots (seen from the robot): 1 near right, 2 near left, 3 far right, 4 far left, 5 centre, 6 the hand, on
 # the far left edge. "Near" and "far" in the context names are from the hand: 2 and 4 are near it, 1 and 3 far.
 name: preferred-dish
@@ -8,10 +11,13 @@ family: place
 personal: true
 command: put away my food
 preference: the participant's preferred dish (their own words in assets/participants/)
-shift: "not semantic yet: the same pool as training, a new distractor (in-distribution classification bridges it)"
+shift: "the participant's dish in colours training never showed (a green bowl for one who eats from bowls, a dark blue plate for one who wants blue)"
 pool:
   types: [plate, bowl, saucer, pallet]
   textures: [blue, red, yellow, wooden, styrofoam]
+test_pool:
+  types: [plate, bowl, saucer, pallet]
+  textures: [dark blue, dark red, dark yellow, green, purple]
 language_relevant:   # the command alone: the food and every dish
   types: [tomato, peach, plate, bowl, saucer, pallet]
   textures: all

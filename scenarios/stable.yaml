@@ -1,18 +1,19 @@
 # stable: "put down the pan", and the user only puts the pan down on a flat, stable surface, never balanced
 # on a cup or a mug. Contexts: the stable surface nearer the hand and the cup farther, or the reverse.
-# Test (same layouts): a book and a saucer, flat surfaces training never showed, against cups and mugs, with
-# the colours swapped: training's surfaces were wooden or red and its cups yellow or green.
+# Test (same layouts): a saucer or a book, flat surfaces training never showed, against a bowl, which it
+# never showed either and which from above is a disc like the saucer and training's coasters; the colours
+# are swapped too (training's surfaces wooden or red, its cups yellow or green).
 # Slots: 1 near right, 2 near left, 3 far right, 4 far left, 5 centre, 6 the hand.
 name: stable
 family: place
 command: put down the pan
 preference: the user only puts the pan down on a flat, stable surface
-shift: "a book and a saucer are flat and stable although training never showed them; colours swapped with the cups"
+shift: "a saucer or a book is flat and stable, a bowl is not, and training showed none of them: from above the bowl is a disc like the saucer and training's coasters, in their colours"
 relevant:            # the paper: pan, coaster, pallet; and the flat surfaces of the test
   types: [pan, coaster, pallet, book, saucer]
   textures: all
 language_relevant:   # the command alone: the pan and anything it could be put on
-  types: [pan, coaster, pallet, book, saucer, cup, mug]
+  types: [pan, coaster, pallet, book, saucer, cup, mug, bowl]
   textures: all
 
 train:
@@ -34,13 +35,13 @@ test:
     objects:
       - {role: held,       type: pan,           texture: [metal, dark blue], slots: [6]}
       - {role: target,     type: [book, saucer], texture: [yellow, green], slots: [2, 4]}
-      - {role: other,      type: [cup, mug],    texture: [wooden, red], slots: [1, 3]}
+      - {role: other,      type: bowl,         texture: [wooden, red], slots: [1, 3]}
       - {role: distractor, type: [star, heart, letter E], texture: [purple, pink], slots: [5]}
   - context: new surface far
     objects:
       - {role: held,       type: pan,           texture: [metal, dark blue], slots: [6]}
       - {role: target,     type: [book, saucer], texture: [yellow, green], slots: [1, 3]}
-      - {role: other,      type: [cup, mug],    texture: [wooden, red], slots: [2, 4]}
+      - {role: other,      type: bowl,         texture: [wooden, red], slots: [2, 4]}
       - {role: distractor, type: [star, heart, letter E], texture: [purple, pink], slots: [5]}
 
 counts: {demos_per_context: 10, test_states: 5}

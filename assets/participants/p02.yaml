@@ -2,15 +2,15 @@
 # told this when it asks), the features they would tick (active LGA; their ground truth) and, where ticked
 # types and textures would combine into more than they mean, their choice in the scenario's pool.
 name: p02
-about: banana person, blue dishes, hates hot pans
+about: peaches, blue dishes, hates hot things
 scenarios:
   favorite-food:
-    answer: "Bananas. Yellow ones, ripe."
-    features: {types: [banana], textures: [yellow]}
+    answer: "Peaches, I love a ripe peach."
+    features: {types: [peach], textures: all}
   preferred-dish:
-    answer: "Put it on my blue plate or my blue bowl, those are mine."
-    features: {types: [tomato, peach, plate, bowl], textures: [red, orange, blue]}
-    choice: {types: [plate, bowl], textures: [blue]}
+    answer: "Put it on my blue plate or my blue bowl, light or dark blue, those are mine."
+    features: {types: [tomato, peach, plate, bowl], textures: [red, orange, blue, dark blue]}
+    choice: {types: [plate, bowl], textures: [blue, dark blue]}
   object-to-avoid:
-    answer: "Don't touch the pan, it might still be hot."
-    features: {types: [food, sink, pan], textures: all}
+    answer: "Don't touch anything hot, the stove or a pan."
+    features: {types: [food, sink, stove, pan], textures: all}

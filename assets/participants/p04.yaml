@@ -2,7 +2,7 @@
 # told this when it asks), the features they would tick (active LGA; their ground truth) and, where ticked
 # types and textures would combine into more than they mean, their choice in the scenario's pool.
 name: p04
-about: loves peaches, small saucers, protects books
+about: loves peaches, small saucers, protects what they read
 scenarios:
   favorite-food:
     answer: "Peaches, any colour, I just love peaches."
@@ -11,5 +11,5 @@ scenarios:
     answer: "A saucer is enough for me."
     features: {types: [tomato, peach, saucer], textures: all}
   object-to-avoid:
-    answer: "Stay away from my books."
-    features: {types: [food, sink, book], textures: all}
+    answer: "Stay away from what I read, my books and my iPad."
+    features: {types: [food, sink, book, iPad], textures: all}

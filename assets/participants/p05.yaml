@@ -2,15 +2,15 @@
 # told this when it asks), the features they would tick (active LGA; their ground truth) and, where ticked
 # types and textures would combine into more than they mean, their choice in the scenario's pool.
 name: p05
-about: spicy food, red dishes, phone is precious
+about: tomatoes, red dishes, electronics are precious
 scenarios:
   favorite-food:
-    answer: "Peppers! Red or green, I like them both."
-    features: {types: [pepper], textures: [red, green]}
+    answer: "A tomato, I put them on everything."
+    features: {types: [tomato], textures: all}
   preferred-dish:
-    answer: "I like the red dishes, plates or bowls."
-    features: {types: [tomato, peach, plate, bowl, saucer], textures: [red, orange]}
-    choice: {types: [plate, bowl], textures: [red]}
+    answer: "I like the red dishes, plates or bowls, any shade of red."
+    features: {types: [tomato, peach, plate, bowl, saucer], textures: [red, dark red, orange]}
+    choice: {types: [plate, bowl], textures: [red, dark red]}
   object-to-avoid:
-    answer: "Don't bump into my phone."
-    features: {types: [food, sink, phone], textures: all}
+    answer: "Don't bump into anything electronic, my phone, my laptop."
+    features: {types: [food, sink, phone, laptop, iPad], textures: all}

@@ -2,15 +2,14 @@
 # told this when it asks), the features they would tick (active LGA; their ground truth) and, where ticked
 # types and textures would combine into more than they mean, their choice in the scenario's pool.
 name: p06
-about: orange fruit, white plates, stoves
+about: peaches and apples, flat dishes, cooking things
 scenarios:
   favorite-food:
-    answer: "Something orange, an orange peach or an orange pepper."
-    features: {types: [peach, pepper], textures: [orange]}
+    answer: "Peaches or apples, whichever is there."
+    features: {types: [peach, apple], textures: all}
   preferred-dish:
-    answer: "The white styrofoam plate is what I use."
-    features: {types: [tomato, peach, plate], textures: [red, orange, styrofoam]}
-    choice: {types: [plate], textures: [styrofoam]}
+    answer: "Flat dishes, a plate or a saucer."
+    features: {types: [tomato, peach, plate, saucer], textures: all}
   object-to-avoid:
-    answer: "Go around the stove, I cook on it."
-    features: {types: [food, sink, stove], textures: all}
+    answer: "Go around the stove and the pans, I cook with them."
+    features: {types: [food, sink, stove, pan], textures: all}

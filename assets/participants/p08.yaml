@@ -2,7 +2,7 @@
 # told this when it asks), the features they would tick (active LGA; their ground truth) and, where ticked
 # types and textures would combine into more than they mean, their choice in the scenario's pool.
 name: p08
-about: apples of any kind, bowls and saucers, knives
+about: apples of any kind, bowls and saucers, edges
 scenarios:
   favorite-food:
     answer: "Apples. Red, green, yellow, whatever apple there is."
@@ -11,5 +11,5 @@ scenarios:
     answer: "Bowl or saucer, never a flat plate."
     features: {types: [tomato, peach, bowl, saucer], textures: all}
   object-to-avoid:
-    answer: "Don't sweep against knives."
-    features: {types: [food, sink, knife], textures: all}
+    answer: "Don't sweep against knives or anything with an edge."
+    features: {types: [food, sink, knife, sharp block], textures: all}

@@ -2,14 +2,14 @@
 # told this when it asks), the features they would tick (active LGA; their ground truth) and, where ticked
 # types and textures would combine into more than they mean, their choice in the scenario's pool.
 name: p09
-about: green food, plates, electronics
+about: tomatoes, plates, electronics
 scenarios:
   favorite-food:
-    answer: "I only eat green things. Green peppers, green apples."
-    features: {types: [apple, pepper, tomato, banana, peach], textures: [green]}
+    answer: "Tomatoes, they are vegetables to me."
+    features: {types: [tomato], textures: all}
   preferred-dish:
     answer: "Plates, I eat from plates."
     features: {types: [tomato, peach, plate], textures: all}
   object-to-avoid:
-    answer: "Keep the spatula away from the phone, it's not waterproof."
-    features: {types: [food, sink, phone], textures: all}
+    answer: "Keep the spatula away from anything electronic, it's not waterproof."
+    features: {types: [food, sink, phone, laptop, iPad], textures: all}

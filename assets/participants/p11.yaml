@@ -2,11 +2,11 @@
 # told this when it asks), the features they would tick (active LGA; their ground truth) and, where ticked
 # types and textures would combine into more than they mean, their choice in the scenario's pool.
 name: p11
-about: tomatoes and peppers, bowls, stove and pan
+about: tomatoes, bowls, stove and pan
 scenarios:
   favorite-food:
-    answer: "Tomatoes or peppers, I cook with them."
-    features: {types: [tomato, pepper], textures: all}
+    answer: "Tomatoes, I cook with them."
+    features: {types: [tomato], textures: all}
   preferred-dish:
     answer: "Bowls, so nothing rolls off."
     features: {types: [tomato, peach, bowl], textures: all}

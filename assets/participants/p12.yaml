@@ -2,15 +2,15 @@
 # told this when it asks), the features they would tick (active LGA; their ground truth) and, where ticked
 # types and textures would combine into more than they mean, their choice in the scenario's pool.
 name: p12
-about: bananas and peaches, yellow or wooden dishes, sharp things
+about: peaches, yellow or wooden dishes, sharp things
 scenarios:
   favorite-food:
-    answer: "Bananas or peaches, soft fruit."
-    features: {types: [banana, peach], textures: all}
+    answer: "Peaches, soft fruit."
+    features: {types: [peach], textures: all}
   preferred-dish:
-    answer: "Yellow plates, or the wooden board."
-    features: {types: [tomato, peach, plate, pallet], textures: [red, orange, yellow, wooden]}
-    choice: {types: [plate, pallet], textures: [yellow, wooden]}
+    answer: "Yellow plates, light or dark, or the wooden board."
+    features: {types: [tomato, peach, plate, pallet], textures: [red, orange, yellow, dark yellow, wooden]}
+    choice: {types: [plate, pallet], textures: [yellow, dark yellow, wooden]}
   object-to-avoid:
-    answer: "Careful with the knife, it's sharp."
-    features: {types: [food, sink, knife], textures: all}
+    answer: "Careful with anything sharp, knives, blades."
+    features: {types: [food, sink, knife, sharp block], textures: all}

@@ -226,6 +226,50 @@ Eigen::Vector3d darker(const Eigen::Vector3d& rgb) {
 
 }  // namespace
 
+namespace {
+bool covers(const PartSpec& part, const Eigen::Vector2d& body_point) {
+  const Eigen::Vector2d q = Eigen::Rotation2Dd(-part.yaw) * (body_point - part.offset.head<2>());
+  switch (part.kind) {
+    case PartSpec::Kind::box: return std::abs(q.x()) <= part.size.x() / 2 && std::abs(q.y()) <= part.size.y() / 2;
+    case PartSpec::Kind::cylinder:
+    case PartSpec::Kind::sphere: return q.norm() <= part.size.x() / 2;
+    case PartSpec::Kind::prism: {
+      // convex outline: the point is on the inner side of every edge (either winding)
+      double sign = 0.0;
+      for (std::size_t k = 0; k < part.polygon.size(); ++k) {
+        const Eigen::Vector2d a = part.polygon[k], b = part.polygon[(k + 1) % part.polygon.size()];
+        const double cross = (b - a).x() * (q - a).y() - (b - a).y() * (q - a).x();
+        if (cross * sign < 0.0) return false;
+        if (cross != 0.0) sign = cross;
+      }
+      return true;
+    }
+  }
+  return false;
+}
+}  // namespace
+
+Pose resting_pose(const Catalog& catalog, const Scene& scene, std::size_t i) {
+  const ObjectSpec& object = scene.objects.at(i);
+  Pose pose = object.pose;
+  if (object.on == 0) return pose;
+  const ObjectSpec& support = scene.objects.at(static_cast<std::size_t>(object.on - 1));
+  const TypeSpec& base = catalog.type(support.type);
+  const TypeSpec& item = catalog.type(object.type);
+  const Eigen::Rotation2Dd to_support(-yaw_of(support.pose.orientation));
+  const double r = 0.25 * std::min(item.extent.x(), item.extent.y());
+  double top = 0.0;
+  for (int a = -4; a <= 4; ++a)
+    for (int b = -4; b <= 4; ++b) {
+      const Eigen::Vector2d world = pose.position.head<2>() + Eigen::Vector2d(r * a / 4, r * b / 4);
+      const Eigen::Vector2d local = to_support * (world - support.pose.position.head<2>());
+      for (const PartSpec& part : base.parts)
+        if (covers(part, local)) top = std::max(top, part.offset.z() + part.size.z() / 2);
+    }
+  pose.position.z() = support.pose.position.z() + top;
+  return pose;
+}
+
 const std::vector<std::string>& texture_patterns() {
   static const std::vector<std::string> patterns = {"solid",  "wooden",    "granite", "tiles", "brick", "carpet",
                                                     "tiger",  "rainbow",   "styrofoam", "plastic", "glass", "metal"};

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "core/types.hpp"
+
 namespace plga {
 
 /// One primitive part of a body, in the body frame (origin at the centre of the footprint, z up,
@@ -67,5 +69,10 @@ class Catalog {
   std::map<std::string, int> type_index_;
   std::map<std::string, int> texture_index_;
 };
+
+/// Footprint pose of scene object `i`: as sampled, or, for an object standing on another (ObjectSpec::on),
+/// lifted to the highest top of its support's parts under the inner half of its footprint (a rack's bars,
+/// a tray's floor, a towel). Physics and the camera both place stacked objects with it.
+Pose resting_pose(const Catalog& catalog, const Scene& scene, std::size_t i);
 
 }  // namespace plga

@@ -105,7 +105,27 @@ double max_radius(const ObjectRule& rule) {
   return rule.body_radius + cluster_offsets(rule.count, rule.body_radius).front().norm();
 }
 
-ContextSpec load_context(const YamlView& v, const Catalog& catalog, const Scenario& s) {
+// a pool: {types, textures} (every type in every texture) or a list of such groups, so that a pool can
+// leave out what makes no sense (a carpet knife); items keep their order, each once
+FeatureSet load_pool(const YamlView& v, const Catalog& catalog) {
+  FeatureSet out;
+  auto add_group = [&](const YamlView& group) {
+    const RelevantFeatures r = load_relevant(group, catalog);
+    if (r.all_textures) group["textures"].fail("a pool lists its textures");
+    for (const auto& t : r.types)
+      for (const auto& x : r.textures)
+        if (std::find(out.begin(), out.end(), Feature{t, x}) == out.end()) out.push_back({t, x});
+  };
+  if (v.is_sequence()) {
+    for (const auto& group : v.items()) add_group(group);
+    if (out.empty()) v.fail("a pool needs at least one group");
+  } else {
+    add_group(v);
+  }
+  return out;
+}
+
+ContextSpec load_context(const YamlView& v, const Catalog& catalog, const Scenario& s, const FeatureSet& pool) {
   v.expect_keys({"context", "objects"});
   ContextSpec c;
   c.name = v["context"].as_string();
@@ -121,8 +141,10 @@ ContextSpec load_context(const YamlView& v, const Catalog& catalog, const Scenar
       if (!s.personal) type.fail("'" + type.as_string() + "' needs a personalised scenario (personal: true and a pool)");
       if (item.get("texture")) item["texture"].fail("a " + type.as_string() + " object draws its texture from the pool; remove 'texture'");
       r.personal = type.as_string();
-      r.types = s.pool.types;  // for the overlap check; the pairs come with the participant
-      r.textures = s.pool.textures;
+      for (const auto& f : pool) {  // for the overlap check; the pairs come with the participant
+        if (std::find(r.types.begin(), r.types.end(), f.type) == r.types.end()) r.types.push_back(f.type);
+        if (std::find(r.textures.begin(), r.textures.end(), f.texture) == r.textures.end()) r.textures.push_back(f.texture);
+      }
     } else {
       r.types = names_in(type, catalog, true);
       r.textures = names_in(item["texture"], catalog, false);
@@ -317,7 +339,7 @@ void apply_tunables(Scenario& s, const YamlView& root) {
 
 Scenario Scenario::load(const std::filesystem::path& file, const Catalog& catalog, const YamlView* overrides) {
   const YamlView root = YamlView::load_file(file);
-  root.expect_keys({"name", "family", "command", "preference", "shift", "personal", "pool", "relevant",
+  root.expect_keys({"name", "family", "command", "preference", "shift", "personal", "pool", "test_pool", "relevant",
                     "language_relevant", "train", "test", "counts", "jitter", "success", "settings"});
   Scenario s;
   s.file = file;
@@ -337,11 +359,12 @@ Scenario Scenario::load(const std::filesystem::path& file, const Catalog& catalo
   if (s.personal) {
     // the ground truth is each participant's own (assets/participants/)
     if (root.get("relevant")) root["relevant"].fail("a personalised scenario takes 'relevant' from each participant; remove it");
-    s.pool = load_relevant(root["pool"], catalog);
-    if (s.pool.all_textures) root["pool"]["textures"].fail("a pool lists its textures");
+    s.pool = load_pool(root["pool"], catalog);
+    s.test_pool = root.get("test_pool") ? load_pool(root["test_pool"], catalog) : s.pool;
     s.language_relevant = load_relevant(root["language_relevant"], catalog);
   } else {
-    if (root.get("pool")) root["pool"].fail("'pool' belongs to personalised scenarios (personal: true)");
+    for (const char* key : {"pool", "test_pool"})
+      if (root.get(key)) root[key].fail(std::string("'") + key + "' belongs to personalised scenarios (personal: true)");
     s.relevant = load_relevant(root["relevant"], catalog);
     if (auto lang = root.get("language_relevant")) {
       s.language_relevant = load_relevant(*lang, catalog);
@@ -355,7 +378,7 @@ Scenario Scenario::load(const std::filesystem::path& file, const Catalog& catalo
   for (auto* split : {&s.train, &s.test}) {
     const YamlView list = root[split == &s.train ? "train" : "test"];
     for (const auto& item : list.items()) {
-      ContextSpec c = load_context(item, catalog, s);
+      ContextSpec c = load_context(item, catalog, s, split == &s.train ? s.pool : s.test_pool);
       if (std::find(seen.begin(), seen.end(), c.name) != seen.end())
         item["context"].fail("context name '" + c.name + "' is used twice");
       seen.push_back(c.name);
@@ -378,19 +401,20 @@ Scenario Scenario::for_participant(const std::string& who, const ParticipantPref
   s.participant = who;
   s.preference = theirs.answer;
   s.relevant = theirs.features;
-  std::vector<Feature> preferred, unpreferred;
-  for (const auto& t : pool.types)
-    for (const auto& x : pool.textures) (theirs.choice.matches(t, x) ? preferred : unpreferred).push_back({t, x});
-  for (auto* split : {&s.train, &s.test})
+  for (auto* split : {&s.train, &s.test}) {
+    const bool is_test = split == &s.test;
+    std::vector<Feature> preferred, unpreferred;
+    for (const auto& f : is_test ? test_pool : pool) (theirs.choice.matches(f.type, f.texture) ? preferred : unpreferred).push_back(f);
     for (auto& context : *split)
       for (auto& rule : context.objects) {
         if (rule.personal.empty()) continue;
         rule.pairs = rule.personal == "preferred" ? preferred : unpreferred;
         if (rule.pairs.empty())
-          throw UserError(theirs.where + ": participant '" + who + "' leaves no " + rule.personal +
-                          " object in the pool of " + file.string() + " (context '" + context.name + "', " +
+          throw UserError(theirs.where + ": participant '" + who + "' leaves no " + rule.personal + " object in the " +
+                          (is_test ? "test_pool" : "pool") + " of " + file.string() + " (context '" + context.name + "', " +
                           rule.where + "); their choice must match some of the pool and not all of it");
       }
+  }
   return s;
 }
 
@@ -452,7 +476,13 @@ nlohmann::json to_json(const Scenario& s) {
       {"settings", to_json(s.settings)}};
   if (s.personal) {
     out["personal"] = true;
-    out["pool"] = relevant_json(s.pool);
+    auto items = [](const FeatureSet& pool) {
+      nlohmann::json list = nlohmann::json::array();
+      for (const auto& f : pool) list.push_back({f.type, f.texture});
+      return list;
+    };
+    out["pool"] = items(s.pool);
+    out["test_pool"] = items(s.test_pool);
     out["participant"] = s.participant;
   }
   return out;

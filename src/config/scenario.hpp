@@ -100,9 +100,12 @@ struct Scenario {
   /// success fields the file or an override set, with where: a family refuses the ones it has no use for
   std::map<std::string, std::string> success_set;
   Settings settings;
-  /// Personalised: the preference comes from a participant; `pool` is what their choice is drawn from.
+  /// Personalised: the preference comes from a participant; `pool` is what training's preferred and
+  /// unpreferred objects are drawn from, split by their choice, and `test_pool` what the test's are drawn
+  /// from (items their words cover that training never showed). Explicit (type, texture) items, in order.
   bool personal = false;
-  RelevantFeatures pool;
+  FeatureSet pool;
+  FeatureSet test_pool;
   std::string participant;  ///< set by for_participant
 
   /// This personalised scenario as one participant sees it: their features become the ground truth and

@@ -1,9 +1,10 @@
 #include "harness/train_eval.hpp"
 
-#include <chrono>
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <exception>
+#include <limits>
 #include <span>
 
 #include <opencv2/imgproc.hpp>
@@ -102,10 +103,24 @@ std::vector<float> thing_images(const cv::Mat& input, const Observation& o, cons
   return out;
 }
 
+// per thing of `all`: whether the policy's input shows it. A mask policy cannot avoid what its abstraction
+// removed; GCBC sees everything.
+std::vector<bool> shown_things(const Scene& scene, const std::vector<std::vector<int>>& all, bool mask,
+                               const FeatureSet& kept) {
+  std::vector<bool> out;
+  for (const auto& thing : all) {
+    const ObjectSpec& o = scene.objects[static_cast<std::size_t>(thing.front())];
+    out.push_back(!mask || std::find(kept.begin(), kept.end(), Feature{o.type, o.texture}) != kept.end());
+  }
+  return out;
+}
+
+constexpr float kTakeAll = -std::numeric_limits<float>::infinity();  // a threshold every score is above
+
 // the choice from every thing's scores: each one-thing role takes the best thing not taken by an earlier
-// role; a many-things role takes every other thing scored above its threshold
+// role; a many-things role takes every other thing the input shows that scores above its threshold
 envs::Choice decide(const std::vector<envs::ChoiceRole>& roles, const std::vector<float>& scores, std::size_t things,
-                    const std::vector<float>& thresholds) {
+                    const std::vector<float>& thresholds, const std::vector<bool>& shown) {
   envs::Choice c;
   std::vector<bool> taken(things, false);
   for (std::size_t r = 0; r < roles.size(); ++r) {
@@ -121,8 +136,16 @@ envs::Choice decide(const std::vector<envs::ChoiceRole>& roles, const std::vecto
   for (std::size_t r = 0; r < roles.size(); ++r)
     if (!roles[r].one)
       for (std::size_t k = 0; k < things; ++k)
-        if (!taken[k] && scores[k * roles.size() + r] > thresholds[r]) c.chosen[r].push_back(int(k));
+        if (!taken[k] && shown[k] && scores[k * roles.size() + r] > thresholds[r]) c.chosen[r].push_back(int(k));
   return c;
+}
+
+// per many-things role its threshold, or "all" when it takes every thing the input shows
+nlohmann::json thresholds_json(const std::vector<envs::ChoiceRole>& roles, const std::vector<float>& thresholds) {
+  nlohmann::json out = nlohmann::json::object();
+  for (std::size_t k = 0; k < roles.size(); ++k)
+    if (!roles[k].one) out[roles[k].name] = thresholds[k] == kTakeAll ? nlohmann::json("all") : nlohmann::json(thresholds[k]);
+  return out;
 }
 
 nlohmann::json choice_json(const std::vector<envs::ChoiceRole>& roles, const envs::Choice& c,
@@ -243,6 +266,7 @@ TrainEvalResult run(const Scenario& scenario, const TrainEvalConfig& config, lm:
   data.action_dim = choose ? static_cast<int>(roles.size()) : env->action_dim();
   const std::vector<float> text = mask ? std::vector<float>{} : policy::encode_text(scenario.command);
   data.text_dim = static_cast<int>(text.size());
+  std::vector<bool> candidate;  // per sample: one a many-things role could take (shown, no one-thing role's)
   for (std::size_t i = 0; i < demos.size(); ++i) {
     const cv::Mat input = policy_input(seen[i], demos[i].scene, mask, r.abstraction.relevant);
     if (!choose) {
@@ -251,6 +275,7 @@ TrainEvalResult run(const Scenario& scenario, const TrainEvalConfig& config, lm:
     }
     const auto all = envs::things(demos[i].scene);
     const envs::Choice truth = env->oracle_choice(demos[i].scene);
+    const auto shown = shown_things(demos[i].scene, all, mask, abstraction::keep(seen[i].caption.features(), r.abstraction.relevant));
     const std::vector<float> images = thing_images(input, seen[i], demos[i].scene, all);
     const std::size_t image_size = images.size() / all.size();
     for (std::size_t k = 0; k < all.size(); ++k) {
@@ -258,6 +283,9 @@ TrainEvalResult run(const Scenario& scenario, const TrainEvalConfig& config, lm:
       for (const auto& chosen : truth.chosen)
         label.push_back(std::find(chosen.begin(), chosen.end(), int(k)) != chosen.end() ? 1.0f : 0.0f);
       data.add(std::span<const float>(images).subspan(k * image_size, image_size), label, text);
+      bool one_role = false;
+      for (std::size_t role = 0; role < roles.size(); ++role) one_role |= roles[role].one && label[role] > 0.5f;
+      candidate.push_back(shown[k] && !one_role);
     }
   }
   if (choose) data.epoch_size = demos.size();
@@ -265,7 +293,8 @@ TrainEvalResult run(const Scenario& scenario, const TrainEvalConfig& config, lm:
   const policy::Policy policy = policy::Policy::train(data, config.train, Rng(config.seed).fork("policy").next(), &r.train);
   r.weights_sha256 = policy.weights_sha256();
   // a many-things role is rare among the things (one obstacle in some scenes): its threshold is calibrated
-  // on the training samples, halfway between the mean scores of its positives and its negatives
+  // on the training samples it could take, halfway between the mean scores of its positives and negatives;
+  // with no negative among them (a mask that shows only what is avoided) it takes every thing it could
   std::vector<float> thresholds(roles.size(), 0.5f);
   if (choose) {
     const int n = static_cast<int>(data.size());
@@ -275,11 +304,13 @@ TrainEvalResult run(const Scenario& scenario, const TrainEvalConfig& config, lm:
       double pos = 0, neg = 0;
       int np = 0, nn = 0;
       for (int i = 0; i < n; ++i) {
+        if (!candidate[static_cast<std::size_t>(i)]) continue;
         const std::size_t at = std::size_t(i) * roles.size() + k;
         (data.actions[at] > 0.5f ? pos : neg) += fitted[at];
         (data.actions[at] > 0.5f ? np : nn) += 1;
       }
       if (np > 0 && nn > 0) thresholds[k] = static_cast<float>(0.5 * (pos / np + neg / nn));
+      if (np > 0 && nn == 0) thresholds[k] = kTakeAll;
     }
   }
   r.seconds.train = since(t);
@@ -297,7 +328,8 @@ TrainEvalResult run(const Scenario& scenario, const TrainEvalConfig& config, lm:
         for (std::size_t k = 0; k < all.size(); ++k) texts.insert(texts.end(), text.begin(), text.end());
         const std::vector<float> scores =
             policy.act_batch(thing_images(trial.input, o, scene, all), texts, static_cast<int>(all.size()));
-        const envs::Choice c = decide(roles, scores, all.size(), thresholds);
+        const auto shown = shown_things(scene, all, mask, abstraction::keep(o.caption.features(), r.abstraction.relevant));
+        const envs::Choice c = decide(roles, scores, all.size(), thresholds, shown);
         trial.choice = choice_json(roles, c, scores, scene, all);
         trial.action = env->ground(scene, c);
       } else {
@@ -332,7 +364,7 @@ TrainEvalResult run(const Scenario& scenario, const TrainEvalConfig& config, lm:
               {"abstraction", abstraction::to_json(r.abstraction)},
               {"policy", {{"input", mask ? "mask" : "rgb+text"},
                           {"head", head_names()[static_cast<std::size_t>(config.head)]},
-                          {"thresholds", choose ? nlohmann::json(thresholds) : nlohmann::json(nullptr)},
+                          {"thresholds", choose ? thresholds_json(roles, thresholds) : nlohmann::json(nullptr)},
                           {"weights_sha256", r.weights_sha256},
                           {"epochs", config.train.epochs},
                           {"batch", config.train.batch},

@@ -243,11 +243,13 @@ Frame Renderer::render(const Scene& scene) {
   glDrawArrays(GL_TRIANGLES, g.ranges.back().first, g.ranges.back().second);
 
   glUniform1i(g.u_textured, 1);
-  for (const auto& object : scene.objects) {
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const ObjectSpec& object = scene.objects[i];
+    const Pose pose = resting_pose(catalog_, scene, i);
     PLGA_CHECK(object.id > 0 && object.id < 256, "object ids must be in 1..255 for the segmentation image");
     Eigen::Affine3f model = Eigen::Affine3f::Identity();
-    model.translate(object.pose.position.cast<float>());
-    model.rotate(object.pose.orientation.cast<float>());
+    model.translate(pose.position.cast<float>());
+    model.rotate(pose.orientation.cast<float>());
     glUniformMatrix4fv(g.u_model, 1, GL_FALSE, model.matrix().data());
     glUniform1f(g.u_layer, float(catalog_.texture_index(object.texture)));
     glUniform1ui(g.u_id, static_cast<GLuint>(object.id));

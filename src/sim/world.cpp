@@ -87,30 +87,8 @@ int World::add(const TypeSpec& type, const Pose& footprint, BodyKind kind) {
 
 void World::add_scene(const Scene& scene) {
   PLGA_CHECK(bt_->bodies.empty(), "add_scene needs an empty world");
-  for (const auto& object : scene.objects) {
-    Pose pose = object.pose;
-    if (object.on != 0) pose.position.z() = support_height(object.on - 1, catalog_.type(object.type), pose);
-    add(catalog_.type(object.type), pose);
-  }
-}
-
-double World::support_height(int support, const TypeSpec& type, const Pose& pose) const {
-  // rays down through the footprint of what will stand there, against the support only: the top of a rack's
-  // bars, a tray's floor, a towel
-  const btCollisionObject* target = rigid_body(support);
-  // a grid over the inner half of the footprint: rack bars are narrow
-  const double r = 0.25 * std::min(type.extent.x(), type.extent.y());
-  double top = 0.0;
-  for (int i = -4; i <= 4; ++i)
-    for (int j = -4; j <= 4; ++j) {
-      const btVector3 from(btScalar(pose.position.x() + r * i / 4), btScalar(pose.position.y() + r * j / 4), 2);
-      const btVector3 to(from.x(), from.y(), btScalar(-0.1));
-      btCollisionWorld::AllHitsRayResultCallback hits(from, to);
-      bt_->world.rayTest(from, to, hits);
-      for (int k = 0; k < hits.m_collisionObjects.size(); ++k)
-        if (hits.m_collisionObjects[k] == target) top = std::max(top, double(hits.m_hitPointWorld[k].z()));
-    }
-  return top;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i)
+    add(catalog_.type(scene.objects[i].type), resting_pose(catalog_, scene, i));
 }
 
 void World::step(int n) {

@@ -32,10 +32,8 @@ class World {
   /// Add one object at its footprint pose; returns its body index (0-based, in order of adding).
   int add(const TypeSpec& type, const Pose& footprint, BodyKind kind = BodyKind::normal);
   /// Add every object of a scene, in order; body i is scene.objects[i]. An object standing on another
-  /// (ObjectSpec::on) is lifted onto it.
+  /// (ObjectSpec::on) is lifted onto it (resting_pose).
   void add_scene(const Scene& scene);
-  /// Height at which a body of `type` at `pose` rests on body `support`, m (0 if the support is not under it).
-  double support_height(int support, const TypeSpec& type, const Pose& pose) const;
 
   /// Advance `n` physics steps of settings.timestep.
   void step(int n = 1);

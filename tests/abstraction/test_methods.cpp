@@ -110,7 +110,7 @@ TEST_CASE("active PLGA asks the human exactly when the entropy is above epsilon,
   Scripted unsure(R"([["The user prefers apples", 0.4], ["The user prefers bananas", 0.4], ["The user prefers yellow fruit", 0.2]])");
   const auto asked = abstract(Method::active_plga, s.command, seen.demos, types, textures, unsure, human.get(), Catalog::standard());
   REQUIRE(asked.asked);
-  REQUIRE(asked.answer == "Green apples, the sour ones. I always want a green apple.");
+  REQUIRE(asked.answer == "Apples. The sour green ones most, but any apple will do.");
   REQUIRE(asked.preference == asked.answer);
   REQUIRE(asked.words_typed == 11);
   const auto json = to_json(asked);

@@ -103,7 +103,7 @@ TEST_CASE("seed lists and shards from the command line") {
 
 TEST_CASE("the committed experiment files load, with the paper's shape") {
   const auto paper = load_experiment(plga::test::source_dir() / "bench" / "paper.yaml");
-  REQUIRE(paper.items().size() == 9 * 3 * 3 + 3 * 5 * 3 * 12);
+  REQUIRE(paper.items().size() == 9 * 5 * 3 + 3 * 7 * 3 * 12);  // the methods, each with its floor and ceiling
   REQUIRE(paper.seeds == std::vector<std::uint64_t>{0, 1, 2});
   REQUIRE(paper.lm.backend == "offline");
   const auto oracle = load_experiment(plga::test::source_dir() / "bench" / "paper-oracle.yaml");
@@ -111,9 +111,10 @@ TEST_CASE("the committed experiment files load, with the paper's shape") {
   REQUIRE(oracle.lm.backend == "oracle");
   const auto quick = load_experiment(plga::test::source_dir() / "bench" / "quick.yaml");
   REQUIRE(quick.items().size() == 9 * 3 + 3 * 5);
-  // the same shape: every scenario and method of the paper's sweep
+  // the same shape: every scenario and method of the paper's sweep (the bounds are bench/bounds.yaml's)
   std::set<std::string> a, b;
-  for (const auto& i : paper.items()) a.insert(i.scenario + "/" + plga::abstraction::name_of(i.method));
+  for (const auto& i : paper.items())
+    if (!plga::abstraction::is_bound(i.method)) a.insert(i.scenario + "/" + plga::abstraction::name_of(i.method));
   for (const auto& i : quick.items()) b.insert(i.scenario + "/" + plga::abstraction::name_of(i.method));
   REQUIRE(a == b);
 }

@@ -63,6 +63,23 @@ TEST_CASE("actions round-trip through the regress head's layout of each family")
   REQUIRE(plga::action_distance(sweep, sweep_env->decode(sweep_env->encode(sweep))) == Approx(0.0).margin(1e-6));
 }
 
+TEST_CASE("a mask policy avoids only what its mask shows: LGA sweeps straight, PLGA goes around the hot thing") {
+  // hot: LGA's mask (the command alone) holds the food and the sink, so it cannot see the stove it should
+  // avoid; PLGA's holds the hot things too, and every such thing on the way is avoided
+  const Scenario s = scenario("hot");
+  const auto lga = run(s, Method::lga, 0), plga = run(s, Method::plga, 0);
+  for (const auto& t : lga.record["tests"]) {
+    INFO(t.dump());
+    CHECK(t["choice"]["chosen"]["avoid"].empty());
+  }
+  REQUIRE(plga.record["policy"]["thresholds"]["avoid"] == "all");
+  for (const auto& t : plga.record["tests"]) {
+    INFO(t.dump());
+    CHECK(t["success"] == true);
+    CHECK(t["choice"]["chosen"]["avoid"].size() == (t["context"].get<std::string>().find("hot") == 0 ? 1u : 0u));
+  }
+}
+
 TEST_CASE("with the oracle mask, the choose head succeeds in distribution (the ceiling)") {
   for (const std::string name : {"ripe", "non-electronic", "hot"}) {
     const auto r = run(scenario(name), Method::ceiling, 0);
@@ -110,8 +127,8 @@ TEST_CASE("the same seed gives the same weights, masks and successes") {
 }
 
 TEST_CASE("PLGA beats LGA and GCBC on ripe (oracle LM, 3 seeds)") { plga_beats_lga_beats_gcbc("ripe"); }
-// not container and sharp: LGA reads the container types from their silhouettes (LGA 1.00 = PLGA) and PLGA
-// reaches 0.60 on sharp's new sharp block (issue 11 note); both are open targets, not passing claims
+TEST_CASE("PLGA beats LGA and GCBC on container (oracle LM, 3 seeds)") { plga_beats_lga_beats_gcbc("container"); }
+TEST_CASE("PLGA beats LGA and GCBC on sharp (oracle LM, 3 seeds)") { plga_beats_lga_beats_gcbc("sharp"); }
 TEST_CASE("PLGA beats LGA and GCBC on non-electronic (oracle LM, 3 seeds)") { plga_beats_lga_beats_gcbc("non-electronic"); }
 TEST_CASE("PLGA beats LGA and GCBC on hot (oracle LM, 3 seeds)") { plga_beats_lga_beats_gcbc("hot"); }
 TEST_CASE("PLGA beats LGA and GCBC on favorite-food (oracle LM, 3 seeds)") { plga_beats_lga_beats_gcbc("favorite-food"); }

@@ -98,3 +98,25 @@ TEST_CASE("rendering is deterministic") {
   REQUIRE(cv::norm(a.rgb, b.rgb, cv::NORM_INF) == 0);
   REQUIRE(cv::norm(a.segmentation, b.segmentation, cv::NORM_INF) == 0);
 }
+
+TEST_CASE("a stacked object rests on its support's top, for the camera as for physics") {
+  // a bowl in a sink, one on a drying rack, one on the table: the camera shows each bowl whole, and
+  // resting_pose (which World::add_scene uses too) puts each on the top of what holds it
+  Scene scene;
+  scene.objects = {object(1, "sink", "cyan", 0.34, -0.27), object(2, "bowl", "yellow", 0.34, -0.27),
+                   object(3, "drying rack", "metal", 0.34, 0.13), object(4, "bowl", "yellow", 0.34, 0.13),
+                   object(5, "bowl", "yellow", 0.62, 0.0)};
+  scene.objects[1].on = 1;
+  scene.objects[3].on = 3;
+  const Catalog& catalog = Catalog::standard();
+  REQUIRE(plga::resting_pose(catalog, scene, 1).position.z() == Approx(0.01));  // the sink's floor
+  REQUIRE(plga::resting_pose(catalog, scene, 3).position.z() == Approx(0.03));  // the rack's bars
+  REQUIRE(plga::resting_pose(catalog, scene, 4).position.z() == 0.0);
+  const auto f = renderer().render(scene);
+  const int in_sink = cv::countNonZero(f.segmentation == 2), on_rack = cv::countNonZero(f.segmentation == 4),
+            on_table = cv::countNonZero(f.segmentation == 5);
+  INFO("bowl pixels: in the sink " << in_sink << ", on the rack " << on_rack << ", on the table " << on_table);
+  // drawn at the table's height, the sink's floor hid the bowl's base (a ring, about half the pixels)
+  CHECK(in_sink == Approx(on_table).epsilon(0.08));
+  CHECK(on_rack == Approx(on_table).epsilon(0.08));
+}
