@@ -19,6 +19,15 @@ Method parse_method(const std::string& name) {
                   "; allowed: " + join_allowed(names));
 }
 
+namespace {
+// numbers computed without a model are no result: an abstraction the backend did not answer is an error
+void require_answers(const Relevance& r, const char* what) {
+  if (r.unanswered == 0) return;
+  throw LmUnavailable(std::to_string(r.unanswered) + " of " + std::to_string(r.questions.size()) + " " + what +
+                      " questions got no reply (first: " + r.first_unanswered + "); rerun with --retry-failed once it answers");
+}
+}  // namespace
+
 AbstractionRecord abstract(Method method, const std::string& command, const std::vector<DemoView>& demos,
                            const std::vector<std::string>& types, const std::vector<std::string>& textures,
                            lm::LanguageModel& model, Human* human, const Catalog& catalog,
@@ -35,6 +44,7 @@ AbstractionRecord abstract(Method method, const std::string& command, const std:
   }
   const auto& prompts = lm::PromptTemplates::standard();
   r.lga = ask_relevance(model, prompts, catalog, command, std::nullopt, types, textures);
+  require_answers(*r.lga, "LGA");
   r.relevant = r.lga->features;
   if (method == Method::lga) return r;
 
@@ -51,6 +61,9 @@ AbstractionRecord abstract(Method method, const std::string& command, const std:
   }
   const DeltaPair& pair = r.pairs.front();
   r.inference = infer_preference(model, prompts, command, demos[pair.a].phrases, demos[pair.b].phrases);
+  if (r.inference->record.unanswered)
+    throw LmUnavailable("the preference query got no reply (" + r.inference->failure +
+                        "); rerun with --retry-failed once it answers");
   if (!r.inference->failure.empty()) {
     r.note = "the preference query failed (" + r.inference->failure + "): PLGA falls back to LGA";
     return r;
@@ -64,6 +77,7 @@ AbstractionRecord abstract(Method method, const std::string& command, const std:
     r.preference = r.answer;
   }
   r.plga = ask_relevance(model, prompts, catalog, command, r.preference, types, textures);
+  require_answers(*r.plga, "PLGA");
   r.relevant = r.plga->features;
   return r;
 }

@@ -33,6 +33,8 @@ Method parse_method(const std::string& name);
 inline bool uses_mask(Method m) { return m != Method::gcbc && m != Method::floor; }
 /// The floor and the ceiling: references beside the methods, not methods of the paper.
 inline bool is_bound(Method m) { return m == Method::floor || m == Method::ceiling; }
+/// Whether the method asks the language model (active LGA asks the human only).
+inline bool uses_lm(Method m) { return m == Method::lga || m == Method::plga || m == Method::active_plga; }
 
 /// What a method may know of one demonstration: its action and what the captioner saw.
 struct DemoView {

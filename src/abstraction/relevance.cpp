@@ -22,6 +22,7 @@ Relevance ask_relevance(lm::LanguageModel& model, const lm::PromptTemplates& pro
       out.usage.prompt_tokens += reply.record.usage.prompt_tokens;
       out.usage.completion_tokens += reply.record.usage.completion_tokens;
       if (!reply.answer) ++out.failures;
+      if (reply.record.unanswered && out.unanswered++ == 0) out.first_unanswered = reply.record.failure;
       if (reply.answer.value_or(false)) (about_type ? out.features.types : out.features.textures).push_back(candidate);
       out.questions.push_back({q.group(), candidate, reply.answer, reply.record});
     }
@@ -61,6 +62,7 @@ nlohmann::json to_json(const Relevance& r) {
                          {"failure", q.record.failure}});
   return {{"relevant", to_json(r.features)},
           {"failures", r.failures},
+          {"unanswered", r.unanswered},
           {"tokens", {{"prompt", r.usage.prompt_tokens}, {"completion", r.usage.completion_tokens}}},
           {"questions", questions}};
 }

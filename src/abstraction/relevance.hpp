@@ -25,7 +25,9 @@ struct Question {
 struct Relevance {
   RelevantFeatures features;
   std::vector<Question> questions;
-  int failures = 0;  ///< questions without a readable answer
+  int failures = 0;    ///< questions without a readable answer
+  int unanswered = 0;  ///< of those, questions the backend gave no reply to (not a measurement)
+  std::string first_unanswered;  ///< why the first of them got none
   lm::Usage usage;
 };
 

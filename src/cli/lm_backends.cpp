@@ -18,10 +18,10 @@ double positive_number(const Args& args, const std::string& flag, double fallbac
   try {
     std::size_t used = 0;
     const double x = std::stod(*v, &used);
-    if (used == v->size() && x > 0) return x;
+    if (used == v->size() && x > 0 && x <= lm::kMaxTimeoutS) return x;
   } catch (const std::exception&) {
   }
-  throw UserError("--" + flag + " must be a positive number, got '" + *v + "'");
+  throw UserError("--" + flag + " must be a number of seconds in (0, " + std::to_string(int(lm::kMaxTimeoutS)) + "], got '" + *v + "'");
 }
 }  // namespace
 
@@ -34,7 +34,12 @@ std::unique_ptr<lm::LanguageModel> make_backend(const Args& args, const Scenario
   spec.base_url = args.get("base-url").value_or("");
   spec.api_key_env = args.get("api-key-env").value_or("");
   if (args.get("timeout")) spec.timeout_s = positive_number(args, "timeout", 0);
-  if (args.get("retries")) spec.retries = static_cast<int>(args.get_u64("retries", 0));
+  if (args.get("retries")) {
+    const std::uint64_t n = args.get_u64("retries", 0);
+    if (n > std::uint64_t(lm::kMaxRetries))
+      throw UserError("--retries must be in 0.." + std::to_string(lm::kMaxRetries) + ", got " + std::to_string(n));
+    spec.retries = static_cast<int>(n);
+  }
   spec.cache = args.get("cache").value_or("");
   if (spec.cache.empty() && args.get("cache-mode")) throw UserError("--cache-mode needs --cache PATH");
   if (auto mode = args.get("cache-mode")) spec.cache_mode = lm::parse_cache_mode(*mode);

@@ -51,6 +51,7 @@ int run_command(const std::vector<std::string>& argv) {
   const harness::RunOutcome r = harness::run_experiment(experiment, options, std::cerr);
   std::cerr << "ran " << r.ran << " items (" << r.failed << " failed) in " << std::fixed << std::setprecision(1)
             << r.wall_seconds << " s on " << r.workers << " workers; " << r.reused << " were already complete\n";
+  if (!r.lm_unavailable.empty()) throw UserError(r.lm_unavailable);
   if (r.interrupted) {
     std::cerr << "interrupted: " << r.reused + r.ran << " of " << r.planned
               << " items are complete and kept; run the same command again to finish the rest\n";
@@ -86,11 +87,15 @@ int check_command(const std::vector<std::string>& argv) {
     if (args.get("against")) throw UserError("check: give --against or --write-reference, not both");
     double tolerance = 0.21;
     if (auto t = args.get("tolerance")) {
+      // parsed whole: "0.2abc" and "nan" are refused, not read as 0.2 or a comparison that never fails
+      std::size_t used = 0;
       try {
-        tolerance = std::stod(*t);
+        tolerance = std::stod(*t, &used);
       } catch (const std::exception&) {
-        throw UserError("--tolerance must be a number in [0, 1], got '" + *t + "'");
+        used = 0;
       }
+      if (used != t->size() || !(tolerance >= 0.0 && tolerance <= 1.0))
+        throw UserError("--tolerance must be a number in [0, 1], got '" + *t + "'");
     }
     write_json_atomic(*file, harness::make_reference(run, tolerance));
     std::cout << "reference written to " << *file << " (tolerance " << tolerance << ")\n";

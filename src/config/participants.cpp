@@ -24,7 +24,7 @@ Participants Participants::load_dir(const std::filesystem::path& dir, const Cata
     root.expect_keys({"name", "about", "scenarios"});
     Participant p;
     p.file = file;
-    p.name = root["name"].as_string();
+    p.name = root["name"].as_name();
     if (p.name + ".yaml" != file.filename().string())
       root["name"].fail("the name must match the file name ('" + file.stem().string() + "')");
     if (auto about = root.get("about")) p.about = about->as_string();

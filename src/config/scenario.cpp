@@ -343,7 +343,7 @@ Scenario Scenario::load(const std::filesystem::path& file, const Catalog& catalo
                     "language_relevant", "train", "test", "counts", "jitter", "success", "settings"});
   Scenario s;
   s.file = file;
-  s.name = root["name"].as_string();
+  s.name = root["name"].as_name();
   s.family = root["family"].as_string();  // envs/registry knows the families
   s.family_where = root["family"].where();
   s.command = root["command"].as_string();

@@ -1,6 +1,7 @@
 #include "config/yaml_reader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -107,6 +108,18 @@ std::vector<std::pair<std::string, YamlView>> YamlView::entries() const {
 std::string YamlView::as_string() const {
   if (!node_.IsScalar()) fail("expected a text value");
   return node_.as<std::string>();
+}
+
+std::string YamlView::as_name() const {
+  const std::string name = as_string();
+  const bool safe = !name.empty() && name.size() <= kMaxNameLength && std::isalnum(static_cast<unsigned char>(name[0])) &&
+                    std::all_of(name.begin(), name.end(), [](char c) {
+                      return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
+                    });
+  if (!safe)
+    fail("'" + (name.size() > kMaxNameLength ? name.substr(0, kMaxNameLength) + "..." : name) + "' is no name: it names files, "
+         "so it must be 1 to " + std::to_string(kMaxNameLength) + " letters, digits, '-' or '_', starting with a letter or digit");
+  return name;
 }
 
 double YamlView::as_double() const {

@@ -50,6 +50,10 @@ class YamlView {
   std::vector<double> as_doubles(std::size_t expected_size = 0) const;
   /// A scalar string or a sequence of strings, always as a list.
   std::vector<std::string> as_strings() const;
+  /// A name that becomes part of file names and item IDs: 1 to kMaxNameLength letters, digits, '-' or '_',
+  /// starting with a letter or digit (no '.', which separates the parts of an item ID, no '/').
+  std::string as_name() const;
+  static constexpr std::size_t kMaxNameLength = 64;
   /// A scalar string that must be one of `allowed`.
   std::string as_choice(const std::vector<std::string>& allowed) const;
 

@@ -15,6 +15,15 @@ class UserError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A language model that gave no reply (refused connection, HTTP error, timeout). The work item becomes a
+/// recorded failure, retried by --retry-failed: numbers computed without a model are no result. Its
+/// message starts with kLmUnavailable, which the runner looks for in the records of its workers.
+inline constexpr std::string_view kLmUnavailable = "language model unavailable: ";
+class LmUnavailable : public std::runtime_error {
+ public:
+  explicit LmUnavailable(const std::string& why) : std::runtime_error(std::string(kLmUnavailable) + why) {}
+};
+
 /// A broken internal invariant: a bug in plga, not in the input.
 class InternalError : public std::logic_error {
  public:

@@ -10,6 +10,7 @@
 #include "core/io.hpp"
 #include "envs/registry.hpp"
 #include "lm/embeddings.hpp"
+#include "lm/openai.hpp"
 
 namespace plga::harness {
 namespace fs = std::filesystem;
@@ -69,11 +70,12 @@ lm::BackendSpec load_lm(const YamlView& v) {
     }
   if (auto x = v.get("timeout")) {
     spec.timeout_s = x->as_double();
-    if (!(*spec.timeout_s > 0)) x->fail("must be a positive number of seconds");
+    if (!(*spec.timeout_s > 0 && *spec.timeout_s <= lm::kMaxTimeoutS))
+      x->fail("must be a number of seconds in (0, " + std::to_string(int(lm::kMaxTimeoutS)) + "]");
   }
   if (auto x = v.get("retries")) {
     spec.retries = x->as_int();
-    if (*spec.retries < 0 || *spec.retries > 100) x->fail("must be in 0..100");
+    if (*spec.retries < 0 || *spec.retries > lm::kMaxRetries) x->fail("must be in 0.." + std::to_string(lm::kMaxRetries));
   }
   if (auto x = v.get("cache")) spec.cache = (fs::path(v.file()).parent_path() / x->as_string()).lexically_normal().string();
   if (auto x = v.get("cache_mode")) {
@@ -159,11 +161,7 @@ Experiment load_experiment(const fs::path& file, const ExperimentOverrides& over
   const fs::path base = file.parent_path();
   Experiment x;
   x.file = file;
-  x.name = root["name"].as_string();
-  if (x.name.empty() || !std::all_of(x.name.begin(), x.name.end(), [](char c) {
-        return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
-      }))
-    root["name"].fail("'" + x.name + "' must be letters, digits, '-', '_' or '.' (it names the results directory)");
+  x.name = root["name"].as_name();  // it names the results directory
   if (auto d = root.get("description")) x.description = d->as_string();
   if (auto v = root.get("lm")) x.lm = load_lm(*v);
   if (auto v = root.get("human")) x.human = v->as_choice({"simulated", "tty"});
@@ -252,6 +250,9 @@ Experiment load_experiment(const fs::path& file, const ExperimentOverrides& over
   for (const auto& [name, block] : scenario_overrides)
     if (!used_overrides.count(name)) block.fail("overrides scenario '" + name + "', which no run uses");
   if (x.items().empty()) root.fail("the experiment has no work items");
+  // names hold no '.', and scenarios, participants, methods and seeds are each unique: so are the IDs
+  std::set<std::string> ids;
+  for (const auto& item : x.items()) PLGA_CHECK(ids.insert(item.id()).second, "item ID " + item.id() + " is made twice");
   return x;
 }
 
@@ -293,7 +294,7 @@ nlohmann::json Experiment::item_config(const WorkItem& item) const {
   nlohmann::json assets = {{"catalog", file_sha256(Catalog::standard().file())},
                            {"prompts", file_sha256(assets_dir() / "prompts" / "plga.yaml")}};
   if (!item.participant.empty()) assets["participant"] = file_sha256(Participants::standard().get(item.participant).file);
-  nlohmann::json model = {{"backend", lm.backend}, {"model", lm.model}, {"base_url", lm.base_url}};
+  nlohmann::json model = {{"backend", lm.backend}, {"model", lm.model}, {"base_url", lm::url_without_credentials(lm.base_url)}};
   if (lm.backend == "offline" && fs::exists(lm::Embeddings::standard_path().string() + ".sha256"))
     model["vectors_sha256"] = read_text_file(lm::Embeddings::standard_path().string() + ".sha256", "vector checksum");
   return {{"scenario", plga::to_json(s)},

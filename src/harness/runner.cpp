@@ -54,6 +54,9 @@ std::string config_sha256(const Experiment& experiment, const WorkItem& item) {
 
 namespace {
 
+// items that need the language model, all unanswered, after which a run stops early
+constexpr int kLmProbeItems = 3;
+
 volatile std::sig_atomic_t g_signals = 0;
 extern "C" void on_stop_signal(int) { g_signals = g_signals + 1; }
 
@@ -357,6 +360,10 @@ RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::o
   Progress progress(log, options.progress_bar, result.planned, result.reused);
   std::map<std::size_t, Clock::time_point> started;
   bool stopping = false, abandoned = false;
+  // a language model that answers none of the first items that need it would only fill the sweep with
+  // recorded failures: stop early and say why
+  int lm_answered = 0, lm_unavailable = 0;
+  std::string lm_why;
   auto finish = [&](Worker& w) {
     const WorkItem& item = all[*w.item];
     const double seconds = std::chrono::duration<double>(Clock::now() - started[*w.item]).count();
@@ -365,6 +372,21 @@ RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::o
     if (has_error(record)) ++result.failed;
     progress.finished(item, record, seconds);
     w.item.reset();
+    if (!abstraction::uses_lm(item.method)) return;
+    const std::string error = has_error(record) ? record["error"].get<std::string>() : "";
+    if (error.rfind(kLmUnavailable, 0) != 0) {
+      ++lm_answered;
+    } else if (++lm_unavailable == 1) {
+      lm_why = error.substr(kLmUnavailable.size());
+    }
+    if (lm_answered == 0 && lm_unavailable == kLmProbeItems && !stopping) {
+      stopping = true;
+      result.lm_unavailable = "the language model answered none of the first " + std::to_string(kLmProbeItems) +
+                              " items that need it (" + lm_why + "); stopped before spending the sweep. Check the " +
+                              "experiment's lm settings, then rerun the same command with --retry-failed";
+      progress.clear();
+      log << "stopping: " << result.lm_unavailable << std::endl;
+    }
   };
 
   for (;;) {
@@ -463,7 +485,7 @@ RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::o
   ::sigaction(SIGINT, &old_int, nullptr);
   ::sigaction(SIGTERM, &old_term, nullptr);
 
-  result.interrupted = stopping || abandoned;
+  result.interrupted = (stopping || abandoned) && result.lm_unavailable.empty();
   result.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   result.complete = std::none_of(all.begin(), all.end(), [&](const WorkItem& item) { return needs_run(out, item, false); });
   std::ofstream(out / "runs.jsonl", std::ios::app)

@@ -39,6 +39,8 @@ struct RunOutcome {
   std::size_t ran = 0;      ///< finished by this invocation
   std::size_t failed = 0;   ///< of those, records with an error
   bool interrupted = false;  ///< stopped by SIGINT or SIGTERM before the end
+  /// why the run stopped early: the language model answered none of the first items that need it
+  std::string lm_unavailable;
   bool complete = false;     ///< every item of the experiment (all shards) has a record in OUT
   int workers = 0;  ///< the experiment's `workers`, or one per usable core when it is 0
   double wall_seconds = 0;

@@ -19,6 +19,7 @@ auto ask_until(LanguageModel& model, const Request& request, int max_asks, AskRe
     ++record.asks;
     if (!outcome.ok()) {
       record.failure = outcome.failure.kind + ": " + outcome.failure.message;
+      record.unanswered = true;
       return {};
     }
     const Reply& reply = *outcome.reply;

@@ -19,6 +19,7 @@ struct AskRecord {
   std::vector<std::string> cache_keys;  ///< one per ask (empty when no cache)
   Usage usage;                          ///< summed over the asks
   std::string failure;                  ///< "" on success; else why no answer came
+  bool unanswered = false;              ///< the backend gave no reply at all (connection, HTTP, timeout)
   std::string last_reply;               ///< the last reply's text, for the record
 };
 

@@ -19,8 +19,10 @@ void validate(const BackendSpec& spec, const std::string& where) {
   if (std::find(names.begin(), names.end(), spec.backend) == names.end())
     throw UserError(where + " '" + spec.backend + "' is not known" +
                     did_you_mean(closest_match(spec.backend, names)) + "; allowed: " + join_allowed(names));
-  if (spec.timeout_s && !(*spec.timeout_s > 0)) throw UserError(where + ": timeout must be a positive number of seconds");
-  if (spec.retries && *spec.retries < 0) throw UserError(where + ": retries must be 0 or more");
+  if (spec.timeout_s && !(*spec.timeout_s > 0 && *spec.timeout_s <= kMaxTimeoutS))
+    throw UserError(where + ": timeout must be a number of seconds in (0, " + std::to_string(int(kMaxTimeoutS)) + "]");
+  if (spec.retries && (*spec.retries < 0 || *spec.retries > kMaxRetries))
+    throw UserError(where + ": retries must be in 0.." + std::to_string(kMaxRetries));
   if (spec.backend != "openai" && (!spec.model.empty() || !spec.base_url.empty() || !spec.api_key_env.empty()))
     throw UserError(where + ": model, base URL and API key variable belong to the openai backend, not '" + spec.backend + "'");
 }
@@ -49,7 +51,7 @@ std::unique_ptr<LanguageModel> make_model(const BackendSpec& spec, const Scenari
 nlohmann::json to_json(const BackendSpec& spec) {
   nlohmann::json out = {{"backend", spec.backend}};
   if (!spec.model.empty()) out["model"] = spec.model;
-  if (!spec.base_url.empty()) out["base_url"] = spec.base_url;
+  if (!spec.base_url.empty()) out["base_url"] = url_without_credentials(spec.base_url);
   if (!spec.api_key_env.empty()) out["api_key_env"] = spec.api_key_env;
   if (spec.timeout_s) out["timeout_s"] = *spec.timeout_s;
   if (spec.retries) out["retries"] = *spec.retries;

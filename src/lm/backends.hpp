@@ -14,14 +14,18 @@
 
 namespace plga::lm {
 
+/// The bounds of a backend's options, one set for the experiment file and the command line.
+inline constexpr int kMaxRetries = 100;
+inline constexpr double kMaxTimeoutS = 3600;
+
 /// Which model to ask, and how. Empty strings and unset values mean the backend's defaults.
 struct BackendSpec {
   std::string backend = "offline";  ///< one of known_backends()
   std::string model;                ///< openai: the model name ("" = gpt-4)
   std::string base_url;             ///< openai: endpoint root ("" = https://api.openai.com/v1)
   std::string api_key_env;          ///< openai: the environment variable with the key ("" = OPENAI_API_KEY)
-  std::optional<double> timeout_s;  ///< openai: seconds per attempt, > 0
-  std::optional<int> retries;       ///< openai: retries after the first attempt, >= 0
+  std::optional<double> timeout_s;  ///< openai: seconds per attempt, in (0, kMaxTimeoutS]
+  std::optional<int> retries;       ///< openai: retries after the first attempt, in 0..kMaxRetries
   std::string cache;                ///< a response cache file or directory; "" = none
   CacheMode cache_mode = CacheMode::read_write;
 };

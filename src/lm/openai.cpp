@@ -81,6 +81,14 @@ std::string scrub(std::string text, const std::string& secret) {
   return text;
 }
 
+// a body as it may be shown: a JSON body decoded first (an echo of the key as "sk\u002d..." is the key),
+// then scrubbed
+std::string scrub_body(const std::string& body, const std::string& secret) {
+  const json j = json::parse(body, nullptr, false);
+  if (j.is_discarded()) return scrub(body, secret);
+  return scrub(j.dump(-1, ' ', false, json::error_handler_t::replace), secret);
+}
+
 // length of the valid UTF-8 sequence at text[i], 0 if it is not one (overlong forms and surrogates
 // included, as nlohmann's dump rejects them too)
 std::size_t utf8_length(std::string_view text, std::size_t i) {
@@ -484,7 +492,7 @@ Attempt Driver::classify(Transfer& t, CURLcode code) const {
   }
 
   if (status >= 200 && status < 300) return parse_reply(t.body);
-  const std::string body = excerpt(scrub(t.body, key_));
+  const std::string body = excerpt(scrub_body(t.body, key_));
   const bool retryable = status == 429 || (status >= 500 && status < 600);
   if (status == 429 || status == 503) a.retry_after = t.retry_after;
   return fail("http", "HTTP " + std::to_string(status) + " from " + shown_url_ + ": " + (body.empty() ? "(empty body)" : body),
@@ -497,7 +505,7 @@ Attempt Driver::parse_reply(const std::string& body) const {
     a.failure = make_failure("body", message, 200);
     return a;
   };
-  const std::string shown = excerpt(scrub(body, key_));
+  const std::string shown = excerpt(scrub_body(body, key_));
   const json j = json::parse(body, nullptr, false);
   if (j.is_discarded()) return fail("the reply from " + shown_url_ + " is not JSON: " + (shown.empty() ? "(empty body)" : shown));
   if (!j.is_object() || !j.contains("choices") || !j["choices"].is_array())
@@ -527,7 +535,9 @@ Attempt Driver::parse_reply(const std::string& body) const {
 }
 
 // a URL for messages: credentials (user:password@) and the query (?api-key=...) removed
-std::string display_url(const std::string& url) {
+}  // namespace
+
+std::string url_without_credentials(const std::string& url) {
   std::string out = url.substr(0, url.find_first_of("?#"));
   const auto scheme = out.find("://");
   const auto start = scheme == std::string::npos ? 0 : scheme + 3;
@@ -536,8 +546,6 @@ std::string display_url(const std::string& url) {
   if (at != std::string::npos && (slash == std::string::npos || at < slash)) out.erase(start, at + 1 - start);
   return out;
 }
-
-}  // namespace
 
 OpenAiModel::OpenAiModel(OpenAiConfig config) : config_(std::move(config)) {
   const auto bad = [](const std::string& field, const std::string& why) {
@@ -551,7 +559,7 @@ OpenAiModel::OpenAiModel(OpenAiConfig config) : config_(std::move(config)) {
   };
   const auto& url = config_.base_url;
   if (url.rfind("http://", 0) != 0 && url.rfind("https://", 0) != 0)
-    bad("base_url", "must start with http:// or https://, got '" + excerpt(display_url(url)) + "'");
+    bad("base_url", "must start with http:// or https://, got '" + excerpt(url_without_credentials(url)) + "'");
   if (config_.model.empty()) bad("model", "must not be empty");
   positive("connect_timeout_s", config_.connect_timeout_s);
   positive("request_timeout_s", config_.request_timeout_s);
@@ -561,10 +569,13 @@ OpenAiModel::OpenAiModel(OpenAiConfig config) : config_(std::move(config)) {
   if (config_.max_in_flight < 1) bad("max_in_flight", "must be >= 1, got " + std::to_string(config_.max_in_flight));
   if (config_.max_reply_bytes < 1) bad("max_reply_bytes", "must be >= 1");
 
-  url_ = url;
+  // the route goes before any query or fragment: ".../v1?api-version=x" -> ".../v1/chat/completions?api-version=x"
+  const auto tail = url.find_first_of("?#");
+  url_ = url.substr(0, tail);
   while (!url_.empty() && url_.back() == '/') url_.pop_back();
   url_ += "/chat/completions";
-  shown_url_ = display_url(url_);
+  if (tail != std::string::npos) url_ += url.substr(tail);
+  shown_url_ = url_without_credentials(url_);
 
   if (!config_.api_key_env.empty()) {
     if (const char* value = std::getenv(config_.api_key_env.c_str())) api_key_ = trim(value);

@@ -15,10 +15,15 @@
 
 namespace plga::lm {
 
+/// `url` as it may be stored and shown: without user:password@ and without the query and fragment (where
+/// keys travel, e.g. ?api-key=). Records, caches, reports and messages only ever hold this form.
+std::string url_without_credentials(const std::string& url);
+
 /// Where and how to reach the endpoint. The constructor of OpenAiModel checks the values and throws
 /// plga::UserError naming the field when one is out of range.
 struct OpenAiConfig {
-  /// Endpoint root without the route; requests go to `{base_url}/chat/completions`. http or https only.
+  /// Endpoint root without the route; requests go to `{base_url}/chat/completions`, the route inserted
+  /// before any query (?api-version=...). http or https only.
   /// e.g. "http://127.0.0.1:8080/v1" for a llama.cpp server.
   std::string base_url = "https://api.openai.com/v1";
   /// Model name sent in every request and part of every cache key. Not empty.

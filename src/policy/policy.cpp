@@ -77,8 +77,10 @@ void Dataset::validate() const {
 }
 
 void TrainSettings::validate() const {
-  if (epochs < 0) throw UserError("policy training: field 'epochs' must be 0 or more, got " + std::to_string(epochs));
-  if (batch < 1) throw UserError("policy training: field 'batch' must be at least 1, got " + std::to_string(batch));
+  // bounded, so that a typo cannot ask for memory or time no machine has
+  if (epochs < 0 || epochs > 100000)
+    throw UserError("policy training: field 'epochs' must be in 0..100000, got " + std::to_string(epochs));
+  if (batch < 1 || batch > 4096) throw UserError("policy training: field 'batch' must be in 1..4096, got " + std::to_string(batch));
   if (!(learning_rate > 0) || !std::isfinite(learning_rate))
     throw UserError("policy training: field 'learning_rate' must be positive and finite, got " +
                     std::to_string(learning_rate));

@@ -4,6 +4,7 @@
 
 #include "abstraction/methods.hpp"
 #include "config/participants.hpp"
+#include "core/error.hpp"
 #include "envs/registry.hpp"
 #include "envs/demos.hpp"
 #include "harness/observe.hpp"
@@ -57,6 +58,25 @@ class Scripted : public plga::lm::LanguageModel {
 
  private:
   std::string preferences_;
+};
+
+// a backend that never replies, or replies only to the yes/no questions
+class Down : public plga::lm::LanguageModel {
+ public:
+  explicit Down(bool answers_questions = false) : answers_questions_(answers_questions) {}
+  std::string backend() const override { return "down"; }
+  std::string model() const override { return "test"; }
+  plga::lm::Outcome complete(const plga::lm::Request& request) override {
+    if (answers_questions_ && plga::lm::read_abstraction_question(request.messages.back().content)) {
+      plga::lm::Reply r;
+      r.text = "Final answer: yes";
+      return plga::lm::Outcome::success(r);
+    }
+    return plga::lm::Outcome::failed({"connection", "connection refused by 127.0.0.1:9", 0, 1});
+  }
+
+ private:
+  bool answers_questions_;
 };
 
 }  // namespace
@@ -166,4 +186,22 @@ TEST_CASE("a person at the terminal answers the preference and ticks features, r
   REQUIRE_THAT(out.str(), Contains("not among the choices: appel") && Contains("Choose from: apple, banana, tomato"));
   std::istringstream empty("");
   REQUIRE_THROWS_WITH(tty_human(empty, out)->preference("x"), Contains("--human tty: no answer on standard input"));
+}
+
+TEST_CASE("an abstraction the language model did not answer is an error, never a result") {
+  const Scenario s = scenario("ripe");
+  const Seen seen = observe(s);
+  const auto [types, textures] = plga::harness::seen_candidates(seen.all);
+  Down down;
+  REQUIRE_THROWS_MATCHES(abstract(Method::lga, s.command, seen.demos, types, textures, down, nullptr, Catalog::standard()),
+                         plga::LmUnavailable,
+                         Catch::Matchers::Message("language model unavailable: " + std::to_string(types.size() + textures.size()) + " of " +
+                                                  std::to_string(types.size() + textures.size()) +
+                                                  " LGA questions got no reply (first: connection: connection refused by 127.0.0.1:9); "
+                                                  "rerun with --retry-failed once it answers"));
+  Down half(true);  // the questions answered, the preference query refused
+  REQUIRE_THROWS_WITH(abstract(Method::plga, s.command, seen.demos, types, textures, half, nullptr, Catalog::standard()),
+                      Catch::Matchers::StartsWith("language model unavailable: the preference query got no reply (connection:"));
+  // GCBC asks nothing, so a down model does not touch it
+  REQUIRE_NOTHROW(abstract(Method::gcbc, s.command, seen.demos, types, textures, down, nullptr, Catalog::standard()));
 }

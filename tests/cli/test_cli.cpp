@@ -189,6 +189,25 @@ TEST_CASE("bad input ends with one clear line and exit status 2") {
     one_line(r);
     REQUIRE_THAT(r.output, Contains("unknown command 'juggle'"));
   }
+  SECTION("numbers parsed whole and bounded where they enter, with one set of bounds") {
+    const Run retries = run("lm ask --backend openai --base-url http://127.0.0.1:9/v1 --retries 99999999999 --user hi");
+    one_line(retries);
+    REQUIRE_THAT(retries.output, Contains("--retries must be in 0..100, got 99999999999"));
+    const Run timeout = run("lm ask --backend openai --base-url http://127.0.0.1:9/v1 --timeout 1e9 --user hi");
+    one_line(timeout);
+    REQUIRE_THAT(timeout.output, Contains("--timeout must be a number of seconds in (0, 3600], got '1e9'"));
+    for (const std::string bad : {"0.2abc", "nan", "-0.1", "2"}) {
+      const Run t = run("check " + dir.string() + " --write-reference " + (dir / "ref.json").string() + " --tolerance " + bad);
+      one_line(t);
+      REQUIRE_THAT(t.output, Contains("--tolerance must be a number in [0, 1], got '" + bad + "'"));
+    }
+    REQUIRE_FALSE(fs::exists(dir / "ref.json"));
+    const auto x = plga::test::write_file(dir / "huge.yaml", "name: huge\nscenario_dir: " + (plga::test::source_dir() / "scenarios").string() +
+                                                                "\nseeds: 1\ntrain: {batch: 2147483647}\nruns:\n  - {scenarios: [ripe], methods: [lga]}\n");
+    const Run batch = run("run " + x.string() + " --out " + (dir / "huge-out").string());
+    one_line(batch);
+    REQUIRE_THAT(batch.output, Contains("huge.yaml:4:8: field 'train'") && Contains("'batch' must be in 1..4096, got 2147483647"));
+  }
 }
 
 TEST_CASE("docs/scenarios.md is what `plga-bench scenarios` generates, and demos work in every family") {

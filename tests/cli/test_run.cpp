@@ -6,6 +6,10 @@
 #include <sstream>
 #include <thread>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+
 #include <nlohmann/json.hpp>
 
 #include "support.hpp"
@@ -198,6 +202,52 @@ TEST_CASE("run: an item over item_timeout is stopped and recorded as failed, and
   REQUIRE_THAT(r.output, Contains("ran 8 items (8 failed)") && Contains("warning: 8 items failed"));
   REQUIRE_THAT(read_file(out / "records.jsonl"), Contains("the item ran longer than item_timeout (0.05 s) and its worker was stopped"));
   REQUIRE_THAT(read_file(out / "report.md"), Contains("Warning: 8 items failed with an error"));
+}
+
+TEST_CASE("run: a language model that is down gives recorded failures, never results, and stops the sweep early") {
+  // a real HTTP client against a port with no listener: every call is refused
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t len = sizeof addr;
+  REQUIRE(::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0);
+  REQUIRE(::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len) == 0);
+  const int port = ntohs(addr.sin_port);
+  ::close(fd);
+  const auto dir = plga::test::temp_dir("run-lm-down");
+  const fs::path out = dir / "out";
+  const auto x = plga::test::write_file(
+      dir / "down.yaml", "name: down\nscenario_dir: " + (plga::test::source_dir() / "scenarios").string() +
+                             "\nseeds: 3\nworkers: 1\ntrain: {epochs: 5}\n"
+                             "lm: {backend: openai, model: test-model, base_url: 'http://127.0.0.1:" + std::to_string(port) +
+                             "/v1', retries: 0, timeout: 2}\n"
+                             "runs:\n  - {scenarios: [ripe, hot, sweepable], methods: [gcbc, lga, plga]}\n");
+  const auto r = run_cli("run " + x.string() + " --out " + out.string());
+  INFO(r.output);
+  REQUIRE(r.status == 2);
+  CHECK_THAT(r.output, Contains("the language model answered none of the first 3 items that need it") &&
+                           Contains("connection") && Contains("--retry-failed"));
+  CHECK(count_records(out) < 27);  // stopped before spending the sweep
+  int unavailable = 0;
+  for (const auto& e : fs::directory_iterator(out / "items")) {
+    if (e.path().string().find(".timing.") != std::string::npos) continue;
+    const auto record = nlohmann::json::parse(read_file(e.path()));
+    if (record["method"] == "gcbc") {
+      CHECK(record["error"].is_null());  // GCBC asks no model
+      continue;
+    }
+    INFO(record["item"]);
+    REQUIRE(record["error"].is_string());
+    CHECK_THAT(record["error"].get<std::string>(), Contains("language model unavailable: ") && Contains("got no reply"));
+    CHECK(record["success_rate"] == 0.0);
+    ++unavailable;
+  }
+  CHECK(unavailable == 3);
+  // still down: --retry-failed tries the failed items again, and stops again
+  const auto again = run_cli("run " + x.string() + " --retry-failed --out " + out.string());
+  CHECK(again.status == 2);
+  CHECK_THAT(again.output, Contains("answered none of the first 3 items"));
 }
 
 TEST_CASE("bench/quick.yaml passes the regression gate against the committed reference") {

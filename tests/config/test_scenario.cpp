@@ -173,3 +173,13 @@ TEST_CASE("bad scenarios of the new families and schema are refused at load, nam
                         Contains("has no slot; remove 'slots'"));
   }
 }
+
+TEST_CASE("a scenario name is a safe file name: no path, no dot, bounded") {
+  for (const std::string& bad : std::vector<std::string>{"'../../..'", "''", "'favorite-food.p01'", "'a/b'", "'-x'", "'" + std::string(300, 'a') + "'"}) {
+    INFO(bad);
+    REQUIRE_THROWS_WITH(load_text(ripe_with("name: ripe", "name: " + bad)),
+                        Contains("bad.yaml:") && Contains("field 'name'") && Contains("is no name: it names files") &&
+                            Contains("1 to 64 letters, digits, '-' or '_'"));
+  }
+  REQUIRE(load_text(ripe_with("name: ripe", "name: my_ripe-2")).name == "my_ripe-2");
+}

@@ -232,3 +232,36 @@ TEST_CASE("an unknown participant and a participant for a generic scenario are r
   REQUIRE_THROWS_WITH(plga::for_participant(ripe, plga::Participants::standard(), "p01"),
                       Catch::Matchers::Contains("scenario 'ripe' is not personalised; it takes no participant"));
 }
+
+TEST_CASE("a personalised test draws from the test pool: what the participant's words cover, unseen in training") {
+  // p01 avoids sharp things: training shows knives, the test a sharp block, never the other way round
+  const Scenario s = scenario("object-to-avoid", "p01");
+  auto avoided = [](const std::vector<plga::ContextSpec>& contexts) {
+    std::set<std::string> out;
+    for (const auto& c : contexts)
+      for (const auto& rule : c.objects)
+        if (rule.personal == "preferred")
+          for (const auto& f : rule.pairs) out.insert(f.texture + " " + f.type);
+    return out;
+  };
+  REQUIRE(avoided(s.train) == std::set<std::string>{"metal knife"});
+  REQUIRE(avoided(s.test) == std::set<std::string>{"blue sharp block"});
+  for (const auto& scene : plga::envs::test_scenes(s, 0))
+    for (const auto& o : scene.objects) CHECK(o.type != "knife");
+
+  // a pool is a list of groups; a participant whose choice the test pool cannot satisfy is refused
+  const auto dir = plga::test::temp_dir("test-pool");
+  std::string text = plga::test::read_file(plga::test::source_dir() / "scenarios" / "object-to-avoid.yaml");
+  const std::string from = "  - {types: [sharp block], textures: [blue]}\n";
+  REQUIRE(text.find(from) != std::string::npos);
+  text.replace(text.find(from), from.size(), "");
+  const Scenario without = Scenario::load(plga::test::write_file(dir / "no-sharp.yaml", text), Catalog::standard());
+  REQUIRE_THROWS_WITH(plga::for_participant(without, plga::Participants::standard(), "p01"),
+                      Catch::Matchers::Contains("p01.yaml") && Catch::Matchers::Contains("participant 'p01' leaves no preferred object in the test_pool") &&
+                          Catch::Matchers::Contains("their choice must match some of the pool and not all of it"));
+  const std::string group = "test_pool:           # new things of the same kinds, each in another kind's training colour\n";
+  REQUIRE(text.find(group) != std::string::npos);
+  text.replace(text.find(group), group.size(), "test_pool:\n  - {types: [sharp block], textures: all}\n");
+  REQUIRE_THROWS_WITH(Scenario::load(plga::test::write_file(dir / "all.yaml", text), Catalog::standard()),
+                      Catch::Matchers::Contains("field 'test_pool[0].textures'") && Catch::Matchers::Contains("a pool lists its textures"));
+}

@@ -13,6 +13,7 @@
 
 #include "core/error.hpp"
 #include "core/rng.hpp"
+#include "lm/backends.hpp"
 #include "lm/http_server.hpp"
 #include "lm/openai.hpp"
 
@@ -457,4 +458,42 @@ TEST_CASE("openai: credentials in the base URL never reach a message") {
   CHECK_THAT(out.failure.message, Catch::Contains("cannot reach http://127.0.0.1:9/v1"));
   CHECK(out.failure.message.find("hunter2") == std::string::npos);
   CHECK(out.failure.message.find("sk-url-secret") == std::string::npos);
+}
+
+TEST_CASE("openai: a key echoed JSON-escaped is scrubbed after decoding, and the route goes before the query") {
+  const std::string key = "sk-test-ESCAPED-456";
+  ::setenv("PLGA_TEST_OPENAI_KEY", key.c_str(), 1);
+  HttpServer server;
+  // the key with its '-' written as \u002d: the raw body does not contain the key's bytes
+  std::string escaped = key;
+  for (std::size_t at; (at = escaped.find('-')) != std::string::npos;) escaped.replace(at, 1, "\\u002d");
+  server.set_handler([&](const HttpRequest&) {
+    return HttpResponse{400, {}, R"({"error":{"message":"bad key )" + escaped + R"("}})"};
+  });
+  auto c = local_config(server);
+  c.api_key_env = "PLGA_TEST_OPENAI_KEY";
+  c.base_url = server.url("/v1?api-version=2024-02-01");
+  OpenAiModel lm(c);
+  ::unsetenv("PLGA_TEST_OPENAI_KEY");
+  const Outcome out = lm.complete(question("q"));
+  REQUIRE_FALSE(out.ok());
+  CHECK(out.failure.http_status == 400);
+  INFO(out.failure.message);
+  CHECK_THAT(out.failure.message, Catch::Contains("bad key ***"));
+  CHECK(out.failure.message.find("ESCAPED") == std::string::npos);
+  CHECK(out.failure.message.find("api-version") == std::string::npos);  // the shown URL has no query
+  REQUIRE(server.requests().size() == 1);
+  CHECK(server.requests()[0].path == "/v1/chat/completions?api-version=2024-02-01");
+}
+
+TEST_CASE("openai: a stored backend description carries no credentials from the URL") {
+  plga::lm::BackendSpec spec;
+  spec.backend = "openai";
+  spec.model = "m";
+  spec.base_url = "https://alice:hunter2@example.org/v1?api-key=sk-url-secret#x";
+  const std::string stored = plga::lm::to_json(spec).dump();
+  CHECK_THAT(stored, Catch::Contains("https://example.org/v1"));
+  CHECK(stored.find("hunter2") == std::string::npos);
+  CHECK(stored.find("sk-url-secret") == std::string::npos);
+  CHECK(plga::lm::url_without_credentials("http://u:p@h:1/v1?k=v") == "http://h:1/v1");
 }
