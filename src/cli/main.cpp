@@ -5,6 +5,7 @@
 
 #include "cli/commands.hpp"
 #include "core/error.hpp"
+#include "core/io.hpp"
 
 namespace {
 
@@ -51,6 +52,21 @@ usage:
       several caches into one (first entry for a key wins), sorted by key
 )";
 
+// the usage lines of one command: each "  plga-bench COMMAND" line of kUsage and the lines indented under it
+std::string usage_of(const std::string& command) {
+  const std::string text(kUsage), head = "  plga-bench " + command;
+  std::string out;
+  bool in = false;
+  for (std::size_t at = 0, nl; at < text.size(); at = nl + 1) {
+    nl = text.find('\n', at);
+    if (nl == std::string::npos) nl = text.size();
+    const std::string line = text.substr(at, nl - at);
+    if (line.rfind("  plga-bench ", 0) == 0) in = line.rfind(head, 0) == 0 && (line.size() == head.size() || line[head.size()] == ' ');
+    if (in) out += line + "\n";
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -59,8 +75,19 @@ int main(int argc, char** argv) {
     std::cout << kUsage;
     return args.empty() ? 2 : 0;
   }
+  if (args[0] == "--version") {
+    const auto build = plga::build_info();
+    std::cout << "plga-bench " << build.value("version", "?") << " (git " << build.value("git_revision", "?") << ", "
+              << build.value("build_type", "?") << ")\n";
+    return 0;
+  }
   const std::string command = args[0];
   const std::vector<std::string> rest(args.begin() + 1, args.end());
+  for (const auto& a : rest)
+    if ((a == "--help" || a == "-h") && !usage_of(command).empty()) {
+      std::cout << "usage:\n" << usage_of(command);
+      return 0;
+    }
   try {
     if (command == "render") return plga::cli::render_command(rest);
     if (command == "demos") return plga::cli::demos_command(rest);

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <signal.h>
 #include <unistd.h>
 
 #include "core/error.hpp"
@@ -12,6 +13,25 @@
 
 namespace plga {
 namespace fs = std::filesystem;
+
+std::size_t remove_stale_temporaries(const fs::path& dir) {
+  std::size_t removed = 0;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    if (!it->is_regular_file(ec)) continue;
+    const std::string name = it->path().filename().string();
+    const auto at = name.rfind(".tmp");
+    if (at == std::string::npos || at + 4 == name.size() || name.size() - at - 4 > 10) continue;
+    const std::string digits = name.substr(at + 4);
+    if (digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    const long pid = std::stol(digits);
+    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
+      std::error_code gone;
+      removed += fs::remove(it->path(), gone) ? 1 : 0;
+    }
+  }
+  return removed;
+}
 
 void ensure_output_dir(const fs::path& dir) {
   std::error_code ec;

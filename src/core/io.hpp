@@ -14,6 +14,10 @@ void ensure_output_dir(const std::filesystem::path& dir);
 /// Write `bytes` to `path` atomically (temporary file, then rename).
 void write_file_atomic(const std::filesystem::path& path, std::string_view bytes);
 
+/// Remove the temporaries of write_file_atomic (NAME.tmpPID) under `dir` whose process is gone: what a run
+/// killed mid-write or stopped by a full disk left behind. Returns how many were removed.
+std::size_t remove_stale_temporaries(const std::filesystem::path& dir);
+
 /// Pretty JSON with a trailing newline, written atomically.
 void write_json_atomic(const std::filesystem::path& path, const nlohmann::json& value);
 

@@ -294,6 +294,7 @@ RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::o
   const std::vector<WorkItem> all = x.items();
   ensure_output_dir(out);
   check_out_dir(x, out, all);
+  remove_stale_temporaries(out);  // what a run killed mid-write (or a full disk) left behind
   ensure_output_dir(out / "items");
   ensure_output_dir(out / "images");
   write_json_atomic(out / "experiment.json", x.to_json());

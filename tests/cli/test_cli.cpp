@@ -247,3 +247,19 @@ TEST_CASE("render and demos are byte-identical for a seed in the place and sweep
     }
   }
 }
+
+TEST_CASE("every command prints its own usage with --help, and --version names the build") {
+  for (const std::string command : {"run", "merge", "check", "render", "demos", "scenarios", "train-eval", "catalog", "lm", "cache", "data"}) {
+    const Run r = run(command + " --help");
+    INFO(command << ": " << r.output);
+    CHECK(r.status == 0);
+    CHECK_THAT(r.output, StartsWith("usage:\n  plga-bench " + command + " "));
+    CHECK(r.output.find("needs a value") == std::string::npos);
+  }
+  // only the command's own lines: run's help does not list merge
+  CHECK(run("run --help").output.find("plga-bench merge") == std::string::npos);
+  CHECK(run("cache -h").output.find("plga-bench cache merge OUT IN...") != std::string::npos);
+  const Run v = run("--version");
+  CHECK(v.status == 0);
+  CHECK_THAT(v.output, StartsWith("plga-bench 0.") && Contains("(git "));
+}

@@ -250,6 +250,22 @@ TEST_CASE("run: a language model that is down gives recorded failures, never res
   CHECK_THAT(again.output, Contains("answered none of the first 3 items"));
 }
 
+TEST_CASE("run: temporaries left by a killed writer are removed, a live process's are kept") {
+  const auto dir = plga::test::temp_dir("run-stale");
+  const fs::path out = dir / "out";
+  fs::create_directories(out / "items");
+  // no process has PID 2^31 - 1; this test's own PID is alive
+  const fs::path stale = plga::test::write_file(out / "items" / "ripe.lga.s0.json.tmp2147483647", "");
+  const fs::path live = plga::test::write_file(out / "items" / ("ripe.lga.s1.json.tmp" + std::to_string(::getpid())), "");
+  const fs::path other = plga::test::write_file(out / "notes.tmp", "mine");  // not a temporary of ours
+  const auto r = run_cli("run " + tiny_experiment(dir).string() + " --seeds 1 --out " + out.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK_FALSE(fs::exists(stale));
+  CHECK(fs::exists(live));
+  CHECK(fs::exists(other));
+}
+
 TEST_CASE("bench/quick.yaml passes the regression gate against the committed reference") {
   const fs::path out = plga::test::temp_dir("quick") / "quick";
   const auto run = run_cli("run " + (plga::test::source_dir() / "bench" / "quick.yaml").string() + " --out " + out.string());
