@@ -5,7 +5,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -14,6 +18,20 @@ namespace plga::test {
 inline std::filesystem::path source_dir() { return PLGA_SOURCE_DIR; }
 /// A frozen ripe scenario (tests/data): loader and CLI tests name its lines, so it does not follow scenarios/.
 inline std::filesystem::path ripe_yaml() { return source_dir() / "tests" / "data" / "ripe.yaml"; }
+
+/// A loopback port that was free a moment ago and has no listener now: connections to it are refused.
+inline int closed_port() {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t len = sizeof addr;
+  const bool bound = ::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0 &&
+                     ::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len) == 0;
+  ::close(fd);
+  if (!bound) throw std::runtime_error("no free loopback port");
+  return ntohs(addr.sin_port);
+}
 
 /// A fresh directory under the system temp dir, unique per process and call.
 inline std::filesystem::path temp_dir(const std::string& name) {

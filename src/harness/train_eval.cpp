@@ -105,8 +105,9 @@ std::vector<float> thing_images(const cv::Mat& input, const Observation& o, cons
 
 // per thing of `all`: whether the policy's input shows it. A mask policy cannot avoid what its abstraction
 // removed; GCBC sees everything.
-std::vector<bool> shown_things(const Scene& scene, const std::vector<std::vector<int>>& all, bool mask,
-                               const FeatureSet& kept) {
+std::vector<bool> shown_things(const Observation& seen, const Scene& scene, const std::vector<std::vector<int>>& all,
+                               bool mask, const RelevantFeatures& relevant) {
+  const FeatureSet kept = abstraction::keep(seen.caption.features(), relevant);  // what the mask holds
   std::vector<bool> out;
   for (const auto& thing : all) {
     const ObjectSpec& o = scene.objects[static_cast<std::size_t>(thing.front())];
@@ -275,7 +276,7 @@ TrainEvalResult run(const Scenario& scenario, const TrainEvalConfig& config, lm:
     }
     const auto all = envs::things(demos[i].scene);
     const envs::Choice truth = env->oracle_choice(demos[i].scene);
-    const auto shown = shown_things(demos[i].scene, all, mask, abstraction::keep(seen[i].caption.features(), r.abstraction.relevant));
+    const auto shown = shown_things(seen[i], demos[i].scene, all, mask, r.abstraction.relevant);
     const std::vector<float> images = thing_images(input, seen[i], demos[i].scene, all);
     const std::size_t image_size = images.size() / all.size();
     for (std::size_t k = 0; k < all.size(); ++k) {
@@ -328,7 +329,7 @@ TrainEvalResult run(const Scenario& scenario, const TrainEvalConfig& config, lm:
         for (std::size_t k = 0; k < all.size(); ++k) texts.insert(texts.end(), text.begin(), text.end());
         const std::vector<float> scores =
             policy.act_batch(thing_images(trial.input, o, scene, all), texts, static_cast<int>(all.size()));
-        const auto shown = shown_things(scene, all, mask, abstraction::keep(o.caption.features(), r.abstraction.relevant));
+        const auto shown = shown_things(o, scene, all, mask, r.abstraction.relevant);
         const envs::Choice c = decide(roles, scores, all.size(), thresholds, shown);
         trial.choice = choice_json(roles, c, scores, scene, all);
         trial.action = env->ground(scene, c);

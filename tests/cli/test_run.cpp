@@ -6,10 +6,6 @@
 #include <sstream>
 #include <thread>
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-
 #include <nlohmann/json.hpp>
 
 #include "support.hpp"
@@ -206,15 +202,7 @@ TEST_CASE("run: an item over item_timeout is stopped and recorded as failed, and
 
 TEST_CASE("run: a language model that is down gives recorded failures, never results, and stops the sweep early") {
   // a real HTTP client against a port with no listener: every call is refused
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t len = sizeof addr;
-  REQUIRE(::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0);
-  REQUIRE(::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len) == 0);
-  const int port = ntohs(addr.sin_port);
-  ::close(fd);
+  const int port = plga::test::closed_port();
   const auto dir = plga::test::temp_dir("run-lm-down");
   const fs::path out = dir / "out";
   const auto x = plga::test::write_file(

@@ -1,9 +1,5 @@
 #include <catch2/catch.hpp>
 
-#include <sys/socket.h>
-#include <netinet/in.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -16,6 +12,7 @@
 #include "lm/backends.hpp"
 #include "lm/http_server.hpp"
 #include "lm/openai.hpp"
+#include "support.hpp"
 
 using plga::lm::OpenAiConfig;
 using plga::lm::OpenAiModel;
@@ -282,16 +279,7 @@ TEST_CASE("openai: a reply over max_reply_bytes is refused as too_large") {
 }
 
 TEST_CASE("openai: refused connections and unknown hosts are connection failures, quickly") {
-  // a port that was free a moment ago and has no listener now
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t len = sizeof addr;
-  REQUIRE(::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0);
-  REQUIRE(::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len) == 0);
-  const int port = ntohs(addr.sin_port);
-  ::close(fd);
+  const int port = plga::test::closed_port();
 
   OpenAiConfig c;
   c.api_key_env = "PLGA_TEST_OPENAI_UNSET_KEY";
