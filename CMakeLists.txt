@@ -13,6 +13,7 @@ option(PLGA_WERROR "Treat compiler warnings as errors" OFF)
 option(PLGA_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(PLGA_BUILD_TESTS "Build the Catch2 tests" ${PROJECT_IS_TOP_LEVEL})
 option(PLGA_BUILD_BENCH "Build the bench/perf microbenchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(PLGA_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; instruments every plga target)" OFF)
 
 # warnings and sanitizers reach every plga target through this interface library
 add_library(plga_options INTERFACE)
@@ -23,6 +24,12 @@ endif()
 if(PLGA_SANITIZE)
   target_compile_options(plga_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(plga_options INTERFACE -fsanitize=address,undefined)
+endif()
+if(PLGA_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PLGA_FUZZ needs clang's libFuzzer: configure with CXX=clang++")
+  endif()
+  target_compile_options(plga_options INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Bullet REQUIRED)          # CMake's FindBullet: Debian's CONFIG package has broken paths

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Install the Debian packages plga-bench builds against. Idempotent: installs only what is missing,
-# naming each package. Run as root or with sudo available.
+# Install the Debian packages plga-bench builds against (with --test, also those the test command needs).
+# Idempotent: installs only what is missing, naming each package. Run as root or with sudo available.
 set -euo pipefail
 
 packages=(
@@ -18,6 +18,11 @@ packages=(
   libbenchmark-dev         # bench/perf microbenchmarks
   libtorch-dev             # the policy CNNs and their training (PyTorch 1.13 C++ API, CPU)
 )
+
+# scripts/test.sh only: the Slurm cluster test, and the sanitizer build with libFuzzer (clang)
+if [ "${1:-}" = --test ]; then
+  packages+=(slurm-wlm munge clang)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

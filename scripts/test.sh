@@ -1,7 +1,22 @@
 #!/usr/bin/env bash
-# The README's test command: set up, build with warnings as errors, run every test through ctest.
+# The README's test command. Set up (with the test-only packages), build with warnings as errors and run
+# every test through ctest, the one-node Slurm test included; then build the suite again with clang under
+# AddressSanitizer and UndefinedBehaviorSanitizer and run it with every libFuzzer target (tests/fuzz) for
+# PLGA_FUZZ_SECONDS (60) each. PLGA_TEST_SANITIZE=0 skips the second part (for a quick local run only).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+"$root/scripts/setup.sh" --test
 "$root/scripts/build.sh" -DPLGA_WERROR=ON -DPLGA_BUILD_TESTS=ON
-cd "${BUILD_DIR:-$root/build}"
-ctest --output-on-failure -j"$(nproc)"
+(cd "${BUILD_DIR:-$root/build}" && ctest --output-on-failure -j"$(nproc)")
+
+[ "${PLGA_TEST_SANITIZE:-1}" = 0 ] && exit 0
+sanitize_dir=${SANITIZE_BUILD_DIR:-$root/build-sanitize}
+CC=clang CXX=clang++ BUILD_TYPE=RelWithDebInfo BUILD_DIR=$sanitize_dir "$root/scripts/build.sh" \
+  -DPLGA_WERROR=ON -DPLGA_BUILD_TESTS=ON -DPLGA_BUILD_BENCH=OFF -DPLGA_SANITIZE=ON -DPLGA_FUZZ=ON \
+  -DPLGA_FUZZ_SECONDS="${PLGA_FUZZ_SECONDS:-60}"
+# a sanitizer report fails the test it happens in; the Slurm test is about scheduling and ran above
+cd "$sanitize_dir"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+LSAN_OPTIONS=suppressions=$root/tests/sanitizer/lsan.supp \
+UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+  ctest --output-on-failure -j"$(nproc)" -E '^slurm_job_array$'

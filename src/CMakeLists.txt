@@ -21,6 +21,10 @@ plga_module(lm SOURCES ${PLGA_LM_SOURCES} DEPS plga::config CURL::libcurl)
 plga_module(policy SOURCES policy/policy.cpp policy/policy_file.cpp policy/network.cpp policy/torch_conv.cpp
             DEPS plga::core plga::lm)
 target_link_libraries(plga_policy PRIVATE ${TORCH_LIBRARIES})
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  # libtorch 1.13's headers do not compile as C++20 with clang 14 (constexpr vector of an incomplete IValue)
+  set_source_files_properties(policy/torch_conv.cpp PROPERTIES COMPILE_OPTIONS -std=c++17)
+endif()
 # the first two let sqrt and the activations' selects vectorise without changing a value; no FMA contraction,
 # so the AVX-512, AVX2 and baseline variants of the hot loops compute identical values
 target_compile_options(plga_policy PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off)

@@ -4,12 +4,17 @@
 #include <cstdint>
 
 #include "core/error.hpp"
+#include "core/io.hpp"
 
 namespace plga::cli {
 
 Args::Args(const std::string& command, const std::vector<std::string>& argv, const std::vector<std::string>& flags,
            const std::vector<std::string>& switches)
     : command_(command) {
+  // arguments end up in records and reports, which are UTF-8 JSON
+  for (std::size_t i = 0; i < argv.size(); ++i)
+    if (first_invalid_utf8(argv[i]) != std::string::npos)
+      throw UserError(command_ + ": argument " + std::to_string(i + 1) + " is not UTF-8 text");
   for (std::size_t i = 0; i < argv.size(); ++i) {
     const std::string& a = argv[i];
     if (a.rfind("--", 0) != 0) {

@@ -146,6 +146,7 @@ int lm_eval(const std::vector<std::string>& argv) {
 
   nlohmann::json results = nlohmann::json::array();
   int total_failures = 0;
+  (void)make_backend(args, &scenarios.front());  // a bad backend or knowledge data is refused before the table
   std::cout << std::left << std::setw(16) << "scenario" << std::setw(44) << "top preference" << std::right
             << std::setw(6) << "p" << std::setw(8) << "H bits" << std::setw(8) << "PLGA P" << std::setw(7) << "R"
             << std::setw(7) << "F1" << std::setw(8) << "LGA F1" << std::setw(7) << "fails" << std::setw(7) << "asks"

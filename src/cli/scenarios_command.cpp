@@ -59,6 +59,8 @@ int scenarios_command(const std::vector<std::string>& argv) {
   if (args.positional().empty()) throw UserError("scenarios: expected one or more scenario files");
   const std::uint64_t seed = args.get_u64("seed", 0);
   const std::filesystem::path out = args.require("out");
+  std::vector<Scenario> scenarios;  // all read before anything is written
+  for (const auto& file : args.positional()) scenarios.push_back(load_scenario(file, args, true));
   ensure_output_dir(out / "images" / "scenarios");
   const Catalog& catalog = Catalog::standard();
 
@@ -74,8 +76,7 @@ int scenarios_command(const std::vector<std::string>& argv) {
      << "test states, with the oracle's action executed in Bullet.\n\n"
      << "| scenario | family | command | hidden preference | training contexts | test distribution "
         "| why pixels do not bridge it | success rule | floors |\n|---|---|---|---|---|---|---|---|---|\n";
-  for (const auto& file : args.positional()) {
-    const Scenario scenario = load_scenario(file, args, true);
+  for (const Scenario& scenario : scenarios) {
     const auto env = envs::make_env(scenario, catalog);
     render::Renderer renderer(catalog, scenario.settings.render, scenario.settings.workspace);
 

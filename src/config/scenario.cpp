@@ -65,9 +65,14 @@ std::vector<std::string> names_in(const YamlView& v, const Catalog& catalog, boo
   return out;
 }
 
-// every injective slot assignment the rules allow, in a fixed order (a handful of slots: backtracking)
+// More layouts than this in one context are refused: a scene is drawn from the list, so it is held whole.
+constexpr std::size_t kMaxLayouts = 100000;
+
+// every injective slot assignment the rules allow, in a fixed order (a handful of slots: backtracking),
+// stopping after kMaxLayouts + 1
 void enumerate_layouts(const std::vector<ObjectRule>& rules, std::size_t i, std::vector<int>& current,
                        std::vector<bool>& used, std::vector<std::vector<int>>& out) {
+  if (out.size() > kMaxLayouts) return;
   if (i == rules.size()) {
     out.push_back(current);
     return;
@@ -223,6 +228,9 @@ ContextSpec load_context(const YamlView& v, const Catalog& catalog, const Scenar
   std::vector<bool> used(n_slots, false);
   std::vector<int> current;
   enumerate_layouts(c.objects, 0, current, used, c.layouts);
+  if (c.layouts.size() > kMaxLayouts)
+    v.fail("context '" + c.name + "': the objects' slots allow more than " + std::to_string(kMaxLayouts) +
+           " layouts; pin some objects to fewer slots");
   if (c.layouts.empty()) {
     std::string who;
     for (const auto& o : c.objects)

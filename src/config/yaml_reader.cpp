@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 
@@ -14,6 +15,11 @@ YamlView::YamlView(YAML::Node node, std::string file, std::string path)
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
 
 YamlView YamlView::load_string(const std::string& text, const std::string& name) {
+  if (const std::size_t bad = first_invalid_utf8(text); bad != std::string::npos) {
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[bad]));
+    throw UserError(name + ":" + line_column(text, bad) + ": byte " + byte + " is not UTF-8; YAML files must be UTF-8 text");
+  }
   try {
     YAML::Node root = YAML::Load(text);
     if (!root.IsDefined() || root.IsNull()) throw UserError(name + ": the file is empty");
@@ -25,7 +31,7 @@ YamlView YamlView::load_string(const std::string& text, const std::string& name)
 }
 
 YamlView YamlView::load_file(const std::filesystem::path& file) {
-  return load_string(read_text_file(file, "YAML file"), file.string());
+  return load_string(read_text_file(file, "YAML file", kMaxYamlBytes), file.string());
 }
 
 std::string YamlView::where() const {

@@ -4,6 +4,7 @@
 // silently ignored setting.
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -13,9 +14,13 @@
 
 namespace plga {
 
+/// The largest YAML file read: a scenario or experiment is a few kilobytes.
+inline constexpr std::uintmax_t kMaxYamlBytes = std::uintmax_t(1) << 20;
+
 class YamlView {
  public:
-  /// Parse a file; a missing file or a syntax error is a UserError naming the file (and line for syntax).
+  /// Parse a file; a missing file, one that is not a regular file of at most kMaxYamlBytes, text that is not
+  /// UTF-8 or a syntax error is a UserError naming the file (and line for the last two).
   static YamlView load_file(const std::filesystem::path& file);
   static YamlView load_string(const std::string& text, const std::string& name);
 

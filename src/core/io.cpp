@@ -1,5 +1,6 @@
 #include "core/io.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -63,10 +64,66 @@ void write_json_atomic(const fs::path& path, const nlohmann::json& value) {
   write_file_atomic(path, value.dump(2) + "\n");
 }
 
-std::string read_text_file(const fs::path& path, std::string_view what) {
+std::string read_text_file(const fs::path& path, std::string_view what, std::uintmax_t max_bytes) {
+  const std::string name = std::string(what) + " '" + path.string() + "'";
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (ec || !fs::exists(status)) throw UserError(name + " cannot be read: " + (ec ? ec.message() : "no such file"));
+  if (fs::is_directory(status)) throw UserError(name + " is a directory; give a file");
+  if (!fs::is_regular_file(status)) throw UserError(name + " is not a regular file (a device, FIFO or socket); give a file");
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (!ec && size > max_bytes)
+    throw UserError(name + " is " + std::to_string(size) + " bytes; at most " + std::to_string(max_bytes) + " are allowed");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw UserError(std::string(what) + " '" + path.string() + "' cannot be read: " + std::strerror(errno));
-  return std::string(std::istreambuf_iterator<char>(in), {});
+  if (!in) throw UserError(name + " cannot be read: " + std::strerror(errno));
+  std::string bytes(static_cast<std::size_t>(ec ? 0 : size), '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (in.bad() || static_cast<std::uintmax_t>(in.gcount()) != bytes.size()) throw UserError(name + " could not be read whole");
+  if (in.peek() != std::char_traits<char>::eof()) throw UserError(name + " changed while it was read");
+  return bytes;
+}
+
+std::size_t utf8_sequence_length(std::string_view text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char c = byte(i);
+  if (c < 0x80) return 1;
+  std::size_t len = 0;
+  unsigned char lo = 0x80, hi = 0xBF;
+  if (c >= 0xC2 && c <= 0xDF) {
+    len = 2;
+  } else if (c >= 0xE0 && c <= 0xEF) {
+    len = 3;
+    if (c == 0xE0) lo = 0xA0;
+    if (c == 0xED) hi = 0x9F;
+  } else if (c >= 0xF0 && c <= 0xF4) {
+    len = 4;
+    if (c == 0xF0) lo = 0x90;
+    if (c == 0xF4) hi = 0x8F;
+  } else {
+    return 0;
+  }
+  if (i + len > text.size()) return 0;
+  if (byte(i + 1) < lo || byte(i + 1) > hi) return 0;
+  for (std::size_t k = 2; k < len; ++k)
+    if ((byte(i + k) & 0xC0) != 0x80) return 0;
+  return len;
+}
+
+std::size_t first_invalid_utf8(std::string_view text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t len = utf8_sequence_length(text, i);
+    if (len == 0) return i;
+    i += len;
+  }
+  return std::string_view::npos;
+}
+
+std::string line_column(std::string_view text, std::size_t offset) {
+  offset = std::min(offset, text.size());
+  std::size_t line = 1, start = 0;
+  for (std::size_t i = 0; i < offset; ++i)
+    if (text[i] == '\n') ++line, start = i + 1;
+  return std::to_string(line) + ":" + std::to_string(offset - start + 1);
 }
 
 nlohmann::json build_info() {

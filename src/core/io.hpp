@@ -1,6 +1,7 @@
 #pragma once
 // Files written so that a killed run never leaves a partial file looking complete: every write goes to a
 // temporary sibling first and is renamed into place.
+#include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -21,8 +22,23 @@ std::size_t remove_stale_temporaries(const std::filesystem::path& dir);
 /// Pretty JSON with a trailing newline, written atomically.
 void write_json_atomic(const std::filesystem::path& path, const nlohmann::json& value);
 
-/// The whole file; a UserError names the file when it cannot be read.
-std::string read_text_file(const std::filesystem::path& path, std::string_view what);
+/// What read_text_file reads at most unless told: far above any file plga writes or is given.
+inline constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t(1) << 30;
+
+/// The whole of a regular file of at most `max_bytes`; a UserError names the file when it cannot be read,
+/// is not a regular file (a directory, a FIFO, a device such as /dev/zero) or is larger.
+std::string read_text_file(const std::filesystem::path& path, std::string_view what,
+                           std::uintmax_t max_bytes = kMaxFileBytes);
+
+/// The length of the well-formed UTF-8 sequence at text[i], 0 if there is none (overlong forms, surrogates
+/// and values past U+10FFFF are not UTF-8, as nlohmann's dump rejects them too).
+std::size_t utf8_sequence_length(std::string_view text, std::size_t i);
+
+/// The offset of the first byte of `text` that is not well-formed UTF-8, npos when all of it is.
+std::size_t first_invalid_utf8(std::string_view text);
+
+/// 1-based line and column of byte `offset` in `text`, as "L:C".
+std::string line_column(std::string_view text, std::size_t offset);
 
 /// Build facts recorded with every output: git revision, build type, source directory.
 nlohmann::json build_info();

@@ -10,6 +10,7 @@
 #include "core/io.hpp"
 #include "envs/registry.hpp"
 #include "lm/embeddings.hpp"
+#include "lm/wordnet.hpp"
 #include "lm/openai.hpp"
 
 namespace plga::harness {
@@ -295,8 +296,12 @@ nlohmann::json Experiment::item_config(const WorkItem& item) const {
                            {"prompts", file_sha256(assets_dir() / "prompts" / "plga.yaml")}};
   if (!item.participant.empty()) assets["participant"] = file_sha256(Participants::standard().get(item.participant).file);
   nlohmann::json model = {{"backend", lm.backend}, {"model", lm.model}, {"base_url", lm::url_without_credentials(lm.base_url)}};
-  if (lm.backend == "offline" && fs::exists(lm::Embeddings::standard_path().string() + ".sha256"))
-    model["vectors_sha256"] = read_text_file(lm::Embeddings::standard_path().string() + ".sha256", "vector checksum");
+  if (lm.backend == "offline") {
+    // the offline model's knowledge: answers from another lexicon are other answers
+    if (fs::exists(lm::Embeddings::standard_path().string() + ".sha256"))
+      model["vectors_sha256"] = read_text_file(lm::Embeddings::standard_path().string() + ".sha256", "vector checksum", 4096);
+    model["wordnet_sha256"] = lm::WordNet::standard().sha256();
+  }
   return {{"scenario", plga::to_json(s)},
           {"method", abstraction::name_of(item.method)},
           {"seed", item.seed},

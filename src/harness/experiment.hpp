@@ -45,8 +45,9 @@ struct Experiment {
   std::string human = "simulated";  ///< simulated (assets/participants) or tty (a person; needs one worker)
   int workers = 0;                  ///< 0: one per core
   /// s; an item still running after this long is stopped and recorded as failed (0: no limit). Not part of
-  /// an item's configuration: it decides whether an item finishes, never what it finds.
-  double item_timeout_s = 0;
+  /// an item's configuration: it decides whether an item finishes, never what it finds. The default is
+  /// about 40 times the slowest paper item measured (24 s) and outlasts a dead server's retries (~4 min).
+  double item_timeout_s = 900;
   std::vector<std::uint64_t> seeds;
   policy::TrainSettings train;
   Head head = Head::choose;  ///< `policy: {head: choose|regress}`

@@ -84,11 +84,43 @@ std::string first_difference(const json& a, const json& b) {
   return "";
 }
 
-}  // namespace
+// experiment.json, with the fields that name files and cells checked: a file not written by plga-bench run
+// (or edited) is refused here, before an id becomes a path
+json read_experiment(const fs::path& file) {
+  json e = read_json(file, "experiment");
+  const auto refuse = [&](const std::string& why) {
+    throw UserError(file.string() + " is not an experiment file written by plga-bench run: " + why);
+  };
+  if (!e.is_object()) refuse("it is not a JSON object");
+  for (const char* key : {"name", "items", "runs"})
+    if (!e.contains(key)) refuse(std::string("it has no '") + key + "'");
+  if (!e["items"].is_array() || !e["runs"].is_array()) refuse("'items' and 'runs' must be lists");
+  std::set<std::string> ids;
+  for (const auto& item : e["items"]) {
+    if (!item.is_object() || !item.contains("id") || !item["id"].is_string()) refuse("an item has no id");
+    const std::string id = item["id"];
+    const bool safe = !id.empty() && id.size() <= 200 && id[0] != '.' &&
+                      id.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") == std::string::npos;
+    if (!safe) refuse("item id '" + id.substr(0, 80) + "' is not a file name plga writes");
+    if (!ids.insert(id).second) refuse("item id '" + id + "' is listed twice");
+  }
+  return e;
+}
 
-Aggregate aggregate(const fs::path& out) {
+// a field missing or of the wrong type in a file plga wrote: the file was edited or is not ours
+template <class F>
+auto translating_json_errors(const fs::path& dir, const char* what, F&& f) {
+  try {
+    return f();
+  } catch (const json::exception& e) {
+    throw UserError(std::string(what) + ": a file in " + dir.string() +
+                    " does not have the fields plga-bench writes (" + e.what() + "); rerun the experiment there");
+  }
+}
+
+Aggregate aggregate_unchecked(const fs::path& out) {
   Aggregate a;
-  a.experiment = read_json(out / "experiment.json", "experiment");
+  a.experiment = read_experiment(out / "experiment.json");
   std::vector<std::string> missing;
   for (const auto& item : a.experiment["items"]) {
     const std::string id = item["id"];
@@ -218,7 +250,14 @@ Aggregate aggregate(const fs::path& out) {
   return a;
 }
 
-void write_results(const fs::path& out, const Aggregate& a) {
+}  // namespace
+
+Aggregate aggregate(const fs::path& out) {
+  return translating_json_errors(out, "results", [&] { return aggregate_unchecked(out); });
+}
+
+namespace {
+void write_results_unchecked(const fs::path& out, const Aggregate& a) {
   std::string records, timings;
   for (const auto& r : a.records) records += r.dump() + "\n";
   for (const auto& t : a.timings) timings += t.dump() + "\n";
@@ -267,14 +306,21 @@ void write_results(const fs::path& out, const Aggregate& a) {
   write_report(out, a);
 }
 
-std::size_t merge_results(const std::vector<fs::path>& inputs, const fs::path& out) {
+}  // namespace
+
+void write_results(const fs::path& out, const Aggregate& a) {
+  translating_json_errors(out, "results", [&] { write_results_unchecked(out, a); });
+}
+
+namespace {
+std::size_t merge_unchecked(const std::vector<fs::path>& inputs, const fs::path& out) {
   if (inputs.empty()) throw UserError("merge: give the shard directories to join");
   nlohmann::json experiment;
   fs::path first;
   for (const fs::path& in : inputs) {
     if (!fs::exists(in / "experiment.json"))
       throw UserError("merge: " + in.string() + " has no experiment.json; is it a results directory of plga-bench run?");
-    nlohmann::json e = read_json(in / "experiment.json", "experiment");
+    nlohmann::json e = read_experiment(in / "experiment.json");
     if (experiment.is_null()) {
       experiment = e;
       first = in;
@@ -327,8 +373,14 @@ std::size_t merge_results(const std::vector<fs::path>& inputs, const fs::path& o
   if (!runs_log.empty()) write_file_atomic(out / "runs.jsonl", runs_log);
   return have;
 }
+}  // namespace
 
-nlohmann::json make_reference(const fs::path& out, double tolerance) {
+std::size_t merge_results(const std::vector<fs::path>& inputs, const fs::path& out) {
+  return translating_json_errors(inputs.empty() ? out : inputs.front(), "merge", [&] { return merge_unchecked(inputs, out); });
+}
+
+namespace {
+nlohmann::json make_reference_unchecked(const fs::path& out, double tolerance) {
   if (!(tolerance >= 0 && tolerance <= 1)) throw UserError("--tolerance must be in [0, 1], got " + fixed(tolerance));
   const nlohmann::json summary = read_json(out / "summary.json", "summary");
   nlohmann::json cells = nlohmann::json::array();
@@ -346,6 +398,11 @@ nlohmann::json make_reference(const fs::path& out, double tolerance) {
           {"made_from", {{"git_revisions", summary["context"]["git_revisions"]}, {"hosts", summary["context"]["hosts"]},
                          {"language_models", summary["context"]["language_models"]}}},
           {"cells", cells}};
+}
+}  // namespace
+
+nlohmann::json make_reference(const fs::path& out, double tolerance) {
+  return translating_json_errors(out, "check --write-reference", [&] { return make_reference_unchecked(out, tolerance); });
 }
 
 namespace {

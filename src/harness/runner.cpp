@@ -177,6 +177,23 @@ nlohmann::json read_json_or_null(const fs::path& file) {
   return j.is_discarded() ? nlohmann::json(nullptr) : j;
 }
 
+// refuse slicing OUT's items another way than before: shard 2/2 over a directory that shard 2/4 began runs
+// a slice that overlaps the other shards' and misses some items (a job array resubmitted with another count)
+void check_shard_count(const fs::path& out, const Shard& shard) {
+  if (shard.whole() || !fs::exists(out / "runs.jsonl")) return;
+  std::istringstream lines(read_text_file(out / "runs.jsonl", "run log"));
+  for (std::string line; std::getline(lines, line);) {
+    const nlohmann::json run = nlohmann::json::parse(line, nullptr, false);
+    if (!run.is_object() || !run.contains("shard") || !run["shard"].is_string()) continue;
+    const std::string before = run["shard"];
+    const auto slash = before.find('/');
+    if (slash == std::string::npos || before.substr(slash + 1) == "1" || before.substr(slash + 1) == std::to_string(shard.count)) continue;
+    throw UserError("--shard " + shard.text() + ": " + out.string() + " was run as shard " + before + ", a slicing into " +
+                    before.substr(slash + 1) + " parts; give the same N as before (e.g. --shard " +
+                    std::to_string(shard.index) + "/" + before.substr(slash + 1) + "), or another --out");
+  }
+}
+
 // refuse an OUT that holds another experiment, or records of these items made with other settings
 void check_out_dir(const Experiment& x, const fs::path& out, const std::vector<WorkItem>& all) {
   const fs::path saved = out / "experiment.json";
@@ -294,6 +311,7 @@ RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::o
   const std::vector<WorkItem> all = x.items();
   ensure_output_dir(out);
   check_out_dir(x, out, all);
+  check_shard_count(out, options.shard);
   remove_stale_temporaries(out);  // what a run killed mid-write (or a full disk) left behind
   ensure_output_dir(out / "items");
   ensure_output_dir(out / "images");

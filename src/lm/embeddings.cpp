@@ -124,33 +124,40 @@ std::size_t convert_wink_embeddings(const std::filesystem::path& json, const std
 
 Embeddings Embeddings::load(const std::filesystem::path& file) {
   const std::string rebuild = " (run scripts/build.sh, which runs `plga-bench data prepare`)";
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw UserError("embeddings '" + file.string() + "' cannot be read" + rebuild);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
-  std::ifstream sum_in(file.string() + ".sha256");
-  std::string expected;
-  sum_in >> expected;
+  if (!std::filesystem::exists(file)) throw UserError("embeddings '" + file.string() + "' are missing" + rebuild);
+  const std::string bytes = read_text_file(file, "embeddings", std::uintmax_t(1) << 30);
+  const std::string sum = std::filesystem::exists(file.string() + ".sha256")
+                              ? read_text_file(file.string() + ".sha256", "embeddings checksum", 4096)
+                              : std::string();
+  const std::string expected = sum.substr(0, sum.find_first_of(" \n"));
   if (expected.empty() || expected != sha256_hex(bytes))
     throw UserError("embeddings '" + file.string() + "' do not match their checksum" + rebuild);
-  if (bytes.size() < 16 || std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0)
-    throw UserError("embeddings '" + file.string() + "' are not a plga embeddings file" + rebuild);
+  const auto damaged = [&](const std::string& why) {
+    return UserError("embeddings '" + file.string() + "' are not a plga embeddings file: " + why + rebuild);
+  };
+  if (bytes.size() < 16 || std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0) throw damaged("no header");
 
   Embeddings e;
   std::uint32_t count = 0, dims = 0;
   std::memcpy(&count, bytes.data() + 8, 4);
   std::memcpy(&dims, bytes.data() + 12, 4);
+  if (dims == 0 || dims > 4096) throw damaged(std::to_string(dims) + " dimensions (1 to 4096 allowed)");
   e.dims_ = static_cast<int>(dims);
   std::size_t at = 16;
   for (std::uint32_t i = 0; i < count; ++i) {
-    PLGA_CHECK(at < bytes.size(), "embeddings word list is cut short");
+    if (at >= bytes.size()) throw damaged("the word list is cut short");
     const std::size_t length = static_cast<unsigned char>(bytes[at++]);
-    e.index_.emplace(bytes.substr(at, length), i);
+    if (length == 0 || at + length > bytes.size()) throw damaged("the word list is cut short");
     e.words_.push_back(bytes.substr(at, length));
+    if (!e.index_.emplace(e.words_.back(), i).second) throw damaged("'" + e.words_.back() + "' is listed twice");
     at += length;
   }
-  PLGA_CHECK(bytes.size() - at == std::size_t(count) * dims * sizeof(float), "embeddings values have the wrong size");
+  if (bytes.size() - at != std::size_t(count) * dims * sizeof(float))
+    throw damaged("the values do not fit " + std::to_string(count) + " words of " + std::to_string(dims) + " numbers");
   e.values_.resize(std::size_t(count) * dims);
   std::memcpy(e.values_.data(), bytes.data() + at, e.values_.size() * sizeof(float));
+  for (float v : e.values_)
+    if (!std::isfinite(v)) throw damaged("a value is not a finite number");
   return e;
 }
 

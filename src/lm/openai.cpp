@@ -17,6 +17,7 @@
 #include <utility>
 
 #include "core/error.hpp"
+#include "core/io.hpp"
 
 namespace plga::lm {
 
@@ -89,34 +90,6 @@ std::string scrub_body(const std::string& body, const std::string& secret) {
   return scrub(j.dump(-1, ' ', false, json::error_handler_t::replace), secret);
 }
 
-// length of the valid UTF-8 sequence at text[i], 0 if it is not one (overlong forms and surrogates
-// included, as nlohmann's dump rejects them too)
-std::size_t utf8_length(std::string_view text, std::size_t i) {
-  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
-  const unsigned char c = byte(i);
-  if (c < 0x80) return 1;
-  std::size_t len = 0;
-  unsigned char lo = 0x80, hi = 0xBF;
-  if (c >= 0xC2 && c <= 0xDF) {
-    len = 2;
-  } else if (c >= 0xE0 && c <= 0xEF) {
-    len = 3;
-    if (c == 0xE0) lo = 0xA0;
-    if (c == 0xED) hi = 0x9F;
-  } else if (c >= 0xF0 && c <= 0xF4) {
-    len = 4;
-    if (c == 0xF0) lo = 0x90;
-    if (c == 0xF4) hi = 0x8F;
-  } else {
-    return 0;
-  }
-  if (i + len > text.size()) return 0;
-  if (byte(i + 1) < lo || byte(i + 1) > hi) return 0;
-  for (std::size_t k = 2; k < len; ++k)
-    if ((byte(i + k) & 0xC0) != 0x80) return 0;
-  return len;
-}
-
 // a message is one line of valid UTF-8 of bounded length: failures are dumped to JSON, which throws on
 // invalid UTF-8, and shown to people
 std::string excerpt(std::string_view text, std::size_t max_bytes = kExcerptBytes) {
@@ -125,7 +98,7 @@ std::string excerpt(std::string_view text, std::size_t max_bytes = kExcerptBytes
   std::string out;
   std::size_t i = 0;
   while (i < text.size()) {
-    const std::size_t len = utf8_length(text, i);
+    const std::size_t len = utf8_sequence_length(text, i);
     const std::size_t step = len == 0 ? 1 : len;
     if (out.size() + step > budget) break;
     const auto c = static_cast<unsigned char>(text[i]);
@@ -501,36 +474,9 @@ Attempt Driver::classify(Transfer& t, CURLcode code) const {
 
 Attempt Driver::parse_reply(const std::string& body) const {
   Attempt a;
-  const auto fail = [&](const std::string& message) {
-    a.failure = make_failure("body", message, 200);
-    return a;
-  };
-  const std::string shown = excerpt(scrub_body(body, key_));
-  const json j = json::parse(body, nullptr, false);
-  if (j.is_discarded()) return fail("the reply from " + shown_url_ + " is not JSON: " + (shown.empty() ? "(empty body)" : shown));
-  if (!j.is_object() || !j.contains("choices") || !j["choices"].is_array())
-    return fail("the reply from " + shown_url_ + " has no 'choices' list: " + shown);
-  const json& choices = j["choices"];
-  if (choices.empty()) return fail("the reply from " + shown_url_ + " has an empty 'choices' list: " + shown);
-  const json& first = choices[0];
-  if (!first.is_object() || !first.contains("message") || !first["message"].is_object() ||
-      !first["message"].contains("content") || !first["message"]["content"].is_string())
-    return fail("the reply from " + shown_url_ + " has no string choices[0].message.content: " + shown);
-
-  Reply r;
-  r.text = scrub(first["message"]["content"].get<std::string>(), key_);
-  if (j.contains("usage") && j["usage"].is_object()) {
-    const json& usage = j["usage"];
-    const auto count = [&](const char* field) {
-      return usage.contains(field) && usage[field].is_number_integer() ? usage[field].get<int>() : 0;
-    };
-    r.usage.prompt_tokens = count("prompt_tokens");
-    r.usage.completion_tokens = count("completion_tokens");
-  }
-  r.model = j.contains("model") && j["model"].is_string() ? scrub(j["model"].get<std::string>(), key_) : config_.model;
-  if (j.contains("system_fingerprint") && j["system_fingerprint"].is_string())
-    r.system_fingerprint = scrub(j["system_fingerprint"].get<std::string>(), key_);
-  a.reply = std::move(r);
+  ChatReply read = read_chat_reply(body, key_, config_.model);
+  if (read.reply) a.reply = std::move(*read.reply);
+  else a.failure = make_failure("body", "the reply from " + shown_url_ + " " + read.error, 200);
   return a;
 }
 
@@ -544,6 +490,36 @@ std::string url_without_credentials(const std::string& url) {
   const auto at = out.find('@', start);
   const auto slash = out.find('/', start);
   if (at != std::string::npos && (slash == std::string::npos || at < slash)) out.erase(start, at + 1 - start);
+  return out;
+}
+
+ChatReply read_chat_reply(const std::string& body, const std::string& secret, const std::string& default_model) {
+  ChatReply out;
+  const std::string shown = excerpt(scrub_body(body, secret));
+  const json j = json::parse(body, nullptr, false);
+  if (j.is_discarded()) return out.error = "is not JSON: " + (shown.empty() ? "(empty body)" : shown), out;
+  if (!j.is_object() || !j.contains("choices") || !j["choices"].is_array()) return out.error = "has no 'choices' list: " + shown, out;
+  const json& choices = j["choices"];
+  if (choices.empty()) return out.error = "has an empty 'choices' list: " + shown, out;
+  const json& first = choices[0];
+  if (!first.is_object() || !first.contains("message") || !first["message"].is_object() ||
+      !first["message"].contains("content") || !first["message"]["content"].is_string())
+    return out.error = "has no string choices[0].message.content: " + shown, out;
+
+  Reply r;
+  r.text = scrub(first["message"]["content"].get<std::string>(), secret);
+  if (j.contains("usage") && j["usage"].is_object()) {
+    const json& usage = j["usage"];
+    const auto count = [&](const char* field) {
+      return usage.contains(field) && usage[field].is_number_integer() ? usage[field].get<int>() : 0;
+    };
+    r.usage.prompt_tokens = count("prompt_tokens");
+    r.usage.completion_tokens = count("completion_tokens");
+  }
+  r.model = j.contains("model") && j["model"].is_string() ? scrub(j["model"].get<std::string>(), secret) : default_model;
+  if (j.contains("system_fingerprint") && j["system_fingerprint"].is_string())
+    r.system_fingerprint = scrub(j["system_fingerprint"].get<std::string>(), secret);
+  out.reply = std::move(r);
   return out;
 }
 

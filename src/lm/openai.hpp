@@ -19,6 +19,14 @@ namespace plga::lm {
 /// keys travel, e.g. ?api-key=). Records, caches, reports and messages only ever hold this form.
 std::string url_without_credentials(const std::string& url);
 
+/// A chat-completions reply body, read: the reply (its text and model scrubbed of `secret`), or why it
+/// cannot be read ("is not JSON: ...", one line, scrubbed).
+struct ChatReply {
+  std::optional<Reply> reply;
+  std::string error;
+};
+ChatReply read_chat_reply(const std::string& body, const std::string& secret, const std::string& default_model);
+
 /// Where and how to reach the endpoint. The constructor of OpenAiModel checks the values and throws
 /// plga::UserError naming the field when one is out of range.
 struct OpenAiConfig {
@@ -33,10 +41,11 @@ struct OpenAiConfig {
   std::string api_key_env = "OPENAI_API_KEY";
   /// Seconds allowed for name resolution and the TCP/TLS connect of one attempt; > 0.
   double connect_timeout_s = 10;
-  /// Seconds allowed for one whole attempt (connect, send, receive); > 0.
-  double request_timeout_s = 120;
+  /// Seconds allowed for one whole attempt (connect, send, receive); > 0. With the retries and their
+  /// backoff, a server that never answers costs one request at most about 4 x 60 + 7 s.
+  double request_timeout_s = 60;
   /// Retries after the first attempt on 429, 5xx, timeouts and connection errors; >= 0.
-  int max_retries = 5;
+  int max_retries = 3;
   /// Seconds before the first retry; doubled for each further retry; >= 0.
   double backoff_initial_s = 1.0;
   /// Seconds: upper bound of any retry delay, Retry-After included; >= 0.

@@ -3,12 +3,13 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
-#include <fstream>
 #include <charconv>
 #include <optional>
 #include <unordered_set>
 
 #include "core/error.hpp"
+#include "core/hash.hpp"
+#include "core/io.hpp"
 
 namespace plga::lm {
 namespace {
@@ -41,22 +42,31 @@ class Fields {
   std::string_view rest_;
 };
 
+const char* const kReinstall = " (reinstall it: apt-get install --reinstall wordnet-base)";
+
 std::string read_all(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw UserError("WordNet file '" + file.string() + "' cannot be read (install wordnet-base)");
-  return std::string(std::istreambuf_iterator<char>(in), {});
+  if (!std::filesystem::exists(file))
+    throw UserError("WordNet file '" + file.string() + "' is missing (install wordnet-base, or set PLGA_WORDNET)");
+  return read_text_file(file, "WordNet file", std::uintmax_t(64) << 20);
 }
 
-// calls `line` for every line of the file that is not the licence header
+// calls `line(text, byte offset)` for every line of the file that is not the licence header
 template <class F>
-void for_each_line(const std::string& text, F line) {
+void for_each_line(const std::filesystem::path& file, const std::string& text, F line) {
+  if (!text.empty() && text.back() != '\n')
+    throw UserError("WordNet file '" + file.string() + "' does not end with a complete line: it is cut short" + kReinstall);
   std::size_t at = 0;
   while (at < text.size()) {
     const std::size_t end = std::min(text.find('\n', at), text.size());
     const std::string_view l(text.data() + at, end - at);
-    if (!l.empty() && l[0] != ' ') line(l);
+    if (!l.empty() && l[0] != ' ') line(l, at);
     at = end + 1;
   }
+}
+
+[[noreturn]] void malformed(const std::filesystem::path& file, std::string_view line, const std::string& why) {
+  throw UserError("WordNet file '" + file.string() + "' is damaged: " + why + " in line '" +
+                  std::string(line.substr(0, 40)) + "'" + kReinstall);
 }
 
 }  // namespace
@@ -76,41 +86,48 @@ WordNet WordNet::load(const std::filesystem::path& dir) {
   struct Pending {
     std::uint32_t id;
     std::vector<std::pair<char, Key>> links;  // '@' hypernym, '&' similar, '!' antonym, '=' attribute
+    std::string_view line;                    // for the message when a link leads nowhere
+    std::filesystem::path file;
   };
+  std::string texts[2];
+  std::string all_bytes;  // the four files, for the checksum
   std::vector<Pending> pending;
 
   for (const auto pos : {Pos::noun, Pos::adjective}) {
     const auto file = dir / (pos == Pos::noun ? "data.noun" : "data.adj");
-    const std::string text = read_all(file);
-    for_each_line(text, [&](std::string_view line) {
+    std::string& text = texts[pos == Pos::adjective];
+    text = read_all(file);
+    all_bytes += text;
+    for_each_line(file, text, [&](std::string_view line, std::size_t at) {
       const std::size_t bar = line.find(" | ");
       Fields fields(line.substr(0, bar));
       const auto offset = fields.number();
       fields.next();  // lexicographer file
       fields.next();  // synset type
       const auto words = fields.number(16);
-      if (!offset || !words)
-        throw UserError("WordNet file '" + file.string() + "' has a malformed line: '" +
-                        std::string(line.substr(0, 40)) + "' (reinstall wordnet-base)");
+      if (!offset || !words) malformed(file, line, "no synset offset and word count");
+      // a data file's lines start with their own byte offset: an edited, cut or foreign line shows
+      if (*offset != at) malformed(file, line, "the offset " + std::to_string(*offset) + " is not the line's position " + std::to_string(at));
       Synset s;
       s.pos = pos;
       for (std::uint32_t i = 0; i < *words; ++i) {
         s.words.push_back(normal_lemma(fields.next()));
         fields.next();  // lex id
       }
-      const std::uint32_t pointers = fields.number().value_or(0);
-      Pending p{static_cast<std::uint32_t>(wn.synsets_.size()), {}};
-      for (std::uint32_t i = 0; i < pointers; ++i) {
+      const auto pointers = fields.number();
+      if (!pointers) malformed(file, line, "no pointer count");
+      Pending p{static_cast<std::uint32_t>(wn.synsets_.size()), {}, line, file};
+      for (std::uint32_t i = 0; i < *pointers; ++i) {
         const std::string_view symbol = fields.next();
-        const std::uint32_t target = fields.number().value_or(0);
+        const auto target = fields.number();
         const std::string_view target_pos = fields.next();
-        fields.next();  // source/target word numbers
+        if (symbol.empty() || !target || fields.next().empty()) malformed(file, line, "a pointer is cut short");
         if (target_pos != "n" && target_pos != "a" && target_pos != "s") continue;
         const Pos tp = target_pos == "n" ? Pos::noun : Pos::adjective;
-        if (symbol == "@" || symbol == "@i") p.links.emplace_back('@', key_of(tp, target));
-        else if (symbol == "&") p.links.emplace_back('&', key_of(tp, target));
-        else if (symbol == "!") p.links.emplace_back('!', key_of(tp, target));
-        else if (symbol == "=") p.links.emplace_back('=', key_of(tp, target));
+        if (symbol == "@" || symbol == "@i") p.links.emplace_back('@', key_of(tp, *target));
+        else if (symbol == "&") p.links.emplace_back('&', key_of(tp, *target));
+        else if (symbol == "!") p.links.emplace_back('!', key_of(tp, *target));
+        else if (symbol == "=") p.links.emplace_back('=', key_of(tp, *target));
       }
       if (bar != std::string_view::npos) s.gloss = std::string(line.substr(bar + 3));
       while (!s.gloss.empty() && s.gloss.back() == ' ') s.gloss.pop_back();
@@ -122,7 +139,8 @@ WordNet WordNet::load(const std::filesystem::path& dir) {
   for (const auto& p : pending)
     for (const auto& [symbol, key] : p.links) {
       const auto it = id_of.find(key);
-      if (it == id_of.end()) continue;
+      // every link of WordNet leads to a synset: one that leads nowhere means lines are missing
+      if (it == id_of.end()) malformed(p.file, p.line, "a link leads to a synset the files do not hold");
       Synset& s = wn.synsets_[p.id];
       (symbol == '@' ? s.hypernyms : symbol == '&' ? s.similar : symbol == '!' ? s.antonyms : s.attributes)
           .push_back(it->second);
@@ -130,8 +148,10 @@ WordNet WordNet::load(const std::filesystem::path& dir) {
 
   // sense order from the index files (most frequent first)
   for (const auto pos : {Pos::noun, Pos::adjective}) {
-    const std::string text = read_all(dir / (pos == Pos::noun ? "index.noun" : "index.adj"));
-    for_each_line(text, [&](std::string_view line) {
+    const auto file = dir / (pos == Pos::noun ? "index.noun" : "index.adj");
+    const std::string text = read_all(file);
+    all_bytes += text;
+    for_each_line(file, text, [&](std::string_view line, std::size_t) {
       Fields fields(line);
       const std::string lemma = normal_lemma(fields.next());
       fields.next();  // part of speech
@@ -143,12 +163,25 @@ WordNet WordNet::load(const std::filesystem::path& dir) {
       auto& senses = wn.index_[pos == Pos::adjective][lemma];
       for (std::uint32_t i = 0; i < synsets; ++i) {
         const auto offset = fields.number();
-        if (!offset) break;
+        if (!offset) malformed(file, line, "a sense offset is missing");
         const auto it = id_of.find(key_of(pos, *offset));
-        if (it != id_of.end()) senses.push_back(it->second);
+        if (it == id_of.end()) malformed(file, line, "a sense is not in the data file");
+        senses.push_back(it->second);
       }
     });
   }
+  // and every word of every synset is in the index: an index file cut at a line boundary shows here
+  for (std::uint32_t id = 0; id < wn.synsets_.size(); ++id) {
+    const Synset& s = wn.synsets_[id];
+    for (const auto& word : s.words) {
+      const auto& index = wn.index_[s.pos == Pos::adjective];
+      const auto it = index.find(word);
+      if (it == index.end() || std::find(it->second.begin(), it->second.end(), id) == it->second.end())
+        throw UserError("WordNet file '" + (dir / (s.pos == Pos::noun ? "index.noun" : "index.adj")).string() +
+                        "' is damaged: it does not list '" + word + "'" + kReinstall);
+    }
+  }
+  wn.sha256_ = sha256_hex(all_bytes);
   return wn;
 }
 

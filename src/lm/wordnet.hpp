@@ -24,7 +24,9 @@ class WordNet {
     std::string gloss;
   };
 
-  /// Load from a WordNet dict directory; a UserError names the directory if files are missing.
+  /// Load from a WordNet dict directory. Verified as it is read: every data line starts with its own byte
+  /// offset and every link and index entry leads to a synset, so a file cut short, edited or holding
+  /// garbage is a UserError naming it, never a smaller lexicon.
   static WordNet load(const std::filesystem::path& dir);
   /// $PLGA_WORDNET or /usr/share/wordnet, loaded once.
   static const WordNet& standard();
@@ -33,6 +35,8 @@ class WordNet {
   const std::vector<std::uint32_t>& senses(std::string_view lemma, Pos pos) const;
   const Synset& synset(std::uint32_t id) const { return synsets_[id]; }
   std::size_t size() const { return synsets_.size(); }
+  /// SHA-256 of the four files read: part of every offline item's configuration.
+  const std::string& sha256() const { return sha256_; }
 
   /// Every hypernym of a synset, transitively, nearest first (the synset itself excluded).
   std::vector<std::uint32_t> ancestors(std::uint32_t id) const;
@@ -42,6 +46,7 @@ class WordNet {
  private:
   std::vector<Synset> synsets_;
   std::unordered_map<std::string, std::vector<std::uint32_t>> index_[2];
+  std::string sha256_;
 };
 
 /// "Drying_Rack" -> "drying rack": the form lemmas are compared in.

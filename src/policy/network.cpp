@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "core/rng.hpp"
+#include "policy/policy.hpp"
 
 namespace plga::policy::internal {
 namespace {
@@ -31,7 +32,11 @@ std::size_t product(const std::vector<int>& shape) {
 
 // the hot loops are compiled for AVX-512, AVX2 and baseline x86-64 and picked at load time; without FMA
 // contraction (ISO C++ mode) every variant computes the same values
+#if defined(__clang__)  // clang 14 drops the symbol of a cloned member function: one variant there
+#define PLGA_VECTOR_CLONES
+#else
 #define PLGA_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
 
 // --- small dense kernels; loops are written so that -O3 vectorises them without reassociating sums,
 // so results do not depend on the vector width the compiler picked

@@ -8,6 +8,8 @@
 // batch norm runs along contiguous channels; convolution weights are stored (O, kH, kW, I), the layout
 // libtorch returns their gradients in for channels-last activations. Linear weights are torch's (out, in).
 // The canonical layout (hash, file) is torch's: conv weights (O, I, kH, kW).
+// C++17 on purpose (no policy.hpp, no std::span): torch_conv.cpp includes it, and libtorch 1.13's headers
+// compile as C++17 only with clang 14 (the sanitizer and fuzz build).
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -15,10 +17,11 @@
 #include <string>
 #include <vector>
 
-#include "policy/policy.hpp"
-
 namespace plga {
 class Rng;
+}
+namespace plga::policy {
+struct Dataset;
 }
 
 namespace plga::policy::internal {
@@ -166,13 +169,3 @@ struct Reference {
 Reference reference_step(const Weights& w, const float* images_nchw, const float* text, const float* target, int batch);
 
 }  // namespace plga::policy::internal
-
-namespace plga::policy {
-
-/// What a Policy holds: the network and the action standardisation it was trained with.
-struct Policy::Impl {
-  internal::Weights weights;
-  internal::Normaliser normaliser;
-};
-
-}  // namespace plga::policy

@@ -7,7 +7,7 @@
 #include "core/error.hpp"
 #include "core/rng.hpp"
 #include "lm/embeddings.hpp"
-#include "policy/network.hpp"
+#include "policy/impl.hpp"
 
 namespace plga::policy {
 namespace {

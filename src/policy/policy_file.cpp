@@ -7,8 +7,7 @@
 #include "core/error.hpp"
 #include "core/hash.hpp"
 #include "core/io.hpp"
-#include "policy/network.hpp"
-#include "policy/policy.hpp"
+#include "policy/impl.hpp"
 
 namespace plga::policy {
 namespace {

@@ -1,4 +1,5 @@
-// The plga-bench executable end to end: outputs, determinism across runs and LP_NUM_THREADS, bad input.
+// The plga-bench executable end to end: outputs, determinism across runs and LP_NUM_THREADS (bad input:
+// test_bad_input.cpp).
 #include <catch2/catch.hpp>
 
 #include <nlohmann/json.hpp>
@@ -131,83 +132,6 @@ TEST_CASE("demos writes 20 records and a contact sheet, identically twice") {
   REQUIRE(file_hash(a / "contact_sheet.png") == file_hash(b / "contact_sheet.png"));
   const cv::Mat sheet = plga::render::read_png(a / "contact_sheet.png");
   REQUIRE(sheet.cols > 5 * 512);
-}
-
-TEST_CASE("bad input ends with one clear line and exit status 2") {
-  const auto dir = plga::test::temp_dir("bad");
-  auto one_line = [](const Run& r) {
-    INFO(r.output);
-    REQUIRE(r.status == 2);
-    REQUIRE(std::count(r.output.begin(), r.output.end(), '\n') == 1);
-    REQUIRE_THAT(r.output, StartsWith("plga-bench: "));
-  };
-  SECTION("missing scenario file") {
-    const Run r = run("demos /nonexistent.yaml --out " + (dir / "o").string());
-    one_line(r);
-    REQUIRE_THAT(r.output, Contains("YAML file '/nonexistent.yaml' cannot be read"));
-  }
-  SECTION("malformed YAML") {
-    plga::test::write_file(dir / "broken.yaml", "name: ripe\nfamily: [pick\n");
-    const Run r = run("render " + (dir / "broken.yaml").string() + " --out " + (dir / "o").string());
-    one_line(r);
-    REQUIRE_THAT(r.output, Contains("broken.yaml:") && Contains("malformed YAML"));
-  }
-  SECTION("unknown texture in the scenario, and nothing written") {
-    std::string text = plga::test::read_file(plga::test::ripe_yaml());
-    text.replace(text.find("texture: green,"), 15, "texture: grene,");
-    plga::test::write_file(dir / "typo.yaml", text);
-    const Run r = run("demos " + (dir / "typo.yaml").string() + " --out " + (dir / "typo-out").string());
-    one_line(r);
-    REQUIRE_THAT(r.output, Contains("typo.yaml:21:") && Contains("texture 'grene' is not in the catalog") &&
-                               Contains("did you mean 'green'?"));
-    REQUIRE_FALSE(fs::exists(dir / "typo-out"));
-  }
-  SECTION("impossible layout") {
-    std::string text = plga::test::read_file(plga::test::ripe_yaml());
-    text.replace(text.find("slots: [3, 4]}"), 14, "slots: [5]}");
-    plga::test::write_file(dir / "crowded.yaml", text);
-    const Run r = run("demos " + (dir / "crowded.yaml").string() + " --out " + (dir / "o").string());
-    one_line(r);
-    REQUIRE_THAT(r.output, Contains("impossible layout"));
-  }
-  SECTION("unwritable output directory") {
-    plga::test::write_file(dir / "a-file", "x");
-    const Run r = run("demos " + ripe() + " --out " + (dir / "a-file" / "sub").string());
-    one_line(r);
-    REQUIRE_THAT(r.output, Contains("output directory '" + (dir / "a-file" / "sub").string() + "' cannot be created"));
-  }
-  SECTION("unknown option and bad seed") {
-    const Run r = run("render " + ripe() + " --sed 3 --out " + (dir / "o").string());
-    one_line(r);
-    REQUIRE_THAT(r.output, Contains("unknown option --sed (did you mean --seed?)"));
-    const Run s = run("render " + ripe() + " --seed -1 --out " + (dir / "o").string());
-    one_line(s);
-    REQUIRE_THAT(s.output, Contains("--seed must be a non-negative integer, got '-1'"));
-  }
-  SECTION("unknown command") {
-    const Run r = run("juggle");
-    one_line(r);
-    REQUIRE_THAT(r.output, Contains("unknown command 'juggle'"));
-  }
-  SECTION("numbers parsed whole and bounded where they enter, with one set of bounds") {
-    const Run retries = run("lm ask --backend openai --base-url http://127.0.0.1:9/v1 --retries 99999999999 --user hi");
-    one_line(retries);
-    REQUIRE_THAT(retries.output, Contains("--retries must be in 0..100, got 99999999999"));
-    const Run timeout = run("lm ask --backend openai --base-url http://127.0.0.1:9/v1 --timeout 1e9 --user hi");
-    one_line(timeout);
-    REQUIRE_THAT(timeout.output, Contains("--timeout must be a number of seconds in (0, 3600], got '1e9'"));
-    for (const std::string bad : {"0.2abc", "nan", "-0.1", "2"}) {
-      const Run t = run("check " + dir.string() + " --write-reference " + (dir / "ref.json").string() + " --tolerance " + bad);
-      one_line(t);
-      REQUIRE_THAT(t.output, Contains("--tolerance must be a number in [0, 1], got '" + bad + "'"));
-    }
-    REQUIRE_FALSE(fs::exists(dir / "ref.json"));
-    const auto x = plga::test::write_file(dir / "huge.yaml", "name: huge\nscenario_dir: " + (plga::test::source_dir() / "scenarios").string() +
-                                                                "\nseeds: 1\ntrain: {batch: 2147483647}\nruns:\n  - {scenarios: [ripe], methods: [lga]}\n");
-    const Run batch = run("run " + x.string() + " --out " + (dir / "huge-out").string());
-    one_line(batch);
-    REQUIRE_THAT(batch.output, Contains("huge.yaml:4:8: field 'train'") && Contains("'batch' must be in 1..4096, got 2147483647"));
-  }
 }
 
 TEST_CASE("docs/scenarios.md is what `plga-bench scenarios` generates, and demos work in every family") {

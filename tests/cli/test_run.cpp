@@ -107,6 +107,13 @@ TEST_CASE("run: results do not depend on the worker count, and shards merge into
   const auto half = run_cli("merge " + (dir / "s1").string() + " --out " + (dir / "half").string());
   REQUIRE(half.status == 2);
   REQUIRE_THAT(half.output, Contains("is missing 8 of 16 items"));
+
+  // a job array resubmitted with another task count would slice the items another way: refused
+  const auto resliced = run_cli("run " + x.string() + " --shard 2/3 --out " + (dir / "s2").string());
+  REQUIRE(resliced.status == 2);
+  REQUIRE_THAT(resliced.output, Contains("--shard 2/3: " + (dir / "s2").string() + " was run as shard 2/2, a slicing into 2 parts") &&
+                                    Contains("--shard 2/2"));
+  REQUIRE(run_cli("run " + x.string() + " --shard 2/2 --out " + (dir / "s2").string()).status == 0);  // resubmitted alike
 }
 
 TEST_CASE("run: a rerun after Ctrl-C or kill -9 finishes the rest, and ends with the same bytes") {

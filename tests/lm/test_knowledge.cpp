@@ -2,8 +2,10 @@
 #include <catch2/catch.hpp>
 
 #include <fstream>
+#include <limits>
 
 #include "core/error.hpp"
+#include "core/hash.hpp"
 #include "lm/embeddings.hpp"
 #include "lm/wordnet.hpp"
 #include "support.hpp"
@@ -11,6 +13,7 @@
 using plga::lm::Embeddings;
 using plga::lm::WordNet;
 using Catch::Matchers::Contains;
+namespace fs = std::filesystem;
 
 TEST_CASE("WordNet knows kinds of things and opposite qualities") {
   const WordNet& wn = WordNet::standard();
@@ -51,7 +54,75 @@ TEST_CASE("a corrupted embeddings file is refused with how to rebuild it") {
   plga::test::write_file(dir / "e.bin.sha256", plga::test::read_file(good.string() + ".sha256"));
   REQUIRE_THROWS_WITH(Embeddings::load(dir / "e.bin"),
                       Contains("do not match their checksum") && Contains("plga-bench data prepare"));
-  REQUIRE_THROWS_WITH(Embeddings::load(dir / "missing.bin"), Contains("cannot be read"));
+  REQUIRE_THROWS_WITH(Embeddings::load(dir / "missing.bin"), Contains("are missing"));
+}
+
+TEST_CASE("forged embeddings with a matching checksum are refused, not trusted") {
+  const auto dir = plga::test::temp_dir("forged");
+  const auto forge = [&](std::string bytes) {
+    plga::test::write_file(dir / "e.bin", bytes);
+    plga::test::write_file(dir / "e.bin.sha256", plga::sha256_hex(bytes) + "\n");
+    return dir / "e.bin";
+  };
+  const auto header = [](std::uint32_t count, std::uint32_t dims) {
+    std::string b = "PLGAEMB1";
+    b.append(reinterpret_cast<const char*>(&count), 4);
+    b.append(reinterpret_cast<const char*>(&dims), 4);
+    return b;
+  };
+  REQUIRE_THROWS_WITH(Embeddings::load(forge("not an embeddings file at all")), Contains("no header"));
+  REQUIRE_THROWS_WITH(Embeddings::load(forge(header(1000000, 100) + "\x03" "cat")), Contains("word list is cut short"));
+  REQUIRE_THROWS_WITH(Embeddings::load(forge(header(1, 100) + "\x03" "cat" + std::string(12, '\0'))),
+                      Contains("the values do not fit 1 words of 100 numbers"));
+  REQUIRE_THROWS_WITH(Embeddings::load(forge(header(1, 0) + "\x03" "cat")), Contains("0 dimensions"));
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  REQUIRE_THROWS_WITH(Embeddings::load(forge(header(1, 1) + "\x03" "cat" + std::string(reinterpret_cast<const char*>(&nan), 4))),
+                      Contains("not a finite number"));
+  REQUIRE_THROWS_WITH(Embeddings::load(forge(header(2, 1) + "\x03" "cat\x03" "cat" + std::string(8, '\0'))),
+                      Contains("'cat' is listed twice"));
+}
+
+TEST_CASE("a damaged WordNet copy is refused with how to repair it, and the lexicon's checksum is known") {
+  const fs::path real = "/usr/share/wordnet";
+  const auto copy = [&](const std::string& name) {
+    const auto dir = plga::test::temp_dir("wordnet-" + name);
+    for (const char* f : {"data.noun", "data.adj", "index.noun", "index.adj"}) fs::copy_file(real / f, dir / f);
+    return dir;
+  };
+  const auto cut_after_half = [](const fs::path& file, bool at_line_end) {
+    const std::string text = plga::test::read_file(file);
+    const std::size_t half = text.find('\n', text.size() / 2) + (at_line_end ? 1 : 8);
+    plga::test::write_file(file, text.substr(0, half));
+  };
+  SECTION("a data file cut in half, mid-line or at a line's end") {
+    const auto dir = copy("cut");
+    cut_after_half(dir / "data.noun", false);
+    REQUIRE_THROWS_WITH(WordNet::load(dir), Contains("data.noun' does not end with a complete line") &&
+                                                Contains("apt-get install --reinstall wordnet-base"));
+    cut_after_half(dir / "data.noun", true);
+    REQUIRE_THROWS_WITH(WordNet::load(dir), Contains("data.noun' is damaged: a link leads to a synset the files do not hold"));
+  }
+  SECTION("an index file cut at a line's end") {
+    const auto dir = copy("index");
+    cut_after_half(dir / "index.adj", true);
+    REQUIRE_THROWS_WITH(WordNet::load(dir), Contains("index.adj' is damaged: it does not list"));
+  }
+  SECTION("garbage lines, or a line moved") {
+    const auto dir = copy("garbage");
+    std::string text = plga::test::read_file(dir / "data.adj");
+    const std::size_t line = text.find('\n', text.size() / 3) + 1;
+    plga::test::write_file(dir / "data.adj", text.substr(0, line) + "garbage\n" + text.substr(line));
+    REQUIRE_THROWS_WITH(WordNet::load(dir), Contains("data.adj' is damaged: no synset offset and word count in line 'garbage'"));
+    plga::test::write_file(dir / "data.adj", text.substr(0, line) + "0" + text.substr(line));
+    REQUIRE_THROWS_WITH(WordNet::load(dir), Contains("is not the line's position"));
+  }
+  SECTION("a missing file") {
+    const auto dir = copy("missing");
+    fs::remove(dir / "index.noun");
+    REQUIRE_THROWS_WITH(WordNet::load(dir), Contains("index.noun' is missing (install wordnet-base, or set PLGA_WORDNET)"));
+  }
+  REQUIRE(WordNet::standard().sha256().size() == 64);
+  REQUIRE(WordNet::standard().sha256() == WordNet::load(real).sha256());
 }
 
 TEST_CASE("the converter keeps the most frequent alphabetic words, unit length") {
