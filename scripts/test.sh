@@ -14,9 +14,13 @@ sanitize_dir=${SANITIZE_BUILD_DIR:-$root/build-sanitize}
 CC=clang CXX=clang++ BUILD_TYPE=RelWithDebInfo BUILD_DIR=$sanitize_dir "$root/scripts/build.sh" \
   -DPLGA_WERROR=ON -DPLGA_BUILD_TESTS=ON -DPLGA_BUILD_BENCH=OFF -DPLGA_SANITIZE=ON -DPLGA_FUZZ=ON \
   -DPLGA_FUZZ_SECONDS="${PLGA_FUZZ_SECONDS:-60}"
-# a sanitizer report fails the test it happens in; the Slurm test is about scheduling and ran above
+# A sanitizer report fails the test it happens in. Left out: the Slurm test (scheduling, ran above) and the
+# ten tests that train hundreds of policies (the 3-seed method comparisons, the quick and bounds gates, two
+# end-to-end runs; training is 13x slower under the sanitizers); their code
+# paths run in the smaller tests.
+heavy='^slurm_job_array$|oracle LM, 3 seeds|^bench/quick.yaml|^bench/bounds.yaml|^run: results do not depend|^run: a rerun after Ctrl-C'
 cd "$sanitize_dir"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 LSAN_OPTIONS=suppressions=$root/tests/sanitizer/lsan.supp \
 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-  ctest --output-on-failure -j"$(nproc)" -E '^slurm_job_array$'
+  ctest --output-on-failure -j"$(nproc)" -E "$heavy"
