@@ -35,7 +35,7 @@ plga_test(test_policy SOURCES policy/test_policy.cpp DEPS plga::policy)
 # scripts/test.sh installs them)
 add_test(NAME slurm_job_array COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/test_slurm.sh ${CMAKE_SOURCE_DIR}
          $<TARGET_FILE:plga-bench>)
-set_tests_properties(slurm_job_array PROPERTIES TIMEOUT 1800 ENVIRONMENT "LP_NUM_THREADS=0")
+set_tests_properties(slurm_job_array PROPERTIES TIMEOUT 1800 COST 10000 ENVIRONMENT "LP_NUM_THREADS=0")  # started first: the longest
 
 # libFuzzer targets, each run for PLGA_FUZZ_SECONDS over its seeds and committed regression cases
 if(PLGA_FUZZ)

@@ -122,7 +122,8 @@ fs::path scenario_path(const YamlView& v, const fs::path& base, const fs::path& 
       if (e.path().extension() == ".yaml") known.push_back(e.path().stem().string());
   std::sort(known.begin(), known.end());
   v.fail("scenario '" + text + "' is not known (no file " + path.string() + ")" + did_you_mean(closest_match(text, known)) +
-         "; allowed: " + join_allowed(known) + ", or a path ending in .yaml");
+         "; allowed: " + (known.empty() ? "none (scenario_dir " + scenario_dir.string() + " holds no .yaml file)" : join_allowed(known)) +
+         ", or a path ending in .yaml");
 }
 
 std::vector<std::string> participant_names() {

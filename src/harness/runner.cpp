@@ -200,7 +200,7 @@ void check_out_dir(const Experiment& x, const fs::path& out, const std::vector<W
   nlohmann::json before;
   if (fs::exists(saved)) {
     before = nlohmann::json::parse(read_text_file(saved, "experiment file"), nullptr, false);
-    if (before.is_discarded() || !before.contains("name"))
+    if (before.is_discarded() || !before.is_object() || !before.contains("name") || !before["name"].is_string())
       throw UserError(saved.string() + " is not an experiment file written by plga-bench; give another --out");
     if (before["name"] != x.name)
       throw UserError(out.string() + " holds results of experiment '" + before["name"].get<std::string>() + "', not '" +
@@ -210,7 +210,7 @@ void check_out_dir(const Experiment& x, const fs::path& out, const std::vector<W
   for (const WorkItem& item : all) {
     const nlohmann::json r = read_json_or_null(results_layout::record(out, item.id()));
     if (!r.is_object()) continue;  // rerun it
-    if (r.value("config_sha256", "") == config_sha256(x, item)) continue;
+    if (r.contains("config_sha256") && r["config_sha256"] == config_sha256(x, item)) continue;
     std::string fields;
     for (const char* key : {"lm", "human", "train", "policy", "abstraction"})
       if (before.contains(key) && before[key] != now[key]) fields += std::string(fields.empty() ? "" : ", ") + key;

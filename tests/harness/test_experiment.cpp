@@ -64,6 +64,12 @@ TEST_CASE("bad experiments are refused before any work, naming the field and wha
   CHECK_THAT(refusal("seeds: []\n" + kRuns), Contains("x.yaml:3:8: field 'seeds'") && Contains("the seed list is empty"));
   CHECK_THAT(refusal("seeds: 1\nruns:\n  - {scenarios: [rpie], methods: [plga]}\n"),
              Contains("scenario 'rpie' is not known") && Contains("did you mean 'ripe'") && Contains("favorite-food"));
+  {
+    const auto empty = plga::test::temp_dir("no-scenarios");
+    fs::create_directories(empty / "scenarios");
+    const auto x = plga::test::write_file(empty / "x.yaml", "name: x\nscenario_dir: scenarios\nseeds: 1\n" + kRuns);
+    CHECK_THROWS_WITH(load_experiment(x), Contains("allowed: none (scenario_dir " + (empty / "scenarios").string() + " holds no .yaml file), or a path"));
+  }
   CHECK_THAT(refusal("seeds: 1\nruns:\n  - {scenarios: [ripe], methods: [plgaa]}\n"),
              Contains("field 'runs[0].methods[0]'") && Contains("'plgaa'") && Contains("active-plga"));
   CHECK_THAT(refusal("seeds: 1\nlm: {backend: gpt}\n" + kRuns), Contains("field 'lm.backend'") && Contains("openai"));
