@@ -206,9 +206,13 @@ TEST_CASE("bad input: result directories that plga did not write are refused by 
 
   plga::test::write_file(dir / "merged" / "summary.json", R"({"experiment": "x", "cells": 3})");
   plga::test::write_file(dir / "ref.json", R"({"experiment": "x", "tolerance": 0.1, "cells": [{"scenario": "s"}]})");
-  const Run check = run("check " + (dir / "merged").string() + " --reference " + (dir / "ref.json").string());
+  const Run check = run("check " + (dir / "merged").string() + " --against " + (dir / "ref.json").string());
   one_line(check);
-  REQUIRE_THAT(check.output, Contains("check: "));
+  REQUIRE_THAT(check.output, Contains("check: " + (dir / "ref.json").string() + " or " + (dir / "merged" / "summary.json").string() +
+                                      " is not in the shape plga-bench writes"));
+  const Run device = run("check " + (dir / "merged").string() + " --against /dev/zero");
+  one_line(device);
+  REQUIRE_THAT(device.output, Contains("reference '/dev/zero' is not a regular file"));
 }
 
 TEST_CASE("bad input: damaged knowledge data is refused with how to repair it, never a smaller lexicon") {
