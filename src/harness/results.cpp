@@ -84,27 +84,92 @@ std::string first_difference(const json& a, const json& b) {
   return "";
 }
 
-// experiment.json, with the fields that name files and cells checked: a file not written by plga-bench run
-// (or edited) is refused here, before an id becomes a path
+// The fields aggregation and the report read, checked where a file is read: nlohmann's const operator[]
+// on a missing key is undefined behaviour, so a file plga did not write (or an edited one) is refused here.
+struct Shape {
+  const fs::path& file;
+  [[noreturn]] void refuse(const std::string& why) const {
+    throw UserError(file.string() + " is not a file written by plga-bench run: " + why);
+  }
+  const json& need(const json& j, const char* key, json::value_t type, const std::string& where = "") const {
+    const auto kind = [](json::value_t t) {
+      return t == json::value_t::number_unsigned || t == json::value_t::number_integer ? json::value_t::number_float : t;
+    };
+    if (!j.is_object() || !j.contains(key) || kind(j[key].type()) != kind(type))
+      refuse((where.empty() ? "" : where + " ") + "has no " + json(type).type_name() + " '" + key + "'");
+    return j[key];
+  }
+};
+
 json read_experiment(const fs::path& file) {
-  json e = read_json(file, "experiment");
-  const auto refuse = [&](const std::string& why) {
-    throw UserError(file.string() + " is not an experiment file written by plga-bench run: " + why);
-  };
-  if (!e.is_object()) refuse("it is not a JSON object");
-  for (const char* key : {"name", "items", "runs"})
-    if (!e.contains(key)) refuse(std::string("it has no '") + key + "'");
-  if (!e["items"].is_array() || !e["runs"].is_array()) refuse("'items' and 'runs' must be lists");
+  const json e = read_json(file, "experiment");
+  const Shape shape{file};
+  using T = json::value_t;
+  if (!e.is_object()) shape.refuse("it is not a JSON object");
+  shape.need(e, "name", T::string);
+  const json& items = shape.need(e, "items", T::array);
+  const json& runs = shape.need(e, "runs", T::array);
+  if (shape.need(e, "seeds", T::array).empty()) shape.refuse("its seed list is empty");
+  shape.need(shape.need(e, "abstraction", T::object), "epsilon", T::number_float, "abstraction");
+  for (const char* key : {"lm", "human"})
+    if (!e.contains(key)) shape.refuse(std::string("it has no '") + key + "'");
+  std::set<std::pair<std::string, std::string>> cells;
+  for (const auto& run : runs) {
+    const std::string scenario = shape.need(run, "scenario", T::string, "a run");
+    shape.need(run, "family", T::string, "run " + scenario);
+    shape.need(run, "personal", T::boolean, "run " + scenario);
+    shape.need(shape.need(shape.need(run, "effective", T::object, "run " + scenario), "counts", T::object, "run " + scenario),
+               "test_states", T::number_integer, "run " + scenario);
+    const json& people = shape.need(run, "participants", T::array, "run " + scenario);
+    if (run["personal"].get<bool>() && people.empty()) shape.refuse("personalised run " + scenario + " has no participants");
+    for (const auto& method : shape.need(run, "methods", T::array, "run " + scenario)) {
+      if (!method.is_string()) shape.refuse("run " + scenario + " has a method that is not a name");
+      cells.emplace(scenario, method.get<std::string>());
+    }
+  }
   std::set<std::string> ids;
-  for (const auto& item : e["items"]) {
-    if (!item.is_object() || !item.contains("id") || !item["id"].is_string()) refuse("an item has no id");
-    const std::string id = item["id"];
+  for (const auto& item : items) {
+    const std::string id = shape.need(item, "id", T::string, "an item");
     const bool safe = !id.empty() && id.size() <= 200 && id[0] != '.' &&
                       id.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") == std::string::npos;
-    if (!safe) refuse("item id '" + id.substr(0, 80) + "' is not a file name plga writes");
-    if (!ids.insert(id).second) refuse("item id '" + id + "' is listed twice");
+    if (!safe) shape.refuse("item id '" + id.substr(0, 80) + "' is not a file name plga writes");
+    if (!ids.insert(id).second) shape.refuse("item id '" + id + "' is listed twice");
+    const std::string scenario = shape.need(item, "scenario", T::string, "item " + id);
+    const std::string method = shape.need(item, "method", T::string, "item " + id);
+    shape.need(item, "seed", T::number_integer, "item " + id);
+    shape.need(item, "participant", T::string, "item " + id);
+    if (!cells.count({scenario, method})) shape.refuse("item " + id + " belongs to no run");
   }
   return e;
+}
+
+// a record and its timing, with the fields aggregation and the report read
+json read_record(const fs::path& file) {
+  const json r = read_json(file, "record");
+  const Shape shape{file};
+  using T = json::value_t;
+  if (!r.is_object()) shape.refuse("it is not a JSON object");
+  for (const char* key : {"abstraction", "lm", "constants"})
+    if (r.contains(key) && !r[key].is_object()) shape.refuse(std::string("its '") + key + "' is not an object");
+  if (r.contains("abstraction") && r["abstraction"].contains("inference") && r["abstraction"]["inference"].is_object())
+    shape.need(r["abstraction"]["inference"], "entropy_bits", T::number_float, "abstraction.inference");
+  if (r.contains("constants")) {
+    shape.need(r, "scenario", T::string);
+    for (const auto& name : shape.need(r, "constant_order", T::array)) {
+      if (!name.is_string()) shape.refuse("a constant policy is not named");
+      shape.need(shape.need(r["constants"], name.get<std::string>().c_str(), T::object, "constants"), "success_rate", T::number_float,
+                 "constant " + name.get<std::string>());
+    }
+  }
+  return r;
+}
+
+json read_timing(const fs::path& file) {
+  const json t = read_json(file, "timing");
+  const Shape shape{file};
+  shape.need(t, "build", json::value_t::object);
+  shape.need(t, "seconds", json::value_t::object);
+  return t;
 }
 
 // a field missing or of the wrong type in a file plga wrote: the file was edited or is not ours
@@ -129,9 +194,9 @@ Aggregate aggregate_unchecked(const fs::path& out) {
       missing.push_back(id);
       continue;
     }
-    a.records.push_back(read_json(record, "record"));
+    a.records.push_back(read_record(record));
     const fs::path timing = results_layout::timing(out, id);
-    a.timings.push_back(fs::exists(timing) ? read_json(timing, "timing") : nlohmann::json(nullptr));
+    a.timings.push_back(fs::exists(timing) ? read_timing(timing) : nlohmann::json(nullptr));
   }
   if (!missing.empty())
     throw UserError(out.string() + " is missing " + std::to_string(missing.size()) + " of " +
@@ -344,7 +409,7 @@ std::size_t merge_unchecked(const std::vector<fs::path>& inputs, const fs::path&
     for (const fs::path& in : inputs) {
       const fs::path record = results_layout::record(in, id);
       if (!fs::exists(record)) continue;
-      nlohmann::json r = read_json(record, "record");
+      nlohmann::json r = read_record(record);
       if (chosen && r != *chosen)
         throw UserError("merge: " + id + " has two different records (" + record.string() + " and another input); rerun that item in one place");
       if (!chosen) {
@@ -352,7 +417,7 @@ std::size_t merge_unchecked(const std::vector<fs::path>& inputs, const fs::path&
         if (fs::equivalent(in, out)) continue;
         write_json_atomic(results_layout::record(out, id), r);
         if (fs::exists(results_layout::timing(in, id)))
-          write_json_atomic(results_layout::timing(out, id), read_json(results_layout::timing(in, id), "timing"));
+          write_json_atomic(results_layout::timing(out, id), read_timing(results_layout::timing(in, id)));
         for (const char* what : {"obs", "input", "action"})
           if (fs::exists(results_layout::image(in, id, what)))
             fs::copy_file(results_layout::image(in, id, what), results_layout::image(out, id, what), fs::copy_options::overwrite_existing);

@@ -183,25 +183,39 @@ TEST_CASE("bad input: result directories that plga did not write are refused by 
   struct Case {
     std::string experiment, message;
   };
+  // a well-formed head, to which each case adds its items and runs
+  const std::string head = R"({"name": "x", "seeds": [0], "abstraction": {"epsilon": 1}, "lm": {}, "human": "simulated", )";
+  const std::string a_run = R"({"scenario": "s", "family": "pick", "personal": false, "participants": [], "methods": ["plga"], )"
+                          R"("effective": {"counts": {"test_states": 5}}})";
+  const std::string item = R"({"id": "s.plga.s0", "scenario": "s", "method": "plga", "seed": 0, "participant": ""})";
   for (const Case& c : std::vector<Case>{
            {"{truncated", "is not valid JSON (experiment)"},
-           {"[]", "is not an experiment file written by plga-bench run: it is not a JSON object"},
-           {R"({"name": "x", "runs": []})", "it has no 'items'"},
-           {R"({"name": "x", "items": {}, "runs": []})", "'items' and 'runs' must be lists"},
-           {R"({"name": "x", "items": [{"id": "../../escape"}], "runs": []})", "item id '../../escape' is not a file name plga writes"},
-           {R"({"name": "x", "items": [{"id": "a"}, {"id": "a"}], "runs": []})", "item id 'a' is listed twice"},
+           {"[]", "is not a file written by plga-bench run: it is not a JSON object"},
+           {R"({"name": "x", "runs": []})", "has no array 'items'"},
+           {R"({"name": "x", "items": {}, "runs": []})", "has no array 'items'"},
+           {head + R"("items": [], "runs": [{"scenario": "s"}]})", "run s has no string 'family'"},
+           {head + R"("items": [], "runs": [{"scenario": 3}]})", "a run has no string 'scenario'"},
+           {head + R"("items": [{"id": "../../escape"}], "runs": []})", "item id '../../escape' is not a file name plga writes"},
+           {head + R"("items": [)" + item + ", " + item + "], \"runs\": [" + a_run + "]}", "item id 's.plga.s0' is listed twice"},
+           {head + R"("items": [)" + item + R"(], "runs": []})", "item s.plga.s0 belongs to no run"},
+           {R"({"name": "x", "seeds": [], "abstraction": {"epsilon": 1}, "items": [], "runs": []})", "its seed list is empty"},
        }) {
+    INFO(c.experiment);
     const Run r = run("merge " + shard("bad", c.experiment) + out);
     one_line(r);
     REQUIRE_THAT(r.output, Contains(c.message));
   }
-  // well-formed at the top, wrong types further down: the aggregation names the directory
-  const std::string forged = shard("forged", R"({"name": "x", "items": [{"id": "a.b", "scenario": "s", "method": 3}], "runs": [{"scenario": 3}]})");
-  plga::test::write_file(dir / "forged" / "items" / "a.b.json", "{}");
+  // a record whose head is right and whose tests are of the wrong type: the aggregation names the directory
+  const std::string forged = shard("forged", head + R"("items": [)" + item + "], \"runs\": [" + a_run + "]}");
+  plga::test::write_file(dir / "forged" / "items" / "s.plga.s0.json", R"({"success_rate": 1, "tests": "all passed"})");
   const Run r = run("merge " + forged + out);
   one_line(r);
   REQUIRE_THAT(r.output, Contains("a file in " + (dir / "merged").string() + " does not have the fields plga-bench writes") &&
                              Contains("rerun the experiment there"));
+  plga::test::write_file(dir / "forged" / "items" / "s.plga.s0.json", R"({"constants": {"straight": {}}, "scenario": "s", "constant_order": ["straight"]})");
+  const Run constants = run("merge " + forged + out);
+  one_line(constants);
+  REQUIRE_THAT(constants.output, Contains("s.plga.s0.json is not a file written by plga-bench run: constant straight has no number 'success_rate'"));
   REQUIRE_FALSE(fs::exists(dir / "escape"));
 
   plga::test::write_file(dir / "merged" / "summary.json", R"({"experiment": "x", "cells": 3})");
