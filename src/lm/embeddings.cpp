@@ -125,7 +125,7 @@ std::size_t convert_wink_embeddings(const std::filesystem::path& json, const std
 Embeddings Embeddings::load(const std::filesystem::path& file) {
   const std::string rebuild = " (run scripts/build.sh, which runs `plga-bench data prepare`)";
   if (!std::filesystem::exists(file)) throw UserError("embeddings '" + file.string() + "' are missing" + rebuild);
-  const std::string bytes = read_text_file(file, "embeddings", std::uintmax_t(1) << 30);
+  const std::string bytes = read_text_file(file, "embeddings");
   const std::string sum = std::filesystem::exists(file.string() + ".sha256")
                               ? read_text_file(file.string() + ".sha256", "embeddings checksum", 4096)
                               : std::string();

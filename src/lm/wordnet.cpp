@@ -87,14 +87,14 @@ WordNet WordNet::load(const std::filesystem::path& dir) {
     std::uint32_t id;
     std::vector<std::pair<char, Key>> links;  // '@' hypernym, '&' similar, '!' antonym, '=' attribute
     std::string_view line;                    // for the message when a link leads nowhere
-    std::filesystem::path file;
   };
+  const auto data_file = [&](Pos pos) { return dir / (pos == Pos::noun ? "data.noun" : "data.adj"); };
   std::string texts[2];
   std::string all_bytes;  // the four files, for the checksum
   std::vector<Pending> pending;
 
   for (const auto pos : {Pos::noun, Pos::adjective}) {
-    const auto file = dir / (pos == Pos::noun ? "data.noun" : "data.adj");
+    const auto file = data_file(pos);
     std::string& text = texts[pos == Pos::adjective];
     text = read_all(file);
     all_bytes += text;
@@ -116,7 +116,7 @@ WordNet WordNet::load(const std::filesystem::path& dir) {
       }
       const auto pointers = fields.number();
       if (!pointers) malformed(file, line, "no pointer count");
-      Pending p{static_cast<std::uint32_t>(wn.synsets_.size()), {}, line, file};
+      Pending p{static_cast<std::uint32_t>(wn.synsets_.size()), {}, line};
       for (std::uint32_t i = 0; i < *pointers; ++i) {
         const std::string_view symbol = fields.next();
         const auto target = fields.number();
@@ -140,7 +140,7 @@ WordNet WordNet::load(const std::filesystem::path& dir) {
     for (const auto& [symbol, key] : p.links) {
       const auto it = id_of.find(key);
       // every link of WordNet leads to a synset: one that leads nowhere means lines are missing
-      if (it == id_of.end()) malformed(p.file, p.line, "a link leads to a synset the files do not hold");
+      if (it == id_of.end()) malformed(data_file(wn.synsets_[p.id].pos), p.line, "a link leads to a synset the files do not hold");
       Synset& s = wn.synsets_[p.id];
       (symbol == '@' ? s.hypernyms : symbol == '&' ? s.similar : symbol == '!' ? s.antonyms : s.attributes)
           .push_back(it->second);

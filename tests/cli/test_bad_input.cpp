@@ -17,8 +17,7 @@ namespace fs = std::filesystem;
 namespace {
 
 using Run = plga::test::CliRun;
-
-Run run(const std::string& args, const std::string& env = "") { return plga::test::run_cli(args, env); }
+using plga::test::run_cli;
 
 std::string ripe() { return plga::test::ripe_yaml().string(); }
 
@@ -36,13 +35,13 @@ void one_line(const Run& r) {
 TEST_CASE("bad input: scenario files, flags and numbers end with one clear line and exit status 2") {
   const auto dir = plga::test::temp_dir("bad");
   SECTION("missing scenario file") {
-    const Run r = run("demos /nonexistent.yaml --out " + (dir / "o").string());
+    const Run r = run_cli("demos /nonexistent.yaml --out " + (dir / "o").string());
     one_line(r);
     REQUIRE_THAT(r.output, Contains("YAML file '/nonexistent.yaml' cannot be read"));
   }
   SECTION("malformed YAML") {
     plga::test::write_file(dir / "broken.yaml", "name: ripe\nfamily: [pick\n");
-    const Run r = run("render " + (dir / "broken.yaml").string() + " --out " + (dir / "o").string());
+    const Run r = run_cli("render " + (dir / "broken.yaml").string() + " --out " + (dir / "o").string());
     one_line(r);
     REQUIRE_THAT(r.output, Contains("broken.yaml:") && Contains("malformed YAML"));
   }
@@ -50,7 +49,7 @@ TEST_CASE("bad input: scenario files, flags and numbers end with one clear line 
     std::string text = plga::test::read_file(plga::test::ripe_yaml());
     text.replace(text.find("texture: green,"), 15, "texture: grene,");
     plga::test::write_file(dir / "typo.yaml", text);
-    const Run r = run("demos " + (dir / "typo.yaml").string() + " --out " + (dir / "typo-out").string());
+    const Run r = run_cli("demos " + (dir / "typo.yaml").string() + " --out " + (dir / "typo-out").string());
     one_line(r);
     REQUIRE_THAT(r.output, Contains("typo.yaml:21:") && Contains("texture 'grene' is not in the catalog") &&
                                Contains("did you mean 'green'?"));
@@ -60,45 +59,45 @@ TEST_CASE("bad input: scenario files, flags and numbers end with one clear line 
     std::string text = plga::test::read_file(plga::test::ripe_yaml());
     text.replace(text.find("slots: [3, 4]}"), 14, "slots: [5]}");
     plga::test::write_file(dir / "crowded.yaml", text);
-    const Run r = run("demos " + (dir / "crowded.yaml").string() + " --out " + (dir / "o").string());
+    const Run r = run_cli("demos " + (dir / "crowded.yaml").string() + " --out " + (dir / "o").string());
     one_line(r);
     REQUIRE_THAT(r.output, Contains("impossible layout"));
   }
   SECTION("unwritable output directory") {
     plga::test::write_file(dir / "a-file", "x");
-    const Run r = run("demos " + ripe() + " --out " + (dir / "a-file" / "sub").string());
+    const Run r = run_cli("demos " + ripe() + " --out " + (dir / "a-file" / "sub").string());
     one_line(r);
     REQUIRE_THAT(r.output, Contains("output directory '" + (dir / "a-file" / "sub").string() + "' cannot be created"));
   }
   SECTION("unknown option and bad seed") {
-    const Run r = run("render " + ripe() + " --sed 3 --out " + (dir / "o").string());
+    const Run r = run_cli("render " + ripe() + " --sed 3 --out " + (dir / "o").string());
     one_line(r);
     REQUIRE_THAT(r.output, Contains("unknown option --sed (did you mean --seed?)"));
-    const Run s = run("render " + ripe() + " --seed -1 --out " + (dir / "o").string());
+    const Run s = run_cli("render " + ripe() + " --seed -1 --out " + (dir / "o").string());
     one_line(s);
     REQUIRE_THAT(s.output, Contains("--seed must be a non-negative integer, got '-1'"));
   }
   SECTION("unknown command") {
-    const Run r = run("juggle");
+    const Run r = run_cli("juggle");
     one_line(r);
     REQUIRE_THAT(r.output, Contains("unknown command 'juggle'"));
   }
   SECTION("numbers parsed whole and bounded where they enter, with one set of bounds") {
-    const Run retries = run("lm ask --backend openai --base-url http://127.0.0.1:9/v1 --retries 99999999999 --user hi");
+    const Run retries = run_cli("lm ask --backend openai --base-url http://127.0.0.1:9/v1 --retries 99999999999 --user hi");
     one_line(retries);
     REQUIRE_THAT(retries.output, Contains("--retries must be in 0..100, got 99999999999"));
-    const Run timeout = run("lm ask --backend openai --base-url http://127.0.0.1:9/v1 --timeout 1e9 --user hi");
+    const Run timeout = run_cli("lm ask --backend openai --base-url http://127.0.0.1:9/v1 --timeout 1e9 --user hi");
     one_line(timeout);
     REQUIRE_THAT(timeout.output, Contains("--timeout must be a number of seconds in (0, 3600], got '1e9'"));
     for (const std::string bad : {"0.2abc", "nan", "-0.1", "2"}) {
-      const Run t = run("check " + dir.string() + " --write-reference " + (dir / "ref.json").string() + " --tolerance " + bad);
+      const Run t = run_cli("check " + dir.string() + " --write-reference " + (dir / "ref.json").string() + " --tolerance " + bad);
       one_line(t);
       REQUIRE_THAT(t.output, Contains("--tolerance must be a number in [0, 1], got '" + bad + "'"));
     }
     REQUIRE_FALSE(fs::exists(dir / "ref.json"));
     const auto x = plga::test::write_file(dir / "huge.yaml", "name: huge\nscenario_dir: " + (plga::test::source_dir() / "scenarios").string() +
                                                                 "\nseeds: 1\ntrain: {batch: 2147483647}\nruns:\n  - {scenarios: [ripe], methods: [lga]}\n");
-    const Run batch = run("run " + x.string() + " --out " + (dir / "huge-out").string());
+    const Run batch = run_cli("run " + x.string() + " --out " + (dir / "huge-out").string());
     one_line(batch);
     REQUIRE_THAT(batch.output, Contains("huge.yaml:4:8: field 'train'") && Contains("'batch' must be in 1..4096, got 2147483647"));
   }
@@ -110,24 +109,24 @@ TEST_CASE("bad input: what is not a regular, bounded UTF-8 file is refused befor
   const std::string out = " --out " + (dir / "o").string();
   SECTION("a directory given as a file") {
     fs::create_directories(dir / "scenario.yaml");
-    const Run r = run("demos " + (dir / "scenario.yaml").string() + out);
+    const Run r = run_cli("demos " + (dir / "scenario.yaml").string() + out);
     one_line(r);
     REQUIRE_THAT(r.output, Contains("YAML file '" + (dir / "scenario.yaml").string() + "' is a directory; give a file"));
   }
   SECTION("a device that never ends, and a FIFO nobody writes to") {
     for (const std::string device : {"/dev/zero", "/dev/null"}) {
-      const Run r = run("scenarios " + device + out);
+      const Run r = run_cli("scenarios " + device + out);
       one_line(r);
       REQUIRE_THAT(r.output, Contains("YAML file '" + device + "' is not a regular file"));
     }
     REQUIRE(::mkfifo((dir / "fifo.yaml").c_str(), 0600) == 0);
-    const Run f = run("render " + (dir / "fifo.yaml").string() + out);
+    const Run f = run_cli("render " + (dir / "fifo.yaml").string() + out);
     one_line(f);
     REQUIRE_THAT(f.output, Contains("fifo.yaml' is not a regular file (a device, FIFO or socket)"));
   }
   SECTION("a file far larger than any scenario") {
     const auto big = plga::test::write_file(dir / "big.yaml", "name: big\n# " + std::string(2 << 20, 'x') + "\n");
-    const Run r = run("scenarios " + big.string() + out);
+    const Run r = run_cli("scenarios " + big.string() + out);
     one_line(r);
     REQUIRE_THAT(r.output, Contains("big.yaml' is 2097165 bytes; at most 1048576 are allowed"));
   }
@@ -135,10 +134,10 @@ TEST_CASE("bad input: what is not a regular, bounded UTF-8 file is refused befor
     std::string text = plga::test::read_file(plga::test::ripe_yaml());
     text.replace(text.find("command: bring me a tomato"), 26, "command: bring me a tom\xC3" "(ato");
     plga::test::write_file(dir / "latin.yaml", text);
-    const Run r = run("demos " + (dir / "latin.yaml").string() + out);
+    const Run r = run_cli("demos " + (dir / "latin.yaml").string() + out);
     one_line(r);
     REQUIRE_THAT(r.output, Contains("latin.yaml:8:24: byte 0xC3 is not UTF-8; YAML files must be UTF-8 text"));
-    const Run flag = run("lm ask --backend oracle --user 'caf\xE9'");
+    const Run flag = run_cli("lm ask --backend oracle --user 'caf\xE9'");
     one_line(flag);
     REQUIRE_THAT(flag.output, Contains("lm ask: argument 4 is not UTF-8 text"));
   }
@@ -146,7 +145,7 @@ TEST_CASE("bad input: what is not a regular, bounded UTF-8 file is refused befor
     std::string text = plga::test::read_file(plga::test::ripe_yaml());
     text.replace(text.find("name: ripe"), 10, "name: ../../escape");
     plga::test::write_file(dir / "escape.yaml", text);
-    const Run r = run("demos " + (dir / "escape.yaml").string() + out);
+    const Run r = run_cli("demos " + (dir / "escape.yaml").string() + out);
     one_line(r);
     REQUIRE_THAT(r.output, Contains("field 'name': '../../escape' is no name"));
     REQUIRE_FALSE(fs::exists(dir / "o"));
@@ -167,7 +166,7 @@ TEST_CASE("bad input: a scenario whose slots allow too many layouts is refused a
                             "relevant: {types: [tomato], textures: [red]}\nlanguage_relevant: {types: [tomato], textures: all}\n"
                             "settings: {workspace: {locations: [" + locations + "]}}\n"
                             "train:\n  - context: one\n    objects:\n" + objects + "test:\n  - context: one\n    objects:\n" + objects);
-  const Run r = run("scenarios " + file.string() + " --out " + (dir / "o").string());
+  const Run r = run_cli("scenarios " + file.string() + " --out " + (dir / "o").string());
   one_line(r);
   REQUIRE_THAT(r.output, Contains("crowded.yaml:9:5: field 'train[0]': context 'one': the objects' slots allow more than 100000 layouts"));
 }
@@ -201,30 +200,30 @@ TEST_CASE("bad input: result directories that plga did not write are refused by 
            {R"({"name": "x", "seeds": [], "abstraction": {"epsilon": 1}, "items": [], "runs": []})", "its seed list is empty"},
        }) {
     INFO(c.experiment);
-    const Run r = run("merge " + shard("bad", c.experiment) + out);
+    const Run r = run_cli("merge " + shard("bad", c.experiment) + out);
     one_line(r);
     REQUIRE_THAT(r.output, Contains(c.message));
   }
   // a record whose head is right and whose tests are of the wrong type: the aggregation names the directory
   const std::string forged = shard("forged", head + R"("items": [)" + item + "], \"runs\": [" + a_run + "]}");
   plga::test::write_file(dir / "forged" / "items" / "s.plga.s0.json", R"({"success_rate": 1, "tests": "all passed"})");
-  const Run r = run("merge " + forged + out);
+  const Run r = run_cli("merge " + forged + out);
   one_line(r);
   REQUIRE_THAT(r.output, Contains("a file in " + (dir / "merged").string() + " does not have the fields plga-bench writes") &&
                              Contains("rerun the experiment there"));
   plga::test::write_file(dir / "forged" / "items" / "s.plga.s0.json", R"({"constants": {"straight": {}}, "scenario": "s", "constant_order": ["straight"]})");
-  const Run constants = run("merge " + forged + out);
+  const Run constants = run_cli("merge " + forged + out);
   one_line(constants);
   REQUIRE_THAT(constants.output, Contains("s.plga.s0.json is not a file written by plga-bench run: constant straight has no number 'success_rate'"));
   REQUIRE_FALSE(fs::exists(dir / "escape"));
 
   plga::test::write_file(dir / "merged" / "summary.json", R"({"experiment": "x", "cells": 3})");
   plga::test::write_file(dir / "ref.json", R"({"experiment": "x", "tolerance": 0.1, "cells": [{"scenario": "s"}]})");
-  const Run check = run("check " + (dir / "merged").string() + " --against " + (dir / "ref.json").string());
+  const Run check = run_cli("check " + (dir / "merged").string() + " --against " + (dir / "ref.json").string());
   one_line(check);
   REQUIRE_THAT(check.output, Contains("check: " + (dir / "ref.json").string() + " or " + (dir / "merged" / "summary.json").string() +
                                       " is not in the shape plga-bench writes"));
-  const Run device = run("check " + (dir / "merged").string() + " --against /dev/zero");
+  const Run device = run_cli("check " + (dir / "merged").string() + " --against /dev/zero");
   one_line(device);
   REQUIRE_THAT(device.output, Contains("reference '/dev/zero' is not a regular file"));
 }
@@ -235,7 +234,7 @@ TEST_CASE("bad input: damaged knowledge data is refused with how to repair it, n
     for (const char* f : {"data.noun", "data.adj", "index.noun", "index.adj"}) fs::copy_file(fs::path("/usr/share/wordnet") / f, dir / f);
     const std::string text = plga::test::read_file(dir / "data.noun");
     plga::test::write_file(dir / "data.noun", text.substr(0, text.find('\n', text.size() / 2) + 1));
-    const Run r = run("lm eval " + ripe(), "PLGA_WORDNET=" + dir.string());
+    const Run r = run_cli("lm eval " + ripe(), "PLGA_WORDNET=" + dir.string());
     one_line(r);
     REQUIRE_THAT(r.output, Contains("WordNet file '" + (dir / "data.noun").string() + "' is damaged") &&
                                Contains("apt-get install --reinstall wordnet-base"));
@@ -244,7 +243,7 @@ TEST_CASE("bad input: damaged knowledge data is refused with how to repair it, n
     const std::string forged = std::string("PLGAEMB1") + std::string("\xff\xff\xff\x00\x64\x00\x00\x00", 8) + "\x03" "cat";
     plga::test::write_file(dir / "glove-100d.bin", forged);
     plga::test::write_file(dir / "glove-100d.bin.sha256", plga::sha256_hex(forged) + "\n");
-    const Run r = run("lm eval " + ripe(), "PLGA_DATA=" + dir.string());
+    const Run r = run_cli("lm eval " + ripe(), "PLGA_DATA=" + dir.string());
     one_line(r);
     REQUIRE_THAT(r.output, Contains("are not a plga embeddings file: the word list is cut short") &&
                                Contains("plga-bench data prepare"));
