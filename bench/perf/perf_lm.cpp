@@ -44,6 +44,21 @@ void BM_OfflinePreferenceAnswer(benchmark::State& state) {
 }
 BENCHMARK(BM_OfflinePreferenceAnswer);
 
+// the same question to a model that has seen nothing yet: every profile built from WordNet (a sweep item
+// asks its questions once each, so this is the cost it pays)
+void BM_OfflinePreferenceAnswerCold(benchmark::State& state) {
+  const auto request = plga::lm::PromptTemplates::standard().preference_request(
+      {"sweep the food into the sink", {"metal sink (middle right)"}, {"metal knife (middle centre)", "pink letter G (far right)", "red pepper (near left)"},
+       {"blue block (middle centre)", "purple triangle (near centre)", "red pepper (middle left)"}});
+  model();
+  for (auto _ : state) {
+    plga::lm::OfflineModel fresh(plga::lm::WordNet::standard(), plga::lm::Embeddings::standard());
+    benchmark::DoNotOptimize(fresh.complete(request));
+  }
+  state.counters["answers/s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_OfflinePreferenceAnswerCold)->Unit(benchmark::kMicrosecond);
+
 void BM_OfflineLoadKnowledge(benchmark::State& state) {
   for (auto _ : state) {
     auto wn = plga::lm::WordNet::load("/usr/share/wordnet");

@@ -1,5 +1,9 @@
 #include "abstraction/methods.hpp"
 
+#include <algorithm>
+#include <iterator>
+#include <set>
+
 #include "core/error.hpp"
 
 namespace plga::abstraction {
@@ -28,6 +32,38 @@ void require_answers(const Relevance& r, const char* what) {
 }
 }  // namespace
 
+std::vector<DeltaPair> ordered_delta_pairs(const std::vector<DemoView>& demos, const RelevantFeatures& lga, double kappa) {
+  std::vector<Action> actions;
+  std::vector<FeatureSet> abstractions;
+  std::vector<std::optional<PlanarPose>> anchors;  // the centroid of the things the LGA abstraction keeps
+  for (const auto& d : demos) {
+    actions.push_back(d.action);
+    abstractions.push_back(keep(d.features, lga));
+    PlanarPose sum{0.0, 0.0, 0.0};
+    int kept = 0;
+    for (const auto& [feature, pose] : d.things)
+      if (lga.matches(feature.type, feature.texture)) sum.x += pose.x, sum.y += pose.y, ++kept;
+    anchors.push_back(kept ? std::optional<PlanarPose>(PlanarPose{sum.x / kept, sum.y / kept, 0.0}) : std::nullopt);
+  }
+  std::vector<DeltaPair> pairs = delta_pairs(actions, abstractions, kappa);
+  order_by_unexplained(pairs, actions, anchors);
+  // the pair whose scenes differ most in the kinds of things they show, then in things, of those the
+  // language explains least: a difference the language cannot explain is where the scenes differ
+  auto differ = [&](const DeltaPair& p) {
+    const auto& a = demos[std::size_t(p.a)].features;
+    const auto& b = demos[std::size_t(p.b)].features;
+    FeatureSet diff;
+    std::set_symmetric_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(diff));
+    std::set<std::string> ta, tb, kinds;
+    for (const auto& f : a) ta.insert(f.type);
+    for (const auto& f : b) tb.insert(f.type);
+    std::set_symmetric_difference(ta.begin(), ta.end(), tb.begin(), tb.end(), std::inserter(kinds, kinds.end()));
+    return std::pair(kinds.size(), diff.size());
+  };
+  std::stable_sort(pairs.begin(), pairs.end(), [&](const DeltaPair& l, const DeltaPair& q) { return differ(l) > differ(q); });
+  return pairs;
+}
+
 AbstractionRecord abstract(Method method, const std::string& command, const std::vector<DemoView>& demos,
                            const std::vector<std::string>& types, const std::vector<std::string>& textures,
                            lm::LanguageModel& model, Human* human, const Catalog& catalog,
@@ -48,13 +84,7 @@ AbstractionRecord abstract(Method method, const std::string& command, const std:
   r.relevant = r.lga->features;
   if (method == Method::lga) return r;
 
-  std::vector<Action> actions;
-  std::vector<FeatureSet> abstractions;
-  for (const auto& d : demos) {
-    actions.push_back(d.action);
-    abstractions.push_back(keep(d.features, r.lga->features));
-  }
-  r.pairs = delta_pairs(actions, abstractions, settings.kappa);
+  r.pairs = ordered_delta_pairs(demos, r.lga->features, settings.kappa);
   if (r.pairs.empty()) {
     r.note = "no Delta pair (no two demonstrations more than kappa apart with equal LGA abstractions): PLGA falls back to LGA";
     return r;

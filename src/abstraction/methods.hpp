@@ -41,6 +41,7 @@ struct DemoView {
   Action action;
   FeatureSet features;               ///< caption features
   std::vector<std::string> phrases;  ///< caption phrases for the preference query
+  std::vector<std::pair<Feature, PlanarPose>> things;  ///< where each thing lies (choosing the Delta pair)
 };
 
 struct AbstractionSettings {
@@ -61,6 +62,11 @@ struct AbstractionRecord {
   std::optional<Relevance> lga, plga;
   RelevantFeatures relevant;  ///< the features the mask keeps (unused by gcbc)
 };
+
+/// Every Delta pair of the demonstrations under the LGA abstraction `lga`, the one PLGA queries first: the
+/// pair whose scenes differ most in the kinds of things they show, then in things, then in the part of the
+/// trajectory difference the language-relevant things do not explain (`order_by_unexplained`).
+std::vector<DeltaPair> ordered_delta_pairs(const std::vector<DemoView>& demos, const RelevantFeatures& lga, double kappa);
 
 AbstractionRecord abstract(Method method, const std::string& command, const std::vector<DemoView>& demos,
                            const std::vector<std::string>& types, const std::vector<std::string>& textures,

@@ -18,6 +18,18 @@ std::vector<DeltaPair> delta_pairs(const std::vector<Action>& actions, const std
   return out;
 }
 
+void order_by_unexplained(std::vector<DeltaPair>& pairs, const std::vector<Action>& actions,
+                          const std::vector<std::optional<PlanarPose>>& anchors) {
+  auto relative = [&](int i) {
+    Action a = actions[static_cast<std::size_t>(i)];
+    if (const auto& c = anchors[static_cast<std::size_t>(i)])
+      for (auto& w : a.waypoints) w.x -= c->x, w.y -= c->y;
+    return a;
+  };
+  for (auto& p : pairs) p.unexplained = action_distance(relative(p.a), relative(p.b));
+  std::stable_sort(pairs.begin(), pairs.end(), [](const DeltaPair& l, const DeltaPair& r) { return l.unexplained > r.unexplained; });
+}
+
 Inference infer_preference(lm::LanguageModel& model, const lm::PromptTemplates& prompts, const std::string& command,
                            std::vector<std::string> scene1, std::vector<std::string> scene2) {
   Inference out;
@@ -44,7 +56,9 @@ Inference infer_preference(lm::LanguageModel& model, const lm::PromptTemplates& 
   return out;
 }
 
-nlohmann::json to_json(const DeltaPair& p) { return {{"a", p.a}, {"b", p.b}, {"distance", p.distance}}; }
+nlohmann::json to_json(const DeltaPair& p) {
+  return {{"a", p.a}, {"b", p.b}, {"distance", p.distance}, {"unexplained", p.unexplained}};
+}
 
 nlohmann::json to_json(const Inference& inf) {
   nlohmann::json hypotheses = nlohmann::json::array();

@@ -17,12 +17,22 @@ namespace plga::abstraction {
 struct DeltaPair {
   int a = 0, b = 0;       ///< demonstration indices, a < b
   double distance = 0.0;  ///< action distance, m
+  double unexplained = 0.0;  ///< action distance relative to where the language-relevant things lie, m
 };
 
 /// Every pair (a < b) of demonstrations more than `kappa` apart whose language-only abstractions are equal,
 /// in (a, b) order. `abstractions[i]` belongs to `actions[i]`.
 std::vector<DeltaPair> delta_pairs(const std::vector<Action>& actions, const std::vector<FeatureSet>& abstractions,
                                    double kappa);
+
+/// Order Delta pairs by the part of their difference the language-relevant things do not explain: each
+/// demonstration's waypoints taken relative to the centroid of the things its language-only abstraction
+/// keeps (`anchors[i]`, none when it keeps nothing). With layouts that vary, two demonstrations of one
+/// context differ because the things lie elsewhere; two that differ by the hidden preference (a detour
+/// against a straight sweep, the near tomato against the far one) differ relative to them too. Stable:
+/// equal pairs keep their (a, b) order.
+void order_by_unexplained(std::vector<DeltaPair>& pairs, const std::vector<Action>& actions,
+                          const std::vector<std::optional<PlanarPose>>& anchors);
 
 struct Inference {
   lm::PreferenceQuery query;

@@ -9,8 +9,9 @@
 #include "cli/lm_backends.hpp"
 #include "core/error.hpp"
 #include "core/io.hpp"
-#include "abstraction/preference.hpp"
+#include "abstraction/methods.hpp"
 #include "envs/demos.hpp"
+#include "envs/registry.hpp"
 #include "harness/observe.hpp"
 #include "lm/ask.hpp"
 #include "lm/prompts.hpp"
@@ -28,27 +29,14 @@ struct Counts {
     return p + r > 0 ? 2 * p * r / (p + r) : 0.0;
   }
   bool asked() const { return tp + fp + fn + tn > 0; }
+  /// every answer right: the mask is exactly the ground truth's relevant set
+  bool exact() const { return asked() && fp == 0 && fn == 0; }
   /// null when nothing was asked: a failed preference query must not look like a perfect score
   nlohmann::json json() const {
-    if (!asked()) return {{"tp", 0}, {"fp", 0}, {"fn", 0}, {"tn", 0}, {"precision", nullptr}, {"recall", nullptr}, {"f1", nullptr}};
-    return {{"tp", tp}, {"fp", fp}, {"fn", fn}, {"tn", tn}, {"precision", precision()}, {"recall", recall()}, {"f1", f1()}};
+    if (!asked()) return {{"tp", 0}, {"fp", 0}, {"fn", 0}, {"tn", 0}, {"precision", nullptr}, {"recall", nullptr}, {"f1", nullptr}, {"exact", false}};
+    return {{"tp", tp}, {"fp", fp}, {"fn", fn}, {"tn", tn}, {"precision", precision()}, {"recall", recall()}, {"f1", f1()}, {"exact", exact()}};
   }
 };
-
-// the types and textures a scenario's scenes can hold: the candidates the abstraction is asked about
-std::pair<std::vector<std::string>, std::vector<std::string>> candidates_of(const Scenario& s) {
-  std::vector<std::string> types, textures;
-  auto add = [](std::vector<std::string>& v, const std::string& x) {
-    if (std::find(v.begin(), v.end(), x) == v.end()) v.push_back(x);
-  };
-  for (const auto* split : {&s.train, &s.test})
-    for (const auto& c : *split)
-      for (const auto& rule : c.objects) {
-        for (const auto& t : rule.types) add(types, t);
-        for (const auto& t : rule.textures) add(textures, t);
-      }
-  return {types, textures};
-}
 
 std::string fixed(double v, int digits = 2) {
   std::ostringstream s;
@@ -66,71 +54,76 @@ struct Tally {
   }
 };
 
-nlohmann::json evaluate(const Scenario& scenario, lm::LanguageModel& model, render::Renderer& renderer, Counts& plga,
-                        Counts& lga, Tally& tally) {
-  const auto& prompts = lm::PromptTemplates::standard();
+// Poses what a sweep's passive PLGA item of this seed poses: the demonstrations (physics, rendering), the
+// preference query on the Delta pair PLGA queries, and the abstraction questions on the candidates the
+// item's scenes show, without (LGA) and with (PLGA) the preference found; scored against the ground truth.
+nlohmann::json evaluate(const Scenario& scenario, std::uint64_t seed, lm::LanguageModel& model, render::Renderer& renderer,
+                        Counts& plga, Counts& lga, Tally& tally) {
   const Catalog& catalog = Catalog::standard();
-  nlohmann::json out = {{"scenario", scenario.name}, {"backend", model.backend()}, {"model", model.model()}};
-
-  // the preference query on the first demonstration of the first two contexts
-  std::optional<std::string> preference;
-  if (scenario.train.size() >= 2) {
-    const auto scenes = envs::demo_scenes(scenario, 0);
-    const Scene& a = scenes.front();
-    const Scene& b = scenes[static_cast<std::size_t>(scenario.demos_per_context)];
-    auto words = [&](const Scene& scene) { return harness::observe(renderer, scene, scenario.settings.workspace).phrases; };
-    const abstraction::Inference inference =
-        abstraction::infer_preference(model, prompts, scenario.command, words(a), words(b));
+  nlohmann::json out = {{"scenario", scenario.name}, {"seed", seed}, {"backend", model.backend()}, {"model", model.model()}};
+  const auto env = envs::make_env(scenario, catalog);
+  std::vector<harness::Observation> seen;
+  std::vector<abstraction::DemoView> views;
+  for (const auto& d : envs::make_demos(scenario, *env, seed)) {
+    seen.push_back(harness::observe(renderer, d.scene, scenario.settings.workspace));
+    views.push_back({d.action, seen.back().caption.features(), seen.back().phrases, harness::things_of(d.scene)});
+  }
+  for (const Scene& s : envs::test_scenes(scenario, seed)) seen.push_back(harness::observe(renderer, s, scenario.settings.workspace));
+  const auto [types, textures] = harness::seen_candidates(seen);
+  // PLGA's steps (abstraction::abstract), each answer kept even when the backend gives none: a measurement
+  const auto& prompts = lm::PromptTemplates::standard();
+  std::optional<abstraction::Relevance> lga_answers, plga_answers;
+  lga_answers = abstraction::ask_relevance(model, prompts, catalog, scenario.command, std::nullopt, types, textures);
+  const auto pairs = abstraction::ordered_delta_pairs(views, lga_answers->features, abstraction::AbstractionSettings{}.kappa);
+  if (pairs.empty()) out["note"] = "no Delta pair: PLGA falls back to LGA";
+  if (!pairs.empty()) {
+    const auto inference = abstraction::infer_preference(model, prompts, scenario.command, views[std::size_t(pairs.front().a)].phrases,
+                                                         views[std::size_t(pairs.front().b)].phrases);
     tally.add(inference.record);
     nlohmann::json hypotheses = nlohmann::json::array();
     for (const auto& [text, score] : inference.hypotheses) hypotheses.push_back({text, score});
     if (inference.failure.empty()) {
-      preference = inference.top;
       out["top_preference"] = inference.top;
       out["top_score"] = inference.top_score;
       out["entropy_bits"] = inference.entropy_bits;
       out["normalised"] = inference.normalised;
+      plga_answers = abstraction::ask_relevance(model, prompts, catalog, scenario.command, inference.top, types, textures);
     } else {
       ++tally.failures;
       out["preference_failure"] = inference.record.failure;
     }
     out["hypotheses"] = hypotheses;
+    out["intersection"] = inference.query.intersection;
     out["scene1_only"] = inference.query.scene1_only;
     out["scene2_only"] = inference.query.scene2_only;
   }
 
-  // abstraction questions, per candidate, without (LGA) and with (PLGA) the preference found
-  const auto [types, textures] = candidates_of(scenario);
-  nlohmann::json answers = nlohmann::json::array();
-  for (bool about_type : {true, false})
-    for (const auto& candidate : about_type ? types : textures) {
-      lm::AbstractionQuery q;
-      q.rule = scenario.command;
-      q.about_type = about_type;
-      q.candidate = candidate;
-      q.object_list = catalog.type_names();
-      q.object_colors = catalog.texture_names();
-      nlohmann::json row = {{"group", q.group()}, {"candidate", candidate}};
-      for (bool with_preference : {false, true}) {
-        if (with_preference && !preference) continue;
-        q.preference = with_preference ? preference : std::nullopt;
-        const RelevantFeatures& truth = with_preference ? scenario.relevant : scenario.language_relevant;
-        const bool relevant = about_type ? std::count(truth.types.begin(), truth.types.end(), candidate) > 0
-                                         : truth.all_textures ||
-                                               std::count(truth.textures.begin(), truth.textures.end(), candidate) > 0;
-        const auto answer = lm::ask_yes_no(model, prompts.abstraction_request(q));
-        tally.add(answer.record);
-        if (!answer.answer) ++tally.failures;
-        const bool yes = answer.answer.value_or(false);  // no answer counts as "not relevant"
-        Counts& c = with_preference ? plga : lga;
-        (yes ? (relevant ? c.tp : c.fp) : (relevant ? c.fn : c.tn))++;
-        row[with_preference ? "plga" : "lga"] = {{"answer", answer.answer ? nlohmann::json(yes) : nlohmann::json(nullptr)},
-                                                 {"truth", relevant},
-                                                 {"asks", answer.record.asks},
-                                                 {"failure", answer.record.failure}};
-      }
-      answers.push_back(row);
+  // each question, scored: LGA's against language_relevant, PLGA's against relevant
+  std::map<std::pair<std::string, std::string>, nlohmann::json> rows;
+  auto score = [&](const abstraction::Relevance& relevance, bool with_preference) {
+    const RelevantFeatures& truth = with_preference ? scenario.relevant : scenario.language_relevant;
+    Counts& c = with_preference ? plga : lga;
+    for (const auto& q : relevance.questions) {
+      tally.add(q.record);
+      if (!q.answer) ++tally.failures;
+      const bool about_type = q.group == "object type";
+      const bool relevant = about_type ? std::count(truth.types.begin(), truth.types.end(), q.candidate) > 0
+                                       : truth.all_textures || std::count(truth.textures.begin(), truth.textures.end(), q.candidate) > 0;
+      const bool yes = q.answer.value_or(false);  // no answer counts as "not relevant"
+      (yes ? (relevant ? c.tp : c.fp) : (relevant ? c.fn : c.tn))++;
+      nlohmann::json& row = rows[{q.group, q.candidate}];
+      row["group"] = q.group;
+      row["candidate"] = q.candidate;
+      row[with_preference ? "plga" : "lga"] = {{"answer", q.answer ? nlohmann::json(yes) : nlohmann::json(nullptr)},
+                                               {"truth", relevant},
+                                               {"asks", q.record.asks},
+                                               {"failure", q.record.failure}};
     }
+  };
+  if (lga_answers) score(*lga_answers, false);
+  if (plga_answers) score(*plga_answers, true);
+  nlohmann::json answers = nlohmann::json::array();
+  for (auto& [key, row] : rows) answers.push_back(row);
   out["answers"] = answers;
   out["plga"] = plga.json();
   out["lga"] = lga.json();
@@ -138,9 +131,10 @@ nlohmann::json evaluate(const Scenario& scenario, lm::LanguageModel& model, rend
 }
 
 int lm_eval(const std::vector<std::string>& argv) {
-  const Args args("lm eval", argv, backend_flags({"json", "participant"}));
+  const Args args("lm eval", argv, backend_flags({"json", "participant", "seed"}));
   if (args.positional().empty()) throw UserError("lm eval: expected one or more scenario files");
   const Catalog& catalog = Catalog::standard();
+  const std::uint64_t seed = args.get_u64("seed", 0);
   std::vector<Scenario> scenarios;
   for (const auto& file : args.positional()) scenarios.push_back(load_scenario(file, args, true));
 
@@ -149,14 +143,16 @@ int lm_eval(const std::vector<std::string>& argv) {
   (void)make_backend(args, &scenarios.front());  // a bad backend or knowledge data is refused before the table
   std::cout << std::left << std::setw(16) << "scenario" << std::setw(44) << "top preference" << std::right
             << std::setw(6) << "p" << std::setw(8) << "H bits" << std::setw(8) << "PLGA P" << std::setw(7) << "R"
-            << std::setw(7) << "F1" << std::setw(8) << "LGA F1" << std::setw(7) << "fails" << std::setw(7) << "asks"
-            << "\n";
+            << std::setw(7) << "F1" << std::setw(7) << "exact" << std::setw(8) << "LGA F1" << std::setw(7) << "fails"
+            << std::setw(7) << "asks" << "\n";
+  double f1_sum = 0.0, lga_sum = 0.0;
+  int exact = 0, scored = 0, confident = 0, with_entropy = 0;
   for (const auto& scenario : scenarios) {
     auto model = make_backend(args, &scenario);
     render::Renderer renderer(catalog, scenario.settings.render, scenario.settings.workspace);  // its own camera
     Counts plga, lga;
     Tally tally;
-    nlohmann::json r = evaluate(scenario, *model, renderer, plga, lga, tally);
+    nlohmann::json r = evaluate(scenario, seed, *model, renderer, plga, lga, tally);
     r["failures"] = tally.failures;
     r["asks"] = tally.asks;
     r["usage"] = {{"prompt_tokens", tally.usage.prompt_tokens}, {"completion_tokens", tally.usage.completion_tokens}};
@@ -167,11 +163,17 @@ int lm_eval(const std::vector<std::string>& argv) {
               << (r.contains("entropy_bits") ? fixed(r["entropy_bits"].get<double>()) : "-") << std::setw(8)
               << (plga.asked() ? fixed(plga.precision()) : "-") << std::setw(7)
               << (plga.asked() ? fixed(plga.recall()) : "-") << std::setw(7) << (plga.asked() ? fixed(plga.f1()) : "-")
-              << std::setw(8) << (lga.asked() ? fixed(lga.f1()) : "-") << std::setw(7) << tally.failures
-              << std::setw(7) << tally.asks << "\n";
+              << std::setw(7) << (plga.asked() ? (plga.exact() ? "yes" : "no") : "-") << std::setw(8)
+              << (lga.asked() ? fixed(lga.f1()) : "-") << std::setw(7) << tally.failures << std::setw(7) << tally.asks << "\n";
+    if (plga.asked()) ++scored, f1_sum += plga.f1(), lga_sum += lga.f1(), exact += plga.exact();
+    if (r.contains("entropy_bits")) ++with_entropy, confident += r["entropy_bits"].get<double>() < 1.0;
     total_failures += tally.failures;
     results.push_back(r);
   }
+  if (scored > 1)
+    std::cout << "lm eval: " << scored << " scenarios: mean PLGA F1 " << fixed(f1_sum / scored) << " (LGA "
+              << fixed(lga_sum / scored) << "), exact relevant set on " << exact << ", entropy below 1 bit on "
+              << confident << " of " << with_entropy << "\n";
   const nlohmann::json report = {{"results", results}, {"prompts", lm::PromptTemplates::standard().version()},
                                  {"build", build_info()}};
   if (auto path = args.get("json")) {

@@ -37,9 +37,11 @@ usage:
       every object type and texture as the camera sees them (types.png, textures.png)
   plga-bench lm ask [--backend offline|oracle|openai] --user TEXT [--system TEXT] [--scenario FILE] [backend flags]
       one prompt to a language model: the reply, its usage, and what the parsers read in it
-  plga-bench lm eval SCENARIO... [--backend offline|oracle|openai] [--json FILE] [backend flags]
-      per scenario: the top preference, its entropy in bits, and precision, recall and F1 of the
-      abstraction answers (PLGA: with the preference, against `relevant`; LGA: command only)
+  plga-bench lm eval SCENARIO... [--seed N] [--participant P] [--backend offline|oracle|openai] [--json FILE] [backend flags]
+      per scenario, what a sweep's PLGA item of seed N (default 0) asks: the top preference of its
+      first Delta pair, its entropy in bits, precision, recall and F1 of the abstraction answers
+      (PLGA: with the preference, against `relevant`; LGA: command only) and whether PLGA's mask
+      is exactly the relevant set
       backend flags: --model M --base-url URL --api-key-env NAME --timeout S --retries N
                      --cache PATH --cache-mode read_write|replay|off
   plga-bench data prepare

@@ -20,4 +20,11 @@ std::pair<std::vector<std::string>, std::vector<std::string>> seen_candidates(co
   return abstraction::candidates(sets);
 }
 
+std::vector<std::pair<Feature, PlanarPose>> things_of(const Scene& scene) {
+  std::vector<std::pair<Feature, PlanarPose>> out;
+  for (const auto& o : scene.objects)
+    out.push_back({Feature{o.type, o.texture}, PlanarPose{o.pose.position.x(), o.pose.position.y(), 0.0}});
+  return out;
+}
+
 }  // namespace plga::harness

@@ -24,4 +24,7 @@ Observation observe(render::Renderer& renderer, const Scene& scene, const Worksp
 /// demonstrations, and the test states at test time).
 std::pair<std::vector<std::string>, std::vector<std::string>> seen_candidates(const std::vector<Observation>& seen);
 
+/// Where each thing of a scene lies, by its feature: what the caption's centroids say, in table metres.
+std::vector<std::pair<Feature, PlanarPose>> things_of(const Scene& scene);
+
 }  // namespace plga::harness

@@ -241,7 +241,7 @@ TrainEvalResult run(const Scenario& scenario, const TrainEvalConfig& config, lm:
   std::vector<abstraction::DemoView> views;
   for (const Demo& d : demos) {
     seen.push_back(observe(renderer, d.scene, scenario.settings.workspace));
-    views.push_back({d.action, seen.back().caption.features(), seen.back().phrases});
+    views.push_back({d.action, seen.back().caption.features(), seen.back().phrases, harness::things_of(d.scene)});
     r.demos_ok += d.success;
   }
   r.demos = static_cast<int>(demos.size());

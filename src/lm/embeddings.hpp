@@ -22,6 +22,8 @@ class Embeddings {
 
   int dims() const { return dims_; }
   std::size_t size() const { return words_.size(); }
+  /// The words, most frequent first (the file's order).
+  const std::vector<std::string>& words() const { return words_; }
   /// The unit vector of a word, nullptr if unknown.
   const float* vector(std::string_view word) const;
   /// Cosine of two words, or of the means of multi-word phrases; nullopt if a side has no known word.

@@ -1,67 +1,43 @@
 #include "lm/offline.hpp"
 
-#include "lm/prompts.hpp"
-
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <map>
+#include <optional>
 #include <set>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
+
+#include "lm/lexicon.hpp"
+#include "lm/prompts.hpp"
 
 namespace plga::lm {
 namespace {
 
-// English function words and the words people use to state a preference: grammar, not domain knowledge
-const std::set<std::string>& function_words() {
-  static const std::set<std::string> words = {
-      "a", "an", "the", "me", "my", "i", "to", "in", "into", "on", "onto", "of", "and", "or", "with", "for", "from",
-      "some", "something", "any", "anything", "it", "its", "that", "this", "these", "those", "is", "are", "be",
-      "down", "up", "away", "over", "off", "out", "user", "users", "person", "they", "them", "their", "prefers",
-      "prefer", "preference", "likes", "like", "wants", "want", "only", "always", "ones", "one", "objects",
-      "object", "things", "thing", "over", "than", "more", "most", "less", "very", "both", "all", "each", "by",
-      "at", "as", "who", "which", "when", "where", "while", "because", "so", "just", "also", "rather"};
-  return words;
-}
+// A profile weight at or above this means the thing carries the concept (a hypernym of its first sense
+// is 0.9, of its second 0.225; a word of its first definition 0.6, a quality in it 0.9).
+constexpr double kBears = 0.3;
+// A concept must tell the two things apart by at least this much profile weight to explain the contrast.
+constexpr double kSeparates = 0.3;
+// Hypotheses weaker than this share of the best are dropped, and at most this many are listed.
+constexpr double kKeepShare = 0.25;
+constexpr std::size_t kMaxHypotheses = 4;
+const char* const kIncidental = "The user changed behaviour for a reason the scenes do not show";
+// GloVe relatedness (hubness removed) above which a quality fits a thing: between pairs like ripe/tomato
+// (0.44), hot/stove (0.25), sharp/knife (0.18) and hot/sink (0.07)
+constexpr double kRelated = 0.15;
 
-// words that turn a preference against its concept
-const std::set<std::string>& negations() {
-  static const std::set<std::string> words = {"avoid", "avoids", "not", "never", "no", "non", "dislike",
-                                              "dislikes", "hate", "hates", "without", "except", "nothing"};
-  return words;
-}
-
-std::vector<std::string> words_of(const std::string& text) {
-  std::vector<std::string> out;
-  std::string w;
-  for (char c : text + " ") {
-    if (std::isalpha(static_cast<unsigned char>(c))) {
-      w += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    } else if (!w.empty()) {
-      out.push_back(w);
-      w.clear();
-    }
-  }
-  return out;
-}
-
-std::string singular(const WordNet& wn, const std::string& w) {
-  if (!wn.senses(w, WordNet::Pos::noun).empty() || w.size() < 4) return w;
-  for (const std::string& tail : {std::string("es"), std::string("s")})
-    if (w.size() > tail.size() && w.compare(w.size() - tail.size(), tail.size(), tail) == 0) {
-      const std::string stem = w.substr(0, w.size() - tail.size());
-      if (!wn.senses(stem, WordNet::Pos::noun).empty()) return stem;
-    }
-  return w;
-}
-
-// English plural of a noun phrase's last word: grammar, as an English speaker writes it
-std::string plural(const std::string& noun) {
-  auto ends = [&](const std::string& t) { return noun.size() >= t.size() && noun.compare(noun.size() - t.size(), t.size(), t) == 0; };
-  const bool consonant_before = noun.size() >= 2 && std::string("aeiou").find(noun[noun.size() - 2]) == std::string::npos;
-  if (ends("s") || ends("x") || ends("z") || ends("ch") || ends("sh") || (ends("o") && consonant_before)) return noun + "es";
-  if (ends("y") && consonant_before) return noun.substr(0, noun.size() - 1) + "ies";
-  return noun + "s";
+// What the command asks the robot to do, from its verb: the grammar of English commands.
+enum class Task { pick, place, path };
+Task task_of(const std::string& command) {
+  static const std::set<std::string> path = {"sweep", "push", "wipe", "slide", "brush", "drag", "shove", "scrape"};
+  static const std::set<std::string> place = {"put", "place", "set", "lay", "leave", "store", "stow", "rest", "hang"};
+  const auto w = words_of(command);
+  if (!w.empty() && path.count(w.front())) return Task::path;
+  if (!w.empty() && place.count(w.front())) return Task::place;
+  return Task::pick;
 }
 
 std::vector<std::string> split_list(const std::string& text) {
@@ -90,129 +66,451 @@ std::string between(const std::string& text, const std::string& from, const std:
   return text.substr(a + from.size(), b == std::string::npos ? std::string::npos : b - a - from.size());
 }
 
-// relatedness above which a word counts as about a concept (GloVe cosine, hubness removed): set between
-// pairs like hot/stove (0.25), electronics/laptop (0.21), sharp/knife (0.18) and hot/sink (0.07)
-constexpr double kRelated = 0.15;
+bool contains(const std::vector<std::string>& v, const std::string& x) { return std::find(v.begin(), v.end(), x) != v.end(); }
+
+std::string join(const std::vector<std::string>& words) {
+  std::string out;
+  for (const auto& w : words) out += (out.empty() ? "" : " ") + w;
+  return out;
+}
+
+std::string lower(const std::string& text) {
+  std::string out;
+  for (char c : text) out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+// The preference prompt, read rather than matched: the command is the quoted text after "command", the
+// first scene's list follows "first scene" (after its '-' or ':'), the second's follows "second scene" up
+// to the next blank line or question.
+struct Scenes {
+  std::string command, shared, first, second;
+};
+std::optional<Scenes> read_scenes(const std::string& text) {
+  const std::string low = lower(text);
+  // the last mentions: the paper's text speaks of "the first scene" before it lists it
+  const auto one = low.rfind("first scene"), two = low.rfind("second scene");
+  if (one == std::string::npos || two == std::string::npos || two < one) return std::nullopt;
+  const auto cmd = low.find("command");
+  if (cmd == std::string::npos) return std::nullopt;
+  auto list_start = [&](std::size_t at) {
+    const auto p = low.find_first_of("-:\n", at);
+    return p == std::string::npos ? low.size() : p + 1;
+  };
+  Scenes s;
+  const auto q1 = text.find('"', cmd), q2 = q1 == std::string::npos ? q1 : text.find('"', q1 + 1);
+  if (q2 == std::string::npos) return std::nullopt;
+  s.command = text.substr(q1 + 1, q2 - q1 - 1);
+  const auto a = list_start(one + 11), b = list_start(two + 12);
+  s.first = text.substr(a, two > a ? two - a : 0);
+  std::size_t end = low.find("\n\n", b);
+  for (const std::string question : {"\nwhat ", "\nwhich ", "\nwhy "})
+    end = std::min(end, low.find(question, b));
+  s.second = text.substr(b, end == std::string::npos ? std::string::npos : end - b);
+  // what both scenes have: the list after the last "both" before the first scene, up to the line that
+  // says how they differ (or the first scene's)
+  const auto both = low.rfind("both", one);
+  if (both != std::string::npos) {
+    const auto from = list_start(both);
+    auto to = low.rfind("\n", low.find("differ", from) == std::string::npos || low.find("differ", from) > one ? one : low.find("differ", from));
+    if (to == std::string::npos || to < from) to = one;
+    if (from < to) s.shared = text.substr(from, to - from);
+  }
+  return s;
+}
+
+// One thing a scene lists: "dark red tomato (near centre)".
+struct Thing {
+  std::string texture, type, place;
+  int scene = 0;
+  std::string on;  // the type of what it lies on, when another thing has the same place
+  std::string head() const { return head_noun(type); }
+  bool same_kind(const Thing& o) const { return texture == o.texture && type == o.type; }
+};
+
+// The command, read once: its verb's task, its nouns (the things it asks for, or holds), the nouns of a
+// purpose ("something to put food in": food) and its words.
+struct Command {
+  Task task = Task::pick;
+  std::vector<std::string> words, nouns, purpose;
+  Command(const Lexicon& lex, const std::string& text) : task(task_of(text)), words(lex.content(text)) {
+    const auto all = words_of(text);
+    bool in_purpose = false;
+    for (std::size_t i = 1; i < all.size(); ++i) {
+      if ((all[i] == "something" || all[i] == "anything") && i + 1 < all.size() && all[i + 1] == "to") in_purpose = true;
+      const std::string w = lex.stem(all[i]);
+      if (is_function_word(all[i]) || is_negation(all[i]) || !lex.is_noun(w)) continue;
+      (in_purpose ? purpose : nouns).push_back(w);
+    }
+  }
+  /// what the command asks for (or holds): a kind of its nouns, or a thing whose definition serves its purpose
+  bool asks_for(const Lexicon& lex, const std::string& type) const {
+    return lex.kind_of(type, nouns) || (!purpose.empty() && lex.serves(type, purpose));
+  }
+};
+
+// One explanation of the contrast: a concept that one thing carries and the other does not.
+struct Hypothesis {
+  std::string idea;
+  bool avoided = false;  // the user keeps away from what carries it
+  Thing example, foil;
+  double evidence = 0.0;
+};
+
+class Reasoner {
+ public:
+  explicit Reasoner(const Lexicon& lex) : lex_(lex) {}
+
+  // "dark red drying rack (near centre)": the first word is its colour or material ("dark"/"light" and
+  // the next), the rest its type, unless the whole name is a thing WordNet knows
+  Thing parse(const std::string& phrase) const {
+    Thing t;
+    std::string base = phrase;
+    if (const auto p = phrase.find(" ("); p != std::string::npos) {
+      t.place = between(phrase, "(", ")");
+      base = phrase.substr(0, p);
+    }
+    const auto w = words_of(base);
+    std::size_t split = 0;
+    if (w.size() >= 2 && !lex_.is_noun(join(w))) split = (w.size() >= 3 && (w[0] == "dark" || w[0] == "light" || w[0] == "pale")) ? 2 : 1;
+    t.texture = join(std::vector<std::string>(w.begin(), w.begin() + long(split)));
+    t.type = join(std::vector<std::string>(w.begin() + long(split), w.end()));
+    return t;
+  }
+
+  Lexicon::Profile profile(const Thing& t, const std::string& context = "") const {
+    Lexicon::Profile p = lex_.type_profile(t.type, context);
+    // a colour's other meaning counts where it fits the thing: a green tomato is unripe, a green bin is not
+    const auto colour = words_of(t.texture);
+    for (const auto& [c, w] : lex_.texture_profile(t.texture))
+      if (contains(colour, c) || !lex_.is_colour(colour.empty() ? c : colour.back()) || lex_.related(c, t.head()) > kRelated)
+        p[c] = std::max(p[c], 0.8 * w);
+    return p;
+  }
+
+  // The preference query: which concept separates what the user did in one scene from the other.
+  std::vector<std::pair<std::string, double>> explain(const std::string& command_text, std::vector<Thing> a,
+                                                       std::vector<Thing> b) const {
+    const Command command(lex_, command_text);
+    std::string scene = command_text;  // what the things are seen with: it picks their senses
+    for (const auto* side : {&a, &b})
+      for (const auto& t : *side) scene += " " + t.type;
+    lie_on(command, a);
+    lie_on(command, b);
+    std::vector<Thing> pool = a;
+    pool.insert(pool.end(), b.begin(), b.end());
+
+    std::vector<Hypothesis> found;
+    for (const auto& [x, y] : contrasts(command, a, b)) consider(command, scene, x, y, found);
+    return listed(command, group(scene, pool, found));
+  }
+
+ private:
+  const Lexicon& lex_;
+
+  // a thing the command asks for lying where another thing lies is on it: "a bowl (near centre)" and "a
+  // drying towel (near centre)"
+  void lie_on(const Command& command, std::vector<Thing>& scene) const {
+    for (auto& t : scene)
+      if (command.asks_for(lex_, t.type))
+        for (const auto& o : scene)
+          if (!o.same_kind(t) && !o.place.empty() && o.place == t.place && !command.asks_for(lex_, o.type)) t.on = o.type;
+  }
+
+  // The pairs whose difference the preference must explain, the first the one the concept holds for. On a
+  // path, what lies in one scene's way in place of the other's thing; in a pick or a place, the things of
+  // each scene told apart within it (the user took one of them in both scenes, wherever it lay). What the
+  // user seeks satisfies the command: when it asks for some of the things, the concept is one of theirs.
+  std::vector<std::pair<Thing, Thing>> contrasts(const Command& command, const std::vector<Thing>& a,
+                                                 const std::vector<Thing>& b) const {
+    std::vector<std::pair<Thing, Thing>> pairs;
+    auto absent = [](const std::vector<Thing>& side, const Thing& t) {
+      return std::none_of(side.begin(), side.end(), [&](const Thing& o) { return o.same_kind(t); });
+    };
+    if (command.task == Task::path) {
+      // what lies where the other scene has something else: the thing in the way, replaced
+      for (bool same_place : {true, false}) {
+        for (const auto& x : a)
+          for (const auto& y : b)
+            if (absent(b, x) && absent(a, y) && (!same_place || (!x.place.empty() && x.place == y.place)))
+              pairs.emplace_back(x, y), pairs.emplace_back(y, x);
+        if (!pairs.empty()) return pairs;
+      }
+    }
+    for (const auto* side : {&a, &b}) {
+      std::vector<Thing> asked;
+      for (const auto& t : *side)
+        if (command.asks_for(lex_, t.type)) asked.push_back(t);
+      for (const auto& x : *side)
+        for (const auto& y : *side) {
+          if (x.same_kind(y) && x.place == y.place) continue;  // two blue bowls are two things
+          const bool x_asked = contains_kind(asked, x), y_asked = contains_kind(asked, y);
+          // a place task holds what its command names: the contrast is between where it goes
+          const bool keep = command.task == Task::place ? !x_asked && !y_asked
+                            : asked.size() >= 2         ? x_asked && y_asked
+                            : asked.size() == 1         ? x_asked
+                                                        : true;
+          if (keep) pairs.emplace_back(x, y);
+        }
+    }
+    return pairs;
+  }
+
+  // every concept the first thing carries and the second does not, weighed by how well it separates them
+  // and how plausible it is as the reason
+  void consider(const Command& command, const std::string& scene, const Thing& x, const Thing& y,
+                std::vector<Hypothesis>& found) const {
+    auto with_place = [&](const Thing& t) {
+      Lexicon::Profile p = profile(t, scene);
+      if (!t.on.empty())
+        for (const auto& [c, w] : profile(Thing{"", t.on, "", 0, ""}, scene)) p[c] = std::max(p[c], 0.7 * w);
+      return p;
+    };
+    const auto px = with_place(x), py = with_place(y);
+    auto add = [&](const std::string& idea, double separation) {
+      // what the command already says is not what the user adds to it
+      if (separation < kSeparates || is_function_word(idea) || idea.size() < 3 || contains(command.words, idea)) return;
+      Hypothesis h{idea, avoids(command.task), x, y, 0.0};
+      h.evidence = separation * plausibility(command, h);
+      if (h.evidence > 0) found.push_back(h);
+    };
+    // what a thing is explains a difference before what it is made of: when the types differ, a concept
+    // only the texture carries counts half
+    const auto& tx = lex_.type_profile(x.type, scene);
+    for (const auto& [c, w] : px) {
+      const bool texture_only = !tx.count(c) && (x.on.empty() || !lex_.type_profile(x.on, scene).count(c));
+      add(c, (w - lex_.bears(py, c)) * (texture_only && x.type != y.type ? 0.5 : 1.0));
+    }
+    // a quality whose opposite the other thing's colour is, where the quality fits such things: green
+    // means unripe, so the other tomato is ripe
+    for (const auto& w : words_of(y.texture))
+      for (const auto& q : lex_.opposites(w))
+        if (!contains(words_of(x.texture), w) && lex_.related(q, x.head()) > kRelated) add(q, 1.0);
+  }
+
+  // One explanation per extension: concepts that hold for the same things are one answer. Its strength is
+  // the mean over the two scenes of its best evidence in each (a concept that separates both scenes beats
+  // one that separates one), and it is named by a quality when one is nearly as strong (sharp, not
+  // cutlery: the quality is what carries over to things the scenes do not show).
+  std::vector<Hypothesis> group(const std::string& scene, const std::vector<Thing>& pool, const std::vector<Hypothesis>& found) const {
+    std::vector<Lexicon::Profile> profiles;
+    for (const auto& t : pool) profiles.push_back(profile(t, scene));
+    std::map<std::string, std::vector<Hypothesis>> groups;
+    for (const auto& h : found) {
+      std::string key = h.avoided ? "-" : "+";
+      for (const auto& p : profiles) key += lex_.bears(p, h.idea) >= kBears ? '1' : '0';
+      if (key.find('1') == std::string::npos) key += ":" + h.idea + ":" + h.example.type;
+      groups[key].push_back(h);
+    }
+    // names say what things are for ("drying towel", "sharp block"): a quality in a name comes first
+    auto in_name = [&](const Hypothesis& m) {
+      return contains(lex_.content(m.example.type), m.idea) || (!m.example.on.empty() && contains(lex_.content(m.example.on), m.idea));
+    };
+    std::vector<Hypothesis> ranked;
+    for (auto& [key, members] : groups) {
+      std::stable_sort(members.begin(), members.end(), [](const auto& l, const auto& r) { return l.evidence > r.evidence; });
+      double per_scene[2] = {0.0, 0.0};
+      for (const auto& m : members) per_scene[m.example.scene] = std::max(per_scene[m.example.scene], m.evidence);
+      Hypothesis named = members.front();
+      const double strongest = named.evidence;
+      for (int pass = 0; pass < 2 && named.idea == members.front().idea; ++pass)
+        for (const auto& m : members)
+          if (lex_.is_quality(m.idea) && !lex_.is_colour(m.idea) &&
+              (pass == 0 ? in_name(m) && m.evidence >= 0.5 * strongest : m.evidence >= 0.8 * strongest)) {
+            named = m;
+            break;
+          }
+      // on a path the pair spans both scenes: its evidence is already the contrast's
+      const bool across = members.front().example.scene != members.front().foil.scene;
+      named.evidence = across ? strongest : 0.5 * (per_scene[0] + per_scene[1]);
+      ranked.push_back(named);
+    }
+    std::stable_sort(ranked.begin(), ranked.end(), [](const auto& l, const auto& r) { return l.evidence > r.evidence; });
+    return ranked;
+  }
+
+  // the strongest explanations in plain English, with probabilities in proportion to their evidence
+  std::vector<std::pair<std::string, double>> listed(const Command& command, const std::vector<Hypothesis>& ranked) const {
+    std::vector<std::pair<std::string, double>> out;
+    std::set<std::string> said;
+    double total = 0.0;
+    for (const auto& h : ranked) {
+      if (out.size() == kMaxHypotheses || h.evidence < kKeepShare * ranked.front().evidence) break;
+      const std::string text = sentence(command, h);
+      if (!said.insert(text).second) continue;
+      out.emplace_back(text, h.evidence);
+      total += h.evidence;
+    }
+    for (auto& [text, p] : out) p = std::round(100.0 * p / total) / 100.0;
+    return out;
+  }
+
+ public:
+  // May the target have this type or colour, given the command and the preference?
+  std::pair<bool, std::string> relevant(const std::string& command_text, const std::string& preference,
+                                        bool about_type, const std::string& candidate,
+                                        const std::vector<std::string>& palette) const {
+    const Command command(lex_, command_text);
+    const Stated stated(lex_, command, preference);
+    return about_type ? relevant_type(command, stated, command_text + " " + preference, candidate, palette)
+                      : relevant_colour(command, stated, candidate, palette);
+  }
+
+ private:
+  // A preference read back: "The user prefers ripe tomatoes over green ones" has its concept in the main
+  // clause (the content words the command does not already say), the foil after "over" (or "rather than",
+  // "instead of", "not"), and is against its concept when the main clause says "avoid", "never", "not".
+  struct Stated {
+    std::vector<std::string> concept_words, foils;
+    bool against = false;
+    Stated(const Lexicon& lex, const Command& command, const std::string& preference) {
+      std::string main = " " + preference + " ", foil;
+      for (const std::string sep : {" over ", " rather than ", " instead of ", ", not ", " but not "})
+        if (const auto at = main.find(sep); at != std::string::npos) {
+          foil = main.substr(at + sep.size());
+          main = main.substr(0, at);
+          break;
+        }
+      for (const auto& w : words_of(main)) against |= is_negation(w);
+      for (const auto& w : lex.content(main))
+        if (!contains(command.words, w) && !contains(concept_words, w)) concept_words.push_back(w);
+      foils = lex.content(foil);
+    }
+  };
+
+  std::pair<bool, std::string> relevant_type(const Command& command, const Stated& stated, const std::string& context,
+                                             const std::string& candidate, const std::vector<std::string>& palette) const {
+    const Lexicon::Profile& p = lex_.type_profile(candidate, context);
+    const bool asked = command.asks_for(lex_, candidate);
+    double carries = 0.0;
+    std::string because;
+    bool classes = false;  // the concept names a kind of thing, not a quality of what the command asks for
+    for (const auto& c : stated.concept_words) {
+      if (contains(palette, c) || lex_.is_colour(c)) continue;
+      classes |= lex_.is_noun(c) && !lex_.is_adjective(c) && !lex_.kind_of(c, command.nouns) &&
+                 std::none_of(command.nouns.begin(), command.nouns.end(), [&](const std::string& n) { return lex_.kind_of(n, {c}); });
+      if (double b = lex_.bears(p, c); b > carries) carries = b, because = c;
+      // GloVe association is a soft signal: a thing closely related to the concept counts as carrying it
+      if (carries < kBears && lex_.related(c, head_noun(candidate)) > 2 * kRelated) carries = kBears, because = c;
+    }
+    const bool carries_it = carries >= kBears;
+    const bool is_foil = contains(stated.foils, lex_.stem(head_noun(candidate))) && !carries_it;
+    const std::string a = "A " + candidate;
+    switch (command.task) {
+      case Task::path:  // what the command moves, or moves to, and what lies in its way
+        if (asked) return {true, a + " is what the command moves or moves to."};
+        if (carries_it) return {true, a + " is " + because + ", which the user " + (stated.against ? "keeps away from" : "cares about") + ", so its place matters."};
+        return {false, "Neither the command nor the preference bears on a " + candidate + "."};
+      case Task::place:  // what is held, and where it may go
+        if (asked) return {true, a + " is what the command puts down."};
+        if (stated.against) return carries_it ? std::pair{false, a + " is " + because + ", which the user avoids."}
+                                              : std::pair{true, a + " fits the command and the preference does not rule it out."};
+        if (carries_it && !is_foil) return {true, a + " is " + because + ", where the user puts things."};
+        return {false, "The preference does not point to a " + candidate + "."};
+      case Task::pick:
+        if (stated.against) return asked && !carries_it ? std::pair{true, a + " fits the command and the preference does not rule it out."}
+                                                        : std::pair{false, carries_it ? a + " is " + because + ", which the user avoids." : "The command does not ask for a " + candidate + "."};
+        if (is_foil) return {false, "The user prefers something else over a " + candidate + "."};
+        if (carries_it) return {true, a + " is " + because + ", which the user prefers."};
+        if (asked && !classes) return {true, a + " is what the command asks for."};
+        return {false, classes ? a + " is not " + join(stated.concept_words) + "." : "The command does not ask for a " + candidate + "."};
+    }
+    return {false, ""};
+  }
+
+  std::pair<bool, std::string> relevant_colour(const Command& command, const Stated& stated, const std::string& candidate,
+                                               const std::vector<std::string>& palette) const {
+    const auto cw = words_of(candidate);
+    for (const auto& w : stated.foils)
+      if (contains(cw, w) && (contains(palette, w) || lex_.is_colour(w))) return {false, "The user prefers other colours over " + candidate + "."};
+    std::vector<std::string> named;  // colours and materials the preference names
+    for (const auto& c : stated.concept_words)
+      if (contains(palette, c) || lex_.is_colour(c)) named.push_back(c);
+    if (!named.empty()) {
+      bool match = false;
+      for (const auto& m : named) match |= contains(cw, m) || lex_.bears(lex_.texture_profile(candidate), m) >= kBears;
+      return {stated.against ? !match : match,
+              candidate + (match ? " is " : " is not ") + join(named) + (stated.against ? ", which the user avoids." : ", which the user named.")};
+    }
+    for (const auto& q : stated.concept_words)
+      if (lex_.is_adjective(q) && lex_.signalled_by_colour(q)) {
+        for (const auto& o : lex_.opposites(q))
+          if (contains(cw, o)) return {false, candidate + " means not " + q + "."};
+        std::vector<std::string> things = command.nouns;  // such things: the command's, and the preference's
+        for (const auto& c : stated.concept_words)
+          if (lex_.is_noun(c)) things.push_back(c);
+        const auto natural = lex_.natural_colours(things, palette);
+        if (natural.empty()) return {true, "Nothing about the preference rules this colour out."};
+        const bool yes = std::any_of(cw.begin(), cw.end(), [&](const std::string& w) { return natural.count(w) > 0; });
+        return {yes, candidate + (yes ? " is " : " is not ") + "a colour such things have when " + q + "."};
+      }
+    return {true, "The preference is not about colour, so any colour may do."};
+  }
+
+  static bool contains_kind(const std::vector<Thing>& v, const Thing& t) {
+    return std::any_of(v.begin(), v.end(), [&](const Thing& o) { return o.same_kind(t); });
+  }
+
+  // which side of a contrast the preference is about: picking seeks what carries the concept, a path keeps
+  // away from it, and a place avoids the odd surface out (the command allows every surface)
+  static bool avoids(Task task) { return task != Task::pick; }
+
+  // how plausible the concept is as the reason: what it has to do with the command and the thing it
+  // describes; a bare name or colour says which thing, not why
+  double plausibility(const Command& command, const Hypothesis& h) const {
+    const bool own_name = lex_.names(h.example.type, h.idea);
+    double about = 0.0;  // a preference is about what the command asks for, then about the thing
+    for (const auto& w : command.nouns) about = std::max(about, lex_.related(h.idea, w));
+    if (!own_name) about = std::max(about, 0.5 * lex_.related(h.idea, h.example.head()));
+    const bool quality = lex_.is_adjective(h.idea) && !lex_.opposites(h.idea).empty();
+    double p = 0.5 + std::max(0.0, about) + (quality ? 0.25 : 0.0);
+    if (own_name || lex_.is_colour(h.idea)) p *= 0.5;
+    if (command.task == Task::place) {
+      // the surface the user avoids is the one least like what the command puts down
+      double like = 0.0;
+      for (const auto& w : command.nouns) like = std::max(like, lex_.related(h.example.head(), w));
+      p *= 1.0 - std::clamp(like, 0.0, 0.9);
+    }
+    return p;
+  }
+
+  std::string phrase(const Command& command, const std::string& idea, const Thing& example) const {
+    const bool asked = command.asks_for(lex_, example.type);
+    if (lex_.is_noun(idea) && !lex_.is_adjective(idea)) return plural(idea);
+    if (idea == example.texture || contains(words_of(example.texture), idea)) return idea + " " + plural(example.type);
+    return idea + " " + (asked ? plural(example.head()) : std::string("things"));
+  }
+
+  std::string sentence(const Command& command, const Hypothesis& h) const {
+    std::string what = phrase(command, h.idea, h.example);
+    std::string other = h.foil.type == h.example.type ? h.foil.texture + " ones" : plural(h.foil.type);
+    if (!h.example.on.empty() && h.example.on != h.foil.on && !h.foil.on.empty()) {
+      // the contrast is where the things lie: say so ("dry bowls, from the drying towel, over wet ones
+      // from the sink")
+      const auto opposite = lex_.opposites(h.idea);
+      what += ", from the " + h.example.on + ",";
+      other = (opposite.empty() ? std::string("the") : opposite.front()) + " ones from the " + h.foil.on;
+    }
+    const std::string held = command.nouns.empty() ? "it" : "the " + command.nouns.back();
+    switch (command.task) {
+      case Task::pick:
+        return h.avoided ? "The user avoids " + what : "The user prefers " + what + " over " + other;
+      case Task::place:
+        return h.avoided ? "The user never puts " + held + " on " + what
+                         : "The user puts " + held + " only on " + what + ", not on " + other;
+      case Task::path:
+        return h.avoided ? "The user avoids sweeping across " + what : "The user prefers sweeping across " + what;
+    }
+    return what;
+  }
+};
 
 }  // namespace
 
 struct OfflineModel::Knowledge {
-  const WordNet& wn;
-  const Embeddings& emb;
-  mutable std::map<std::string, double> hub;   // mean similarity of a word to the background
-
-  std::vector<std::string> background_words;  // frequent generic words: what "related to everything" means
-
-  Knowledge(const WordNet& w, const Embeddings& e) : wn(w), emb(e), background_words(make_background(e)) {}
-
-  // GloVe cosine minus how similar each word is to everything (colours and common words are "hubs"
-  // that look close to every word), so that only specific relatedness remains
-  double related(const std::string& a, const std::string& b) const {
-    const auto s = emb.similarity(a, b);
-    if (!s) return 0.0;
-    return *s - 0.5 * (hubness(a) + hubness(b));
-  }
-  double hubness(const std::string& w) const {
-    if (auto it = hub.find(w); it != hub.end()) return it->second;
-    double sum = 0.0;
-    int n = 0;
-    for (const auto& r : background_words) {
-      if (auto s = emb.similarity(w, r)) sum += *s, ++n;
-    }
-    return hub[w] = n ? sum / n : 0.0;
-  }
-  static std::vector<std::string> make_background(const Embeddings& emb) {
-    std::vector<std::string> out;
-      for (const char* w : {"time", "year", "people", "way", "day", "man", "thing", "woman", "life", "child",
-                            "world", "school", "state", "family", "student", "group", "country", "problem", "hand",
-                            "part", "place", "case", "week", "company", "system", "program", "question", "work",
-                            "government", "number", "night", "point", "home", "water", "room", "mother", "area",
-                            "money", "story", "fact", "month", "lot", "right", "study", "book", "eye", "job", "word",
-                            "business", "issue", "side", "kind", "head", "house", "service", "friend", "father",
-                            "power", "hour", "game", "line", "end", "member", "law", "car", "city", "community",
-                            "name", "president", "team", "minute", "idea", "kid", "body", "information", "back",
-                            "parent", "face", "others", "level", "office", "door", "health", "person", "art", "war",
-                            "history", "party", "result", "change", "morning", "reason", "research", "girl", "guy",
-                            "moment", "air", "teacher", "force", "education", "good", "new", "first", "last", "long",
-                            "great", "little", "own", "other", "old", "big", "high", "different", "small", "large",
-                            "next", "early", "young", "important", "few", "public", "bad", "same", "able"})
-      if (emb.vector(w)) out.push_back(w);
-    return out;
-  }
-
-  // is this a kind of (or the same as) one of the command's nouns, by WordNet's hypernyms or by the
-  // definition of one of its two commonest senses ("tomato: ... pulpy fruit eaten as a vegetable")?
-  bool kind_of(const std::string& candidate, const std::vector<std::string>& nouns) const {
-    const auto cw = words_of(candidate);
-    const std::string head = cw.empty() ? candidate : cw.back();
-    for (const auto& n : nouns) {
-      if (candidate == n || head == n) return true;
-      if (wn.is_a(candidate, n) || wn.is_a(head, n)) return true;
-      const auto& senses = wn.senses(candidate, WordNet::Pos::noun).empty() ? wn.senses(head, WordNet::Pos::noun)
-                                                                              : wn.senses(candidate, WordNet::Pos::noun);
-      for (std::size_t i = 0; i < senses.size() && i < 2; ++i) {
-        const auto gloss = words_of(wn.synset(senses[i]).gloss);
-        if (std::find(gloss.begin(), gloss.end(), n) != gloss.end()) return true;
-      }
-    }
-    return false;
-  }
-
-  // a hypernym of the candidate is named after the concept: a phone is "electronic equipment"
-  bool kind_named(const std::string& candidate, const std::string& quality) const {
-    if (quality.size() < 5) return false;
-    const std::string stem = quality.substr(0, quality.size() - 1);
-    for (auto s : wn.senses(candidate, WordNet::Pos::noun))
-      for (auto a : wn.ancestors(s))
-        for (const auto& w : wn.synset(a).words)
-          for (const auto& part : words_of(w))
-            if (part.compare(0, stem.size(), stem) == 0) return true;
-    return false;
-  }
-
-  // colour words named in the gloss of a noun's senses: its natural colours ("red or yellow pulpy fruit")
-  std::set<std::string> natural_colours(const std::vector<std::string>& nouns, const std::vector<std::string>& palette) const {
-    std::set<std::string> out;
-    for (const auto& n : nouns)
-      for (auto s : wn.senses(n, WordNet::Pos::noun))
-        for (const auto& w : words_of(wn.synset(s).gloss))
-          for (const auto& colour : palette)
-            if (w == colour) out.insert(colour);
-    return out;
-  }
-
-  // an adjective sense of the word is the opposite of the concept ("green": not ripe)
-  bool opposes(const std::string& word, const std::string& quality) const {
-    for (auto s : wn.senses(word, WordNet::Pos::adjective))
-      for (auto a : wn.synset(s).antonyms)
-        for (const auto& w : wn.synset(a).words)
-          if (w == quality) return true;
-    return false;
-  }
-  // the concepts a word is the opposite of: "green" -> {"ripe"}
-  std::vector<std::string> opposites(const std::string& word) const {
-    std::vector<std::string> out;
-    for (auto s : wn.senses(word, WordNet::Pos::adjective))
-      for (auto a : wn.synset(s).antonyms)
-        for (const auto& w : wn.synset(a).words)
-          if (std::find(out.begin(), out.end(), w) == out.end() && w.find(' ') == std::string::npos) out.push_back(w);
-    return out;
-  }
-
-  bool is_colour(const std::string& word) const {
-    for (auto s : wn.senses(word, WordNet::Pos::adjective)) {
-      const auto& g = wn.synset(s).gloss;
-      if (g.find("color") != std::string::npos || g.find("colour") != std::string::npos) return true;
-    }
-    return false;
-  }
-
-  std::vector<std::string> content(const std::string& text) const {
-    std::vector<std::string> out;
-    for (const auto& w : words_of(text))
-      if (!function_words().count(w) && !negations().count(w)) out.push_back(singular(wn, w));
-    return out;
-  }
+  Lexicon lexicon;
+  Reasoner reasoner;
+  Knowledge(const WordNet& w, const Embeddings& e) : lexicon(w, e), reasoner(lexicon) {}
 };
 
 OfflineModel::OfflineModel() : OfflineModel(WordNet::standard(), Embeddings::standard()) {}
@@ -225,164 +523,48 @@ Outcome OfflineModel::complete(const Request& request) {
   for (const auto& m : request.messages) (m.role == "system" ? system : user) += m.content + "\n";
   Reply reply;
   reply.model = model();
-  const Knowledge& k = *k_;
+  const Reasoner& r = k_->reasoner;
 
-  // the abstraction query: "The command is "R". [The user has the following preference: "P".] ... could the
-  // target object have object type|color "C"?"
   if (const auto q = read_abstraction_question(user)) {
-    const std::string& rule = q->rule;
-    const std::string& candidate = q->candidate;
-    const bool about_type = q->about_type;
-    const bool with_preference = q->preference.has_value();
-    const std::vector<std::string> palette = split_list(between(system, "Object colors:\n", "\n\n") + "");
-    std::vector<std::string> rule_words = k.content(rule);
-    std::vector<std::string> nouns;  // the command's object nouns: every content word after the verb
-    for (std::size_t i = 1; i < rule_words.size(); ++i)
-      if (!k.wn.senses(rule_words[i], WordNet::Pos::noun).empty()) nouns.push_back(rule_words[i]);
-    std::vector<std::string> concepts;
-    bool against = false;
-    if (with_preference) {
-      for (const auto& w : words_of(*q->preference)) against |= negations().count(w) > 0;
-      for (const auto& w : k.content(*q->preference))
-        if (std::find(nouns.begin(), nouns.end(), w) == nouns.end() && std::find(rule_words.begin(), rule_words.end(), w) == rule_words.end())
-          concepts.push_back(w);
-    }
-
+    std::vector<std::string> palette;
+    for (const auto& c : split_list(between(system, "Object colors:\n", "\n\n"))) palette.push_back(c);
     bool yes = false;
     std::string why;
-    if (about_type) {
-      const bool kind = k.kind_of(candidate, nouns);
-      double assoc = -1.0;
-      std::string best_concept;
-      for (const auto& c : concepts) {
-        for (const auto& w : words_of(candidate))
-          if (double r = k.related(c, w); r > assoc) assoc = r, best_concept = c;
-        if (k.kind_named(candidate, c)) assoc = 1.0, best_concept = c;
-      }
-      const bool associated = assoc > kRelated;
-      if (!with_preference) {
-        yes = kind;
-        why = kind ? "A " + candidate + " is what the command asks for." : "The command does not ask for a " + candidate + ".";
-      } else if (against) {
-        yes = kind && !associated;
-        why = associated ? "A " + candidate + " is " + best_concept + "-related, which the user avoids."
-                         : (kind ? "A " + candidate + " fits the command and the preference does not rule it out."
-                                 : "The command does not ask for a " + candidate + ".");
-      } else {
-        yes = kind || associated;
-        why = kind ? "A " + candidate + " is what the command asks for."
-                   : associated ? "A " + candidate + " relates to " + best_concept + ", which the user cares about."
-                                : "Neither the command nor the preference points to a " + candidate + ".";
-      }
+    if (q->preference) {
+      std::tie(yes, why) = r.relevant(q->rule, *q->preference, q->about_type, q->candidate, palette);
     } else {
-      const auto cw = words_of(candidate);
-      std::vector<std::string> named;  // colours the command itself names
-      for (const auto& w : words_of(rule))
-        if (k.is_colour(w)) named.push_back(w);
-      bool opposed = false;
-      std::string opposed_concept;
-      for (const auto& c : concepts)
-        for (const auto& w : cw)
-          if (k.opposes(w, c)) opposed = true, opposed_concept = c;
-      if (!named.empty()) {
-        yes = std::any_of(cw.begin(), cw.end(), [&](const std::string& w) { return std::count(named.begin(), named.end(), w) > 0; });
-        why = "The command names the colour.";
-      } else if (!with_preference || against) {
-        yes = true;
-        why = "The command does not restrict the colour.";
-      } else if (opposed) {
-        yes = false;
-        why = candidate + " means not " + opposed_concept + " for such objects.";
+      const Lexicon& lex = k_->lexicon;
+      const Command command(lex, q->rule);
+      if (q->about_type) {
+        yes = command.asks_for(lex, q->candidate);
+        why = yes ? "A " + q->candidate + " is what the command asks for." : "The command does not ask for a " + q->candidate + ".";
       } else {
-        // a quality the user wants: keep the object's natural colours, as WordNet describes the object
-        const auto natural = k.natural_colours(nouns, palette);
-        bool quality_has_opposite = false;
-        for (const auto& c : concepts)
-          for (const auto& p : palette) quality_has_opposite |= k.opposes(p, c);
-        if (natural.empty() || !quality_has_opposite) {
-          yes = true;
-          why = "Nothing about the preference rules this colour out.";
-        } else {
-          yes = std::any_of(cw.begin(), cw.end(), [&](const std::string& w) { return natural.count(w) > 0; });
-          why = yes ? candidate + " is a natural colour of the object." : candidate + " is not a natural colour of the object.";
-        }
+        std::vector<std::string> named;  // colours the command itself names
+        for (const auto& w : words_of(q->rule))
+          if (lex.is_colour(w) || contains(palette, w)) named.push_back(w);
+        const auto cw = words_of(q->candidate);
+        yes = named.empty() || std::any_of(cw.begin(), cw.end(), [&](const std::string& w) { return contains(named, w); });
+        why = named.empty() ? "The command does not restrict the colour." : "The command names the colour.";
       }
     }
     reply.text = why + "\nFinal answer: " + (yes ? "yes" : "no");
     return Outcome::success(reply);
   }
 
-  // the preference query: shared features, then what each scene has alone
-  if (system.find("First scene-") != std::string::npos && system.find("Second scene-") != std::string::npos) {
-    const std::string rule = between(user, "The command was \"", "\"");
-    const auto first = split_list(between(system, "First scene-\n", "\nSecond scene-"));
-    const auto second = split_list(between(system, "Second scene-\n", "\nWhat are"));
-    struct Item {
-      std::string texture, type, place;
-    };
-    auto parse = [&](const std::string& phrase) {
-      Item it;
-      std::string base = phrase;
-      if (const auto p = phrase.find(" ("); p != std::string::npos) {
-        it.place = between(phrase, "(", ")");
-        base = phrase.substr(0, p);
-      }
-      // the longest tail that WordNet knows as a noun is the type ("drying rack"), the rest the texture
-      const auto w = words_of(base);
-      std::size_t split = w.size() ? w.size() - 1 : 0;
-      for (std::size_t i = 0; i < w.size(); ++i) {
-        std::string tail;
-        for (std::size_t j = i; j < w.size(); ++j) tail += (j > i ? " " : "") + w[j];
-        if (!k.wn.senses(tail, WordNet::Pos::noun).empty()) {
-          split = i;
-          break;
-        }
-      }
-      for (std::size_t i = 0; i < w.size(); ++i) (i < split ? it.texture : it.type) += (((i < split ? it.texture : it.type).empty()) ? "" : " ") + w[i];
-      return it;
-    };
-    std::vector<Item> a, b;
-    for (const auto& p : first) a.push_back(parse(p));
-    for (const auto& p : second) b.push_back(parse(p));
-
-    // evidence for each hypothesis, in plain weights; probabilities are a softmax of them
-    std::map<std::string, double> evidence;
-    auto add = [&](const std::string& h, double w) { evidence[h] = std::max(evidence[h], w); };
-    const auto rule_nouns = k.content(rule);
-    for (const auto* side : {&a, &b})
-      for (const auto& it : *side) {
-        const bool in_both = std::any_of(a.begin(), a.end(), [&](const Item& x) { return x.type == it.type && x.texture == it.texture; }) &&
-                             std::any_of(b.begin(), b.end(), [&](const Item& x) { return x.type == it.type && x.texture == it.texture; });
-        const bool asked_for = k.kind_of(it.type, rule_nouns);
-        const std::string many = plural(it.type);
-        // a colour that is the opposite of a quality of such things: "green" is "not ripe"
-        for (const auto& w : words_of(it.texture))
-          for (const auto& quality : k.opposites(w)) {
-            const double fit = k.related(quality, words_of(it.type).empty() ? it.type : words_of(it.type).back());
-            add("The user prefers " + quality + " " + many + " over " + it.texture + " ones", 1.2 + 2.0 * std::max(0.0, fit) + (asked_for ? 0.5 : 0.0));
-          }
-        add("The user prefers " + it.texture + " " + many, asked_for ? 0.7 : 0.3);
-        if (in_both && !it.place.empty()) add("The user prefers objects in the " + it.place + " of the table", 0.25);
-        if (!in_both) add("The user avoids " + it.texture + " " + many, 0.2);
-      }
-    if (evidence.empty()) add("The user changed behaviour for a reason the scenes do not show", 0.0);
-
-    // softmax with a fixed sharpness; ties stay ties, so several equal explanations share the mass
-    constexpr double sharpness = 3.0;
-    double total = 0.0;
-    std::vector<std::pair<std::string, double>> ranked(evidence.begin(), evidence.end());
-    for (auto& [h, w] : ranked) total += (w = std::exp(sharpness * w));
-    for (auto& [h, w] : ranked) w /= total;
-    std::stable_sort(ranked.begin(), ranked.end(), [](const auto& x, const auto& y) { return x.second > y.second; });
-    if (ranked.size() > 5) {
-      double rest = 0.0;
-      for (std::size_t i = 5; i < ranked.size(); ++i) rest += ranked[i].second;
-      ranked.resize(5);
-      for (auto& r : ranked) r.second /= (1.0 - rest);
-    }
+  if (const auto scenes = read_scenes(system + "\n" + user)) {
+    std::vector<Thing> a, b;
+    // each scene holds what both have and what it has alone
+    for (const auto* list : {&scenes->shared, &scenes->first})
+      for (const auto& p : split_list(*list)) a.push_back(r.parse(p));
+    for (const auto* list : {&scenes->shared, &scenes->second})
+      for (const auto& p : split_list(*list)) b.push_back(r.parse(p));
+    const std::string& rule = scenes->command;
+    for (auto& t : b) t.scene = 1;
+    auto ranked = r.explain(rule, a, b);
+    if (ranked.empty()) ranked.emplace_back(kIncidental, 1.0);
     nlohmann::json list = nlohmann::json::array();
     for (const auto& [h, p] : ranked) list.push_back({h, p});
-    reply.text = "Hypotheses from the scene differences, weighted by WordNet and GloVe evidence:\n" + list.dump();
+    reply.text = "Hypotheses from what tells the two scenes apart, weighted by how well each separates them:\n" + list.dump();
     return Outcome::success(reply);
   }
 

@@ -1,8 +1,9 @@
 #pragma once
-// The `offline` backend: answers the paper's two prompts from their text alone, deterministically, with
-// knowledge from WordNet (kinds of things, glosses, opposite qualities) and GloVe vectors (relatedness).
-// It knows nothing of the benchmark: no table here names an object, a scenario or a preference, so it
-// answers scenarios nobody has written yet. It is much weaker than GPT-4; `lm eval` says how much.
+// The `offline` backend: reads the paper's two prompts (or rewordings of them) and answers deterministically
+// from lexical knowledge (lm/lexicon.hpp: WordNet and GloVe). The preference is the concept that separates
+// what the two scenes contrast, stated in plain English with probabilities from the separation evidence;
+// the abstraction answers read that concept back. It knows nothing of the benchmark: no table here names an
+// object, a scenario or a preference. It is much weaker than GPT-4; `lm eval` and docs/lm.md say how much.
 #include <memory>
 #include <string>
 
@@ -19,7 +20,7 @@ class OfflineModel : public LanguageModel {
   OfflineModel(const WordNet& wordnet, const Embeddings& embeddings);
   ~OfflineModel() override;
   std::string backend() const override { return "offline"; }
-  std::string model() const override { return "offline-wordnet-glove-1"; }
+  std::string model() const override { return "offline-concepts-2"; }
   /// A prompt in neither of the paper's shapes gets a reply saying so (which the parsers cannot read).
   Outcome complete(const Request& request) override;
 

@@ -1,5 +1,6 @@
 #include "lm/prompts.hpp"
 
+#include <cctype>
 #include <regex>
 #include <set>
 
@@ -58,15 +59,30 @@ std::string fill_slots(const std::string& text, const std::map<std::string, std:
 }
 
 std::optional<AbstractionQuestion> read_abstraction_question(const std::string& user_text) {
-  static const std::regex command(R"re(The command is "([^"]*)")re");
-  static const std::regex preference(R"re(following preference: "([^"]*)")re");
-  static const std::regex question(R"re(have object (type|color) "([^"]*)"\?)re");
-  std::smatch mc, mq, mp;
-  if (!std::regex_search(user_text, mc, command) || !std::regex_search(user_text, mq, question)) return std::nullopt;
+  // Read, not matched to one template: the command and the preference are the quoted texts after those
+  // words, the candidate the last quoted text that "type", "kind" or "colo(u)r" comes just before ("could
+  // the target object have object color "green"?", "Command: "..." ... be of colour "green"?").
+  static const std::regex command(R"re((?:command|instruction)[^"]{0,40}"([^"]*)")re", std::regex::icase);
+  static const std::regex preference(R"re(preference[^"]{0,40}"([^"]*)")re", std::regex::icase);
+  static const std::regex quoted(R"re("([^"]*)")re");
+  std::smatch mc, mp;
+  if (!std::regex_search(user_text, mc, command)) return std::nullopt;
+  std::string candidate;
+  bool colour = false, found = false;
+  for (auto it = std::sregex_iterator(user_text.begin(), user_text.end(), quoted); it != std::sregex_iterator(); ++it) {
+    const auto at = std::size_t(it->position(0));
+    std::string before;
+    for (char c : user_text.substr(at > 40 ? at - 40 : 0, at > 40 ? 40 : at))
+      before += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const bool is_colour = before.find("colo") != std::string::npos;
+    if (is_colour || before.find("type") != std::string::npos || before.find("kind") != std::string::npos)
+      candidate = (*it)[1].str(), colour = is_colour, found = true;
+  }
+  if (!found) return std::nullopt;
   AbstractionQuestion q;
   q.rule = mc[1].str();
-  q.about_type = mq[1].str() == "type";
-  q.candidate = mq[2].str();
+  q.about_type = !colour;
+  q.candidate = candidate;
   if (std::regex_search(user_text, mp, preference)) q.preference = mp[1].str();
   return q;
 }

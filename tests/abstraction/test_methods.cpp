@@ -35,7 +35,7 @@ Seen observe(const Scenario& s) {
   Seen seen;
   for (const auto& scene : plga::envs::demo_scenes(s, 0)) {
     auto o = plga::harness::observe(renderer, scene, s.settings.workspace);
-    seen.demos.push_back({env->oracle(scene), o.caption.features(), o.phrases});
+    seen.demos.push_back({env->oracle(scene), o.caption.features(), o.phrases, plga::harness::things_of(scene)});
     seen.all.push_back(std::move(o));
   }
   for (const auto& scene : plga::envs::test_scenes(s, 0))
@@ -113,6 +113,25 @@ TEST_CASE("with the oracle language model PLGA's relevant features are the groun
     for (const auto& o : seen.all)
       for (const auto& f : o.caption.features())
         REQUIRE(r.lga->features.matches(f.type, f.texture) == s.language_relevant.matches(f.type, f.texture));
+  }
+}
+
+TEST_CASE("PLGA asks about the Delta pair whose scenes differ in what lies in the way, not in where") {
+  // Sweep layouts vary, so two demonstrations of one context are Delta pairs too (the things lie elsewhere);
+  // the pair queried is one whose scenes show different kinds of things: the hot stove against the cold
+  // one, the knife against a blunt thing, the rug against the floor.
+  for (const std::string name : {"hot", "sharp", "sweepable"}) {
+    const Scenario s = scenario(name);
+    const Seen seen = observe(s);
+    const auto [types, textures] = plga::harness::seen_candidates(seen.all);
+    plga::lm::OracleModel oracle(s);
+    const AbstractionRecord r = abstract(Method::plga, s.command, seen.demos, types, textures, oracle, nullptr, Catalog::standard());
+    REQUIRE(r.inference);
+    INFO(name << ": pair " << r.pairs.front().a << ", " << r.pairs.front().b);
+    REQUIRE(r.pairs.size() > 1);
+    // the two demonstrations come from the two training contexts (10 demonstrations each)
+    REQUIRE((r.pairs.front().a < 10) != (r.pairs.front().b < 10));
+    REQUIRE(r.pairs.front().unexplained >= 0.0);
   }
 }
 

@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "core/hash.hpp"
 #include "lm/embeddings.hpp"
+#include "lm/lexicon.hpp"
 #include "lm/wordnet.hpp"
 #include "support.hpp"
 
@@ -138,4 +139,35 @@ TEST_CASE("the converter keeps the most frequent alphabetic words, unit length")
   REQUIRE(e.vector("dog") == nullptr);    // third in frequency order
   REQUIRE(e.vector("the")[0] == Approx(0.6f));
   REQUIRE(e.vector("cat")[2] == Approx(1.0f));
+}
+
+TEST_CASE("the lexicon reads names, stems and profiles from WordNet and GloVe alone") {
+  const plga::lm::Lexicon lex(WordNet::standard(), Embeddings::standard());
+  REQUIRE(lex.stem("drying") == "dry");
+  REQUIRE(lex.stem("tomatoes") == "tomato");
+  REQUIRE(lex.stem("heating") == "heat");
+  REQUIRE(lex.stem("glass") == "glass");  // a noun in its own right: not a plural
+  REQUIRE(plga::lm::head_noun("drying rack") == "rack");
+  REQUIRE(plga::lm::head_noun("letter A") == "letter");
+  REQUIRE(plga::lm::plural("knife") == "knives");
+  REQUIRE(plga::lm::plural("box") == "boxes");
+
+  // a knife is defined by a sharp edge; a sharp block says so in its name; a round does not
+  REQUIRE(lex.bears(lex.type_profile("knife"), "sharp") >= 0.5);
+  REQUIRE(lex.bears(lex.type_profile("sharp block"), "sharp") == Approx(1.0));
+  REQUIRE(lex.bears(lex.type_profile("round"), "sharp") < 0.3);
+  // a bowl is a container by its first sense, a box by its only one
+  REQUIRE(lex.bears(lex.type_profile("bowl"), "container") >= 0.5);
+  REQUIRE(lex.bears(lex.type_profile("box"), "container") >= 0.5);
+  REQUIRE(lex.names("rug", "carpet"));  // a synonym is a name, not an explanation
+  REQUIRE_FALSE(lex.names("rug", "fabric"));
+  // a name WordNet 3.0 does not know borrows what its nearest GloVe neighbours share
+  REQUIRE(lex.type_profile("iPad").count("device"));
+  // qualities with an opposite, and the colour that signals one
+  REQUIRE(lex.is_quality("sharp"));
+  REQUIRE_FALSE(lex.is_quality("tomato"));
+  REQUIRE(lex.signalled_by_colour("ripe"));
+  REQUIRE_FALSE(lex.signalled_by_colour("sharp"));
+  REQUIRE(lex.is_colour("green"));
+  REQUIRE_FALSE(lex.is_colour("dry"));
 }

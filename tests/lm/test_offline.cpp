@@ -48,9 +48,10 @@ TEST_CASE("offline abstraction answers follow the command, and the preference wh
   REQUIRE(ask("bring me a tomato", ripe, false, "blue") == false);  // not a colour WordNet gives tomatoes
   REQUIRE(ask("bring me a tomato", ripe, true, "tomato") == true);
 
-  // an electronic device under a preference about electronics
+  // a laptop under a preference about computers (its hypernym), for and against
   REQUIRE(ask("bring me a device", std::string("the user wants electronic devices"), true, "laptop") == true);
-  REQUIRE(ask("bring me a device", std::string("the user avoids electronics"), true, "laptop") == false);
+  REQUIRE(ask("bring me a machine", std::string("the user avoids computers"), true, "laptop") == false);
+  REQUIRE(ask("bring me a machine", std::string("the user prefers computers"), true, "laptop") == true);
   // a preference can bring in what the command does not name
   REQUIRE(ask("bring me a cereal bowl", std::string("the user prefers dry bowls"), true, "drying rack") == true);
 }
@@ -67,12 +68,12 @@ TEST_CASE("offline preferences: a confident explanation when WordNet has one, sp
   const double h_ripe = plga::lm::entropy_bits(ripe.list->scores());
   REQUIRE(h_ripe < 1.0);
 
-  // two foods with no quality between them that WordNet knows: several explanations fit about equally
+  // foods with no quality between them that WordNet knows: several explanations fit about equally
   const auto favourite = plga::lm::ask_preferences(
       model(), prompts.preference_request({"bring me my favorite food",
                                            {"blue square (middle centre)"},
-                                           {"yellow banana (near centre)", "purple apple (far right)"},
-                                           {"yellow banana (far right)", "purple apple (near centre)"}}));
+                                           {"yellow banana (near centre)", "purple apple (far right)", "red tomato (far centre)"},
+                                           {"yellow banana (far right)", "purple apple (near centre)", "red tomato (near right)"}}));
   REQUIRE(favourite.list);
   const double h_favourite = plga::lm::entropy_bits(favourite.list->scores());
   INFO("entropy ripe " << h_ripe << ", favourite " << h_favourite);
@@ -80,12 +81,57 @@ TEST_CASE("offline preferences: a confident explanation when WordNet has one, sp
   REQUIRE(h_favourite > h_ripe);
 }
 
+TEST_CASE("offline preferences: the concept that separates the scenes, on the side the task implies") {
+  const auto& prompts = PromptTemplates::standard();
+  auto top = [&](const plga::lm::PreferenceQuery& q) {
+    const auto reply = plga::lm::ask_preferences(model(), prompts.preference_request(q));
+    REQUIRE(reply.list);
+    return reply.list->items.front().first;
+  };
+  // a path task: one scene has a knife on the way, the other a round; WordNet defines a knife by its sharp
+  // edge, so the user keeps away from sharp things (not from cutlery, which a sharp block is not)
+  REQUIRE(top({"sweep the food into the sink",
+               {"orange food (near centre)", "metal sink (far centre)"},
+               {"gray knife (middle centre)"},
+               {"blue round (middle centre)"}}) == "The user avoids sweeping across sharp things");
+  // where things lie is evidence: the red bowl lies on the drying towel, the yellow one in the sink
+  const std::string dry = top({"bring me a cereal bowl",
+                               {},
+                               {"cyan drying towel (near centre)", "metal sink (far right)", "red bowl (near centre)", "yellow bowl (far right)"},
+                               {"cyan drying towel (far right)", "metal sink (near right)", "red bowl (far right)", "yellow bowl (near right)"}});
+  REQUIRE_THAT(dry, Catch::Matchers::StartsWith("The user prefers dry bowls, from the drying towel"));
+  // ... and that hypothesis, read back, makes what dries relevant and the sink not
+  REQUIRE(ask("bring me a cereal bowl", dry, true, "drying rack") == true);
+  REQUIRE(ask("bring me a cereal bowl", dry, true, "bowl") == true);
+  REQUIRE(ask("bring me a cereal bowl", dry, true, "sink") == false);
+}
+
+TEST_CASE("offline answers come from reading the prompt, so a reworded prompt gets the same answers") {
+  const auto paper = ask("bring me a fruit", std::string("The user prefers ripe tomatoes over green ones"), false, "green");
+  plga::lm::Request reworded;
+  reworded.messages = {{"system", "You help a robot decide which objects matter. Object colors:\nred, green, yellow\n\n"},
+                       {"user", "Command: \"bring me a fruit\". The user's preference is \"The user prefers ripe tomatoes over "
+                                "green ones\". May the object to fetch be of colour \"green\"? End with Final answer: yes or no."}};
+  const auto answer = plga::lm::ask_yes_no(model(), reworded);
+  REQUIRE(paper == false);
+  REQUIRE(answer.answer == paper);
+
+  plga::lm::Request scenes;
+  scenes.messages = {{"user", "Two tabletop scenes; the user moved differently in them. Shared: blue square.\n"
+                              "In the first scene: red tomato (near centre), green tomato (far right)\n"
+                              "In the second scene: red tomato (far right), green tomato (near centre)\n\n"
+                              "The user's command was \"bring me a tomato\". List likely preferences as [[text, score], ...]."}};
+  const auto read = plga::lm::ask_preferences(model(), scenes);
+  REQUIRE(read.list);
+  REQUIRE(read.list->items.front().first == "The user prefers ripe tomatoes over green ones");
+}
+
 TEST_CASE("the offline model is deterministic and says when it cannot read a prompt") {
   plga::lm::Request r = PromptTemplates::standard().preference_request({"bring me a tomato", {}, {"red tomato (near left)"}, {"green tomato (near left)"}});
   const auto a = model().complete(r), b = OfflineModel().complete(r);
   REQUIRE(a.ok());
   REQUIRE(a.reply->text == b.reply->text);
-  REQUIRE(model().model() == "offline-wordnet-glove-1");
+  REQUIRE(model().model() == "offline-concepts-2");
 
   plga::lm::Request other;
   other.messages = {{"user", "What is the capital of France?"}};

@@ -1,0 +1,418 @@
+#include "lm/lexicon.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <unordered_map>
+
+namespace plga::lm {
+namespace {
+
+const std::set<std::string>& function_words() {
+  static const std::set<std::string> words = {
+      "a", "an", "the", "me", "my", "i", "to", "in", "into", "on", "onto", "of", "and", "or", "with", "for", "from",
+      "some", "something", "any", "anything", "it", "its", "that", "this", "these", "those", "is", "are", "be",
+      "down", "up", "away", "over", "off", "out", "user", "users", "person", "they", "them", "their", "prefers",
+      "prefer", "preference", "likes", "like", "wants", "want", "only", "always", "ones", "one", "objects",
+      "object", "things", "thing", "than", "more", "most", "less", "very", "both", "all", "each", "by", "at",
+      "as", "who", "which", "when", "where", "while", "because", "so", "just", "also", "rather", "such", "other",
+      "others", "can", "could", "would", "will", "should", "may", "might", "has", "have", "had", "was", "were",
+      "been", "being", "does", "do", "did", "what", "whatever", "across", "near", "past", "around", "through",
+      "along", "against", "onto", "upon", "there", "here", "please", "keep", "keeps", "use", "used", "using",
+      // the words WordNet's definitions are written with
+      "made", "having", "consisting", "usually", "especially", "often", "typically", "etc", "part", "piece"};
+  return words;
+}
+
+const std::set<std::string>& negations() {
+  static const std::set<std::string> words = {"avoid", "avoids", "avoiding", "not", "never", "no", "non", "dislike",
+                                              "dislikes", "hate", "hates", "without", "except", "nothing", "nor"};
+  return words;
+}
+
+// gloss text before its quoted examples
+std::string definition(const std::string& gloss) {
+  const auto q = gloss.find('"');
+  return q == std::string::npos ? gloss : gloss.substr(0, q);
+}
+
+// weights: a sense's own lemmas, its specific hypernyms, the words of its definition
+constexpr double kLemma = 1.0, kHypernym = 0.9, kGloss = 0.6;
+// hypernyms with fewer ancestors are too general to be a preference ("artifact", "instrumentality")
+constexpr std::size_t kMinAncestors = 6;
+// how far down the GloVe frequency list neighbours and qualities are looked for
+constexpr std::size_t kVocabulary = 30000;
+
+
+}  // namespace
+
+// The genus of a definition: its words before what qualifies it ("mildly acid red or yellow pulpy fruit"
+// | "eaten as a vegetable"; "a kitchen appliance" | "used for cooking food"): what the thing is a kind of.
+std::vector<std::string> genus_of(const std::string& gloss) {
+  static const std::set<std::string> qualifiers = {"that", "which", "who", "whose", "used", "for", "with", "consisting",
+                                                   "having", "made", "eaten", "in", "on", "to", "from", "where", "when",
+                                                   "usually", "especially", "containing", "designed", "intended"};
+  std::vector<std::string> out;
+  for (const auto& w : words_of(definition(gloss).substr(0, definition(gloss).find(';')))) {
+    if (qualifiers.count(w)) break;
+    out.push_back(w);
+  }
+  return out;
+}
+
+std::vector<std::string> words_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::string w;
+  for (char c : text + " ") {
+    if (std::isalpha(static_cast<unsigned char>(c))) {
+      w += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    } else if (!w.empty()) {
+      out.push_back(w);
+      w.clear();
+    }
+  }
+  return out;
+}
+
+std::string head_noun(const std::string& phrase) {
+  const auto w = words_of(phrase);
+  if (w.empty()) return phrase;
+  return w.back().size() > 1 || w.size() == 1 ? w.back() : w.front();  // "letter A" is a letter
+}
+
+bool is_function_word(const std::string& word) { return function_words().count(word) > 0; }
+bool is_negation(const std::string& word) { return negations().count(word) > 0; }
+
+std::string plural(const std::string& noun) {
+  auto ends = [&](const std::string& t) { return noun.size() >= t.size() && noun.compare(noun.size() - t.size(), t.size(), t) == 0; };
+  const bool consonant_before = noun.size() >= 2 && std::string("aeiou").find(noun[noun.size() - 2]) == std::string::npos;
+  if (ends("s") || ends("x") || ends("z") || ends("ch") || ends("sh")) return noun + "es";
+  if (ends("fe")) return noun.substr(0, noun.size() - 2) + "ves";
+  if (ends("y") && consonant_before) return noun.substr(0, noun.size() - 1) + "ies";
+  if (ends("o") && consonant_before && noun.size() > 3) return noun + "es";
+  return noun + "s";
+}
+
+struct Lexicon::Cache {
+  std::map<std::string, double> hub;
+  std::map<std::string, Profile> types, textures;
+  std::map<std::string, std::string> stems;
+  std::map<std::string, Profile> lent;  // what an unknown word's GloVe neighbours share
+  std::vector<std::string> background;
+  std::vector<std::uint32_t> inanimate, not_things;
+};
+
+Lexicon::Lexicon(const WordNet& wordnet, const Embeddings& embeddings)
+    : wn_(wordnet), emb_(embeddings), cache_(std::make_unique<Cache>()) {
+  // frequent generic words: what "related to everything" means
+  for (const char* w : {"time", "year", "people", "way", "day", "man", "thing", "woman", "life", "child", "world",
+                        "school", "state", "family", "student", "group", "country", "problem", "hand", "part",
+                        "place", "case", "week", "company", "system", "program", "question", "work", "government",
+                        "number", "night", "point", "home", "water", "room", "mother", "area", "money", "story",
+                        "fact", "month", "lot", "right", "study", "book", "eye", "job", "word", "business", "issue",
+                        "side", "kind", "head", "house", "service", "friend", "father", "power", "hour", "game",
+                        "line", "end", "member", "law", "car", "city", "community", "name", "president", "team",
+                        "minute", "idea", "kid", "body", "information", "back", "parent", "face", "others", "level",
+                        "office", "door", "health", "person", "art", "war", "history", "party", "result", "change",
+                        "morning", "reason", "research", "girl", "guy", "moment", "air", "teacher", "force",
+                        "education", "good", "new", "first", "last", "long", "great", "little", "own", "other", "old",
+                        "big", "high", "different", "small", "large", "next", "early", "young", "important", "few",
+                        "public", "bad", "same", "able"})
+    if (emb_.vector(w)) cache_->background.push_back(w);
+  // what a thing on a table can be: a physical entity, but not a living being, a place or a part of a body
+  for (const char* w : {"physical entity"})
+    for (auto s : wn_.senses(w, WordNet::Pos::noun)) cache_->inanimate.push_back(s);
+  for (const char* w : {"organism", "causal agent", "location", "body part", "geological formation"})
+    if (const auto& s = wn_.senses(w, WordNet::Pos::noun); !s.empty()) cache_->not_things.push_back(s.front());
+}
+
+Lexicon::~Lexicon() = default;
+
+std::string Lexicon::stem(const std::string& word) const {
+  if (auto it = cache_->stems.find(word); it != cache_->stems.end()) return it->second;
+  auto known = [&](const std::string& w) { return w.size() >= 3 && (is_noun(w) || is_adjective(w)); };
+  auto ends = [&](const std::string& t) { return word.size() > t.size() + 2 && word.compare(word.size() - t.size(), t.size(), t) == 0; };
+  std::string out = word;
+  bool done = false;
+  for (const std::string tail : {"ing", "ed"}) {
+    if (done || !ends(tail)) continue;
+    const std::string base = word.substr(0, word.size() - tail.size());
+    const bool doubled = base.size() >= 2 && base[base.size() - 1] == base[base.size() - 2];
+    for (const std::string& b : {base, base + "e", doubled ? base.substr(0, base.size() - 1) : std::string()})
+      if (!done && !b.empty() && known(b)) out = b, done = true;
+  }
+  if (!done && !is_noun(word) && word.size() >= 4)
+    for (const std::string tail : {"s", "es"})  // "plates" is a plate before it is a plat
+      if (!done && ends(tail) && known(word.substr(0, word.size() - tail.size())))
+        out = word.substr(0, word.size() - tail.size()), done = true;
+  if (!done && word.size() > 4 && word.compare(word.size() - 3, 3, "ies") == 0 && known(word.substr(0, word.size() - 3) + "y"))
+    out = word.substr(0, word.size() - 3) + "y";
+  return cache_->stems[word] = out;
+}
+
+std::vector<std::string> Lexicon::content(const std::string& text) const {
+  std::vector<std::string> out;
+  for (const auto& w : words_of(text))
+    if (!is_function_word(w) && !is_negation(w)) out.push_back(stem(w));
+  return out;
+}
+
+bool Lexicon::is_colour(const std::string& word) const {
+  const auto& senses = wn_.senses(word, WordNet::Pos::adjective);
+  if (senses.empty()) return false;  // its commonest sense speaks of colour
+  const auto g = definition(wn_.synset(senses.front()).gloss);
+  return g.find("color") != std::string::npos || g.find("colour") != std::string::npos;
+}
+
+double Lexicon::hubness(const std::string& w) const {
+  if (auto it = cache_->hub.find(w); it != cache_->hub.end()) return it->second;
+  double sum = 0.0;
+  int n = 0;
+  for (const auto& r : cache_->background)
+    if (auto s = emb_.similarity(w, r)) sum += *s, ++n;
+  return cache_->hub[w] = n ? sum / n : 0.0;
+}
+
+double Lexicon::related(const std::string& a, const std::string& b) const {
+  const auto s = emb_.similarity(a, b);
+  if (!s) return 0.0;
+  return *s - 0.5 * (hubness(a) + hubness(b));
+}
+
+bool Lexicon::kind_of(const std::string& candidate, const std::vector<std::string>& nouns) const {
+  const auto cw = words_of(candidate);
+  const std::string head = cw.empty() ? candidate : cw.back();
+  for (const auto& n : nouns) {
+    if (candidate == n || head == n) return true;
+    if (wn_.is_a(candidate, n) || wn_.is_a(head, n)) return true;
+    const auto& senses = wn_.senses(candidate, WordNet::Pos::noun).empty() ? wn_.senses(head, WordNet::Pos::noun)
+                                                                            : wn_.senses(candidate, WordNet::Pos::noun);
+    for (std::size_t i = 0; i < senses.size() && i < 2; ++i) {
+      const auto genus = genus_of(wn_.synset(senses[i]).gloss);
+      if (std::find(genus.begin(), genus.end(), n) != genus.end()) return true;
+    }
+  }
+  return false;
+}
+
+bool Lexicon::serves(const std::string& candidate, const std::vector<std::string>& nouns) const {
+  const std::string head = head_noun(candidate);
+  const auto& senses = wn_.senses(candidate, WordNet::Pos::noun).empty() ? wn_.senses(head, WordNet::Pos::noun)
+                                                                          : wn_.senses(candidate, WordNet::Pos::noun);
+  for (std::size_t i = 0; i < senses.size() && i < 2; ++i) {
+    const auto gloss = words_of(definition(wn_.synset(senses[i]).gloss));
+    for (const auto& n : nouns)
+      if (std::find(gloss.begin(), gloss.end(), n) != gloss.end()) return true;
+  }
+  return false;
+}
+
+std::vector<std::uint32_t> Lexicon::physical_senses(const std::string& lemma) const {
+  std::vector<std::uint32_t> out;
+  for (auto s : wn_.senses(lemma, WordNet::Pos::noun)) {
+    const auto up = wn_.ancestors(s);
+    auto under = [&](const std::vector<std::uint32_t>& roots) {
+      return std::any_of(roots.begin(), roots.end(), [&](std::uint32_t r) { return std::find(up.begin(), up.end(), r) != up.end(); });
+    };
+    if (under(cache_->inanimate) && !under(cache_->not_things)) out.push_back(s);
+  }
+  return out;
+}
+
+void Lexicon::add_sense(Profile& p, std::uint32_t sense, double weight) const {
+  auto add = [&](const std::string& word, double w) {
+    if (word.size() < 3 || is_function_word(word)) return;
+    double& slot = p[stem(word)];
+    slot = std::max(slot, w);
+  };
+  const auto& s = wn_.synset(sense);
+  for (const auto& lemma : s.words) {
+    add(lemma, weight * kLemma);
+    for (const auto& w : words_of(lemma)) add(w, weight * kLemma);
+  }
+  for (auto a : wn_.ancestors(sense)) {
+    if (wn_.ancestors(a).size() < kMinAncestors) continue;
+    for (const auto& lemma : wn_.synset(a).words) {
+      add(lemma, weight * kHypernym);
+      for (const auto& w : words_of(lemma)) add(w, weight * kHypernym);
+    }
+  }
+  // a definition's qualities ("a pointed blade with a sharp edge") define the thing as much as its kind;
+  // a word after an article with no noun after it is a noun ("open at the top")
+  const auto gloss = words_of(definition(s.gloss));
+  for (std::size_t i = 0; i < gloss.size(); ++i) {
+    const std::string& w = gloss[i];
+    const bool after_article = i > 0 && (gloss[i - 1] == "a" || gloss[i - 1] == "an" || gloss[i - 1] == "the");
+    const bool before_noun = i + 1 < gloss.size() && is_noun(gloss[i + 1]);
+    if (is_quality(w) && (!after_article || before_noun)) add(w, weight * kHypernym);
+    else if (is_noun(w) || is_adjective(w) || is_noun(stem(w)) || is_adjective(stem(w))) add(w, weight * kGloss);
+  }
+}
+
+std::set<std::uint32_t> Lexicon::specific_ancestors(std::uint32_t sense) const {
+  std::set<std::uint32_t> out;
+  for (auto a : wn_.ancestors(sense))
+    if (wn_.ancestors(a).size() >= kMinAncestors) out.insert(a);
+  return out;
+}
+
+const Lexicon::Profile& Lexicon::type_profile(const std::string& type, const std::string& context) const {
+  const std::string key = type + "|" + context;
+  if (auto it = cache_->types.find(key); it != cache_->types.end()) return it->second;
+  Profile p;
+  const auto words = words_of(type);
+  for (const auto& w : words) p[stem(w)] = 1.0;  // "drying rack" is about drying
+  std::vector<std::uint32_t> senses = physical_senses(type);
+  const std::string head = head_noun(type);
+  if (senses.empty()) senses = physical_senses(head);
+  if (senses.empty()) senses = wn_.senses(type, WordNet::Pos::noun);  // a shape ("hexagon") is a figure
+  if (senses.empty()) senses = wn_.senses(head, WordNet::Pos::noun);
+  // the senses that share a specific kind with the context's things come first, in WordNet's order (a
+  // "plate" beside a bowl is a dish, tableware like it, before it is baseball's home plate)
+  std::set<std::uint32_t> around;
+  for (const auto& w : words_of(context)) {
+    if (w == head || is_function_word(w)) continue;
+    const auto ws = physical_senses(w);
+    for (std::size_t r = 0; r < ws.size() && r < 3; ++r)
+      for (auto a : specific_ancestors(ws[r])) around.insert(a);
+  }
+  auto fits = [&](std::uint32_t sense) {
+    const auto up = specific_ancestors(sense);
+    return std::any_of(up.begin(), up.end(), [&](std::uint32_t a) { return around.count(a) > 0; });
+  };
+  if (senses.size() > 4) senses.resize(4);
+  std::stable_partition(senses.begin(), senses.end(), fits);
+  for (std::size_t r = 0; r < senses.size(); ++r) {
+    // WordNet orders senses by how often they are meant: the first dominates
+    add_sense(p, senses[r], 1.0 / double((r + 1) * (r + 1)));
+  }
+  // unknown to WordNet ("iPad"): what its nearest GloVe neighbours that WordNet knows share
+  if (senses.empty() && !words.empty())
+    for (const auto& [c, x] : borrowed_profile(head)) p[c] = std::max(p[c], x);
+  return cache_->types[key] = p;
+}
+
+const Lexicon::Profile& Lexicon::borrowed_profile(const std::string& word) const {
+  if (auto it = cache_->lent.find(word); it != cache_->lent.end()) return it->second;
+  Profile& borrowed = cache_->lent[word];
+  const float* v = emb_.vector(word);
+  if (!v) return borrowed;
+  std::vector<std::pair<double, std::string>> near;
+  const auto& vocab = emb_.words();
+  for (std::size_t i = 0; i < vocab.size() && i < kVocabulary; ++i) {
+    if (vocab[i] == word || vocab[i].size() < 3) continue;
+    const float* u = emb_.vector(vocab[i]);
+    double dot = 0;
+    for (int d = 0; d < emb_.dims(); ++d) dot += double(v[d]) * u[d];
+    near.emplace_back(dot, vocab[i]);
+  }
+  std::stable_sort(near.begin(), near.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  // what the majority of the five nearest words WordNet knows as things have (an iPad's neighbours are
+  // devices of several kinds; one neighbour's other meaning, a blackberry's fruit, is not shared)
+  std::vector<Profile> lent;
+  for (const auto& [sim, n] : near) {
+    if (lent.size() == 5) break;
+    const auto ns = physical_senses(n);
+    if (ns.empty()) continue;
+    Profile q;
+    add_sense(q, ns.front(), 1.0);
+    lent.push_back(std::move(q));
+  }
+  std::map<std::string, std::pair<int, double>> shared;
+  for (const auto& q : lent)
+    for (const auto& [c, x] : q) shared[c].first += 1, shared[c].second += x;
+  for (const auto& [c, n] : shared)
+    if (2 * n.first > int(lent.size())) borrowed[c] = n.second / double(lent.size());
+  return borrowed;
+}
+
+const Lexicon::Profile& Lexicon::texture_profile(const std::string& texture) const {
+  if (auto it = cache_->textures.find(texture); it != cache_->textures.end()) return it->second;
+  Profile p;
+  for (const auto& w : words_of(texture)) {
+    p[stem(w)] = 1.0;
+    if (is_colour(w)) {
+      // a colour's other senses that have an opposite (green: unripe, against ripe) carry qualities; its
+      // colour definition only names things
+      const auto& senses = wn_.senses(w, WordNet::Pos::adjective);
+      for (std::size_t r = 0; r < senses.size() && r < 3; ++r)
+        if (!wn_.synset(senses[r]).antonyms.empty())
+          for (const auto& lemma : wn_.synset(senses[r]).words)
+          if (lemma.find(' ') == std::string::npos && lemma != w) p[stem(lemma)] = std::max(p[stem(lemma)], 0.5);
+      continue;
+    }
+    const auto& adj = wn_.senses(w, WordNet::Pos::adjective);
+    for (std::size_t r = 0; r < adj.size() && r < 2; ++r)
+      for (const auto& x : words_of(definition(wn_.synset(adj[r]).gloss)))
+        if (!is_function_word(x) && x.size() >= 3 && is_noun(stem(x))) p[stem(x)] = std::max(p[stem(x)], kGloss / double(r + 1));
+    const auto senses = physical_senses(w);
+    for (std::size_t r = 0; r < senses.size() && r < 2; ++r) add_sense(p, senses[r], 0.8 / double(r + 1));
+  }
+  return cache_->textures[texture] = p;
+}
+
+bool Lexicon::names(const std::string& type, const std::string& word) const {
+  for (const auto& w : words_of(type))
+    if (stem(w) == word) return true;
+  auto synonym = [&](const std::vector<std::uint32_t>& senses) {
+    for (std::size_t r = 0; r < senses.size() && r < 2; ++r)
+      for (const auto& lemma : wn_.synset(senses[r]).words)
+        for (const auto& w : words_of(lemma))
+          if (stem(w) == word) return true;
+    return false;
+  };
+  return synonym(physical_senses(type)) || synonym(physical_senses(head_noun(type)));
+}
+
+double Lexicon::bears(const Profile& profile, const std::string& idea) const {
+  double best = 0.0;
+  auto look = [&](const std::string& w, double factor) {
+    if (auto it = profile.find(stem(w)); it != profile.end()) best = std::max(best, factor * it->second);
+  };
+  for (const auto& w : words_of(idea)) {
+    if (is_function_word(w)) continue;
+    look(w, 1.0);
+    // synonyms, and the things an adjective's first sense is defined by ("hot: ... giving off heat")
+    const auto& adj = wn_.senses(w, WordNet::Pos::adjective);
+    for (std::size_t r = 0; r < adj.size() && r < 2; ++r) {
+      for (const auto& lemma : wn_.synset(adj[r]).words)
+        if (lemma.find(' ') == std::string::npos && lemma != w) look(lemma, 0.8);
+      if (r == 0)
+        for (const auto& x : words_of(definition(wn_.synset(adj[r]).gloss)))
+          if (!is_function_word(x) && x.size() >= 4 && is_noun(x) && !is_adjective(x)) look(x, 0.4);
+    }
+  }
+  return best;
+}
+
+bool Lexicon::is_quality(const std::string& word) const {
+  for (auto s : wn_.senses(word, WordNet::Pos::adjective))
+    if (!wn_.synset(s).antonyms.empty()) return true;
+  return false;
+}
+
+std::vector<std::string> Lexicon::opposites(const std::string& word) const {
+  std::vector<std::string> out;
+  for (auto s : wn_.senses(word, WordNet::Pos::adjective))
+    for (auto a : wn_.synset(s).antonyms)
+      for (const auto& w : wn_.synset(a).words)
+        if (std::find(out.begin(), out.end(), w) == out.end() && w.find(' ') == std::string::npos) out.push_back(w);
+  return out;
+}
+
+bool Lexicon::signalled_by_colour(const std::string& quality) const {
+  for (const auto& o : opposites(quality))
+    if (is_colour(o)) return true;
+  return false;
+}
+
+std::set<std::string> Lexicon::natural_colours(const std::vector<std::string>& nouns, const std::vector<std::string>& palette) const {
+  std::set<std::string> out;
+  for (const auto& n : nouns)
+    for (auto s : wn_.senses(n, WordNet::Pos::noun))
+      for (const auto& w : words_of(definition(wn_.synset(s).gloss)))
+        for (const auto& colour : palette)
+          if (w == colour) out.insert(colour);
+  return out;
+}
+
+}  // namespace plga::lm
