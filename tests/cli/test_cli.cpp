@@ -44,6 +44,26 @@ TEST_CASE("lm eval measures a backend: the oracle upper bound is perfect on ripe
     }
 }
 
+TEST_CASE("the held-out scenarios of the offline model load, make their demonstrations and are measured") {
+  // tests/heldout: written before the offline model was tuned and never tuned on (tests/heldout/README.md)
+  std::string files;
+  int count = 0;
+  for (const auto& e : fs::directory_iterator(plga::test::source_dir() / "tests" / "heldout"))
+    if (e.path().extension() == ".yaml") files += " " + e.path().string(), ++count;
+  REQUIRE(count >= 6);
+  const auto out = plga::test::temp_dir("lm-eval-heldout");
+  const Run r = run("lm eval" + files + " --json " + (out / "eval.json").string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  REQUIRE_THAT(r.output, Contains("lm eval: " + std::to_string(count) + " scenarios: mean PLGA F1"));
+  const auto report = nlohmann::json::parse(plga::test::read_file(out / "eval.json"));
+  for (const auto& result : report["results"]) {
+    INFO(result["scenario"]);
+    REQUIRE(result.contains("top_preference"));  // a Delta pair was found and the model answered
+    REQUIRE(result["plga"]["f1"].is_number());
+  }
+}
+
 TEST_CASE("lm eval with a backend that never answers scores nothing as perfect and exits non-zero") {
   const auto out = plga::test::temp_dir("lm-eval-down");
   const Run r = run("lm eval " + ripe() + " --backend openai --base-url http://127.0.0.1:9/v1 --retries 0 --json " +
