@@ -111,8 +111,8 @@ std::optional<Scenes> read_scenes(const std::string& text) {
   // says how they differ (or the first scene's)
   const auto both = low.rfind("both", one);
   if (both != std::string::npos) {
-    const auto from = list_start(both);
-    auto to = low.rfind("\n", low.find("differ", from) == std::string::npos || low.find("differ", from) > one ? one : low.find("differ", from));
+    const auto from = list_start(both), differ = low.find("differ", from);
+    auto to = low.rfind('\n', differ < one ? differ : one);
     if (to == std::string::npos || to < from) to = one;
     if (from < to) s.shared = text.substr(from, to - from);
   }
