@@ -60,7 +60,10 @@ std::vector<DeltaPair> ordered_delta_pairs(const std::vector<DemoView>& demos, c
     std::set_symmetric_difference(ta.begin(), ta.end(), tb.begin(), tb.end(), std::inserter(kinds, kinds.end()));
     return std::pair(kinds.size(), diff.size());
   };
-  std::stable_sort(pairs.begin(), pairs.end(), [&](const DeltaPair& l, const DeltaPair& q) { return differ(l) > differ(q); });
+  std::vector<std::pair<std::pair<std::size_t, std::size_t>, DeltaPair>> keyed;  // each pair's key, once
+  for (const auto& p : pairs) keyed.emplace_back(differ(p), p);
+  std::stable_sort(keyed.begin(), keyed.end(), [](const auto& l, const auto& r) { return l.first > r.first; });
+  for (std::size_t i = 0; i < pairs.size(); ++i) pairs[i] = keyed[i].second;
   return pairs;
 }
 

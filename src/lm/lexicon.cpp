@@ -97,6 +97,7 @@ struct Lexicon::Cache {
   std::map<std::string, Profile> types, textures;
   std::map<std::string, std::string> stems;
   std::map<std::string, Profile> lent;  // what an unknown word's GloVe neighbours share
+  std::map<std::string, std::set<std::uint32_t>> kinds;  // a word's specific kinds, for picking senses
   std::vector<std::string> background;
   std::vector<std::uint32_t> inanimate, not_things;
 };
@@ -255,6 +256,17 @@ std::set<std::uint32_t> Lexicon::specific_ancestors(std::uint32_t sense) const {
   return out;
 }
 
+// the specific kinds of a word's first three physical senses, once per word: every candidate asked about
+// under one preference reads the same context
+const std::set<std::uint32_t>& Lexicon::kinds_of(const std::string& word) const {
+  if (auto it = cache_->kinds.find(word); it != cache_->kinds.end()) return it->second;
+  std::set<std::uint32_t>& kinds = cache_->kinds[word];
+  const auto senses = physical_senses(word);
+  for (std::size_t r = 0; r < senses.size() && r < 3; ++r)
+    for (auto a : specific_ancestors(senses[r])) kinds.insert(a);
+  return kinds;
+}
+
 const Lexicon::Profile& Lexicon::type_profile(const std::string& type, const std::string& context) const {
   const std::string key = type + "|" + context;
   if (auto it = cache_->types.find(key); it != cache_->types.end()) return it->second;
@@ -269,12 +281,8 @@ const Lexicon::Profile& Lexicon::type_profile(const std::string& type, const std
   // the senses that share a specific kind with the context's things come first, in WordNet's order (a
   // "plate" beside a bowl is a dish, tableware like it, before it is baseball's home plate)
   std::set<std::uint32_t> around;
-  for (const auto& w : words_of(context)) {
-    if (w == head || is_function_word(w)) continue;
-    const auto ws = physical_senses(w);
-    for (std::size_t r = 0; r < ws.size() && r < 3; ++r)
-      for (auto a : specific_ancestors(ws[r])) around.insert(a);
-  }
+  for (const auto& w : words_of(context))
+    if (w != head && !is_function_word(w)) around.insert(kinds_of(w).begin(), kinds_of(w).end());
   auto fits = [&](std::uint32_t sense) {
     const auto up = specific_ancestors(sense);
     return std::any_of(up.begin(), up.end(), [&](std::uint32_t a) { return around.count(a) > 0; });

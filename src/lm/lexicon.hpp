@@ -32,7 +32,6 @@ class Lexicon {
 
   Lexicon(const WordNet& wordnet, const Embeddings& embeddings);
   ~Lexicon();
-  const WordNet& wordnet() const { return wn_; }
 
   /// "drying" -> "dry", "tomatoes" -> "tomato", "heating" -> "heat": the WordNet word an inflected form is
   /// built on, or the word itself.
@@ -57,10 +56,10 @@ class Lexicon {
 
   /// The concepts an object type carries: its name's words, the lemmas of its physical senses and their
   /// specific hypernyms, and the content words of their definitions, weighted by sense rank. A name
-  /// WordNet does not know borrows the profiles of its nearest GloVe neighbours that it does.
-  /// `context` (the command and the scene's other things) picks among the senses: each counts by its rank,
-  /// and half as much when it shares no specific hypernym with the context's things (a "plate" among bowls
-  /// is a dish before it is home plate).
+  /// WordNet does not know borrows what most of its five nearest GloVe neighbours that it knows share.
+  /// `context` (the command and the scene's other things) orders the senses: those sharing a specific
+  /// hypernym with the context's things come first (a "plate" beside a bowl is a dish before it is
+  /// baseball's home plate), then WordNet's order.
   const Profile& type_profile(const std::string& type, const std::string& context = "") const;
   /// The same for a texture: its adjective senses' lemmas (green: unripe), a material's definition (glass:
   /// brittle, transparent); colours carry only their name.
@@ -90,6 +89,7 @@ class Lexicon {
   std::vector<std::uint32_t> physical_senses(const std::string& lemma) const;
   void add_sense(Profile& p, std::uint32_t sense, double weight) const;
   std::set<std::uint32_t> specific_ancestors(std::uint32_t sense) const;
+  const std::set<std::uint32_t>& kinds_of(const std::string& word) const;
   const Profile& borrowed_profile(const std::string& word) const;
 };
 

@@ -394,7 +394,9 @@ class Reasoner {
       if (carries < kBears && lex_.related(c, head_noun(candidate)) > 2 * kRelated) carries = kBears, because = c;
     }
     const bool carries_it = carries >= kBears;
-    const bool is_foil = contains(stated.foils, lex_.stem(head_noun(candidate))) && !carries_it;
+    // the foil names it by its last word ("over plates"; "letter A" is named by "a", not by "letter")
+    const auto name = words_of(candidate);
+    const bool is_foil = (contains(stated.foils, lex_.stem(name.empty() ? candidate : name.back())) || contains(stated.foils, candidate)) && !carries_it;
     const std::string a = "A " + candidate;
     switch (command.task) {
       case Task::path:  // what the command moves, or moves to, and what lies in its way
@@ -462,7 +464,7 @@ class Reasoner {
     double about = 0.0;  // a preference is about what the command asks for, then about the thing
     for (const auto& w : command.nouns) about = std::max(about, lex_.related(h.idea, w));
     if (!own_name) about = std::max(about, 0.5 * lex_.related(h.idea, h.example.head()));
-    const bool quality = lex_.is_adjective(h.idea) && !lex_.opposites(h.idea).empty();
+    const bool quality = !lex_.opposites(h.idea).empty();  // an opposite one can name: a quality
     double p = 0.5 + std::max(0.0, about) + (quality ? 0.25 : 0.0);
     if (own_name || lex_.is_colour(h.idea)) p *= 0.5;
     if (command.task == Task::place) {
