@@ -72,11 +72,13 @@ nlohmann::json evaluate(const Scenario& scenario, std::uint64_t seed, lm::Langua
   const auto [types, textures] = harness::seen_candidates(seen);
   // PLGA's steps (abstraction::abstract), each answer kept even when the backend gives none: a measurement
   const auto& prompts = lm::PromptTemplates::standard();
-  std::optional<abstraction::Relevance> lga_answers, plga_answers;
-  lga_answers = abstraction::ask_relevance(model, prompts, catalog, scenario.command, std::nullopt, types, textures);
-  const auto pairs = abstraction::ordered_delta_pairs(views, lga_answers->features, abstraction::AbstractionSettings{}.kappa);
-  if (pairs.empty()) out["note"] = "no Delta pair: PLGA falls back to LGA";
-  if (!pairs.empty()) {
+  const abstraction::Relevance lga_answers =
+      abstraction::ask_relevance(model, prompts, catalog, scenario.command, std::nullopt, types, textures);
+  std::optional<abstraction::Relevance> plga_answers;
+  const auto pairs = abstraction::ordered_delta_pairs(views, lga_answers.features, abstraction::AbstractionSettings{}.kappa);
+  if (pairs.empty()) {
+    out["note"] = "no Delta pair: PLGA falls back to LGA";
+  } else {
     const auto inference = abstraction::infer_preference(model, prompts, scenario.command, views[std::size_t(pairs.front().a)].phrases,
                                                          views[std::size_t(pairs.front().b)].phrases);
     tally.add(inference.record);
@@ -98,7 +100,13 @@ nlohmann::json evaluate(const Scenario& scenario, std::uint64_t seed, lm::Langua
     out["scene2_only"] = inference.query.scene2_only;
   }
 
-  // each question, scored: LGA's against language_relevant, PLGA's against relevant
+  // each question, scored: LGA's against language_relevant, PLGA's against relevant; and the floor, the
+  // command-only answers against relevant (what a model that ignores the preference scores there)
+  auto in_truth = [](const RelevantFeatures& truth, const abstraction::Question& q) {
+    return q.group == "object type" ? std::count(truth.types.begin(), truth.types.end(), q.candidate) > 0
+                                    : truth.all_textures || std::count(truth.textures.begin(), truth.textures.end(), q.candidate) > 0;
+  };
+  Counts floor;
   std::map<std::pair<std::string, std::string>, nlohmann::json> rows;
   auto score = [&](const abstraction::Relevance& relevance, bool with_preference) {
     const RelevantFeatures& truth = with_preference ? scenario.relevant : scenario.language_relevant;
@@ -106,11 +114,10 @@ nlohmann::json evaluate(const Scenario& scenario, std::uint64_t seed, lm::Langua
     for (const auto& q : relevance.questions) {
       tally.add(q.record);
       if (!q.answer) ++tally.failures;
-      const bool about_type = q.group == "object type";
-      const bool relevant = about_type ? std::count(truth.types.begin(), truth.types.end(), q.candidate) > 0
-                                       : truth.all_textures || std::count(truth.textures.begin(), truth.textures.end(), q.candidate) > 0;
+      const bool relevant = in_truth(truth, q);
       const bool yes = q.answer.value_or(false);  // no answer counts as "not relevant"
       (yes ? (relevant ? c.tp : c.fp) : (relevant ? c.fn : c.tn))++;
+      if (!with_preference) (yes ? (in_truth(scenario.relevant, q) ? floor.tp : floor.fp) : (in_truth(scenario.relevant, q) ? floor.fn : floor.tn))++;
       nlohmann::json& row = rows[{q.group, q.candidate}];
       row["group"] = q.group;
       row["candidate"] = q.candidate;
@@ -120,13 +127,14 @@ nlohmann::json evaluate(const Scenario& scenario, std::uint64_t seed, lm::Langua
                                                {"failure", q.record.failure}};
     }
   };
-  if (lga_answers) score(*lga_answers, false);
+  score(lga_answers, false);
   if (plga_answers) score(*plga_answers, true);
   nlohmann::json answers = nlohmann::json::array();
   for (auto& [key, row] : rows) answers.push_back(row);
   out["answers"] = answers;
   out["plga"] = plga.json();
   out["lga"] = lga.json();
+  out["floor"] = floor.json();
   return out;
 }
 
@@ -143,9 +151,9 @@ int lm_eval(const std::vector<std::string>& argv) {
   (void)make_backend(args, &scenarios.front());  // a bad backend or knowledge data is refused before the table
   std::cout << std::left << std::setw(16) << "scenario" << std::setw(44) << "top preference" << std::right
             << std::setw(6) << "p" << std::setw(8) << "H bits" << std::setw(8) << "PLGA P" << std::setw(7) << "R"
-            << std::setw(7) << "F1" << std::setw(7) << "exact" << std::setw(8) << "LGA F1" << std::setw(7) << "fails"
-            << std::setw(7) << "asks" << "\n";
-  double f1_sum = 0.0, lga_sum = 0.0;
+            << std::setw(7) << "F1" << std::setw(7) << "floor" << std::setw(7) << "exact" << std::setw(8) << "LGA F1"
+            << std::setw(7) << "fails" << std::setw(7) << "asks" << "\n";
+  double f1_sum = 0.0, lga_sum = 0.0, floor_sum = 0.0;
   int exact = 0, scored = 0, confident = 0, with_entropy = 0;
   for (const auto& scenario : scenarios) {
     auto model = make_backend(args, &scenario);
@@ -163,17 +171,19 @@ int lm_eval(const std::vector<std::string>& argv) {
               << (r.contains("entropy_bits") ? fixed(r["entropy_bits"].get<double>()) : "-") << std::setw(8)
               << (plga.asked() ? fixed(plga.precision()) : "-") << std::setw(7)
               << (plga.asked() ? fixed(plga.recall()) : "-") << std::setw(7) << (plga.asked() ? fixed(plga.f1()) : "-")
+              << std::setw(7) << (r["floor"]["f1"].is_number() ? fixed(r["floor"]["f1"].get<double>()) : "-")
               << std::setw(7) << (plga.asked() ? (plga.exact() ? "yes" : "no") : "-") << std::setw(8)
               << (lga.asked() ? fixed(lga.f1()) : "-") << std::setw(7) << tally.failures << std::setw(7) << tally.asks << "\n";
-    if (plga.asked()) ++scored, f1_sum += plga.f1(), lga_sum += lga.f1(), exact += plga.exact();
+    if (plga.asked())
+      ++scored, f1_sum += plga.f1(), lga_sum += lga.f1(), floor_sum += r["floor"]["f1"].get<double>(), exact += plga.exact();
     if (r.contains("entropy_bits")) ++with_entropy, confident += r["entropy_bits"].get<double>() < 1.0;
     total_failures += tally.failures;
     results.push_back(r);
   }
   if (scored > 1)
-    std::cout << "lm eval: " << scored << " scenarios: mean PLGA F1 " << fixed(f1_sum / scored) << " (LGA "
-              << fixed(lga_sum / scored) << "), exact relevant set on " << exact << ", entropy below 1 bit on "
-              << confident << " of " << with_entropy << "\n";
+    std::cout << "lm eval: " << scored << " scenarios: mean PLGA F1 " << fixed(f1_sum / scored) << " (floor, the command-only answers: "
+              << fixed(floor_sum / scored) << "; LGA against its own truth " << fixed(lga_sum / scored) << "), exact relevant set on "
+              << exact << ", entropy below 1 bit on " << confident << " of " << with_entropy << "\n";
   const nlohmann::json report = {{"results", results}, {"prompts", lm::PromptTemplates::standard().version()},
                                  {"build", build_info()}};
   if (auto path = args.get("json")) {

@@ -40,8 +40,8 @@ usage:
   plga-bench lm eval SCENARIO... [--seed N] [--participant P] [--backend offline|oracle|openai] [--json FILE] [backend flags]
       per scenario, what a sweep's PLGA item of seed N (default 0) asks: the top preference of its
       first Delta pair, its entropy in bits, precision, recall and F1 of the abstraction answers
-      (PLGA: with the preference, against `relevant`; LGA: command only) and whether PLGA's mask
-      is exactly the relevant set
+      (PLGA: with the preference, against `relevant`; LGA: command only), the floor (LGA's
+      answers against `relevant`) and whether PLGA's mask is exactly the relevant set
       backend flags: --model M --base-url URL --api-key-env NAME --timeout S --retries N
                      --cache PATH --cache-mode read_write|replay|off
   plga-bench data prepare
