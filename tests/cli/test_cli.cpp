@@ -49,7 +49,11 @@ TEST_CASE("the held-out scenarios of the offline model load, make their demonstr
   std::string files;
   int count = 0;
   for (const auto& e : fs::directory_iterator(plga::test::source_dir() / "tests" / "heldout"))
-    if (e.path().extension() == ".yaml") files += " " + e.path().string(), ++count;
+    if (e.path().extension() == ".yaml") {
+      // appended piecewise: g++ 12's -Wrestrict misfires on `" " + path` for some source-dir lengths
+      files.append(" ").append(e.path().string());
+      ++count;
+    }
   REQUIRE(count >= 6);
   const auto out = plga::test::temp_dir("lm-eval-heldout");
   const Run r = run("lm eval" + files + " --json " + (out / "eval.json").string());
