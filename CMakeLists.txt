@@ -13,6 +13,7 @@ option(PLGA_WERROR "Treat compiler warnings as errors" OFF)
 option(PLGA_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(PLGA_BUILD_TESTS "Build the Catch2 tests" ${PROJECT_IS_TOP_LEVEL})
 option(PLGA_BUILD_BENCH "Build the bench/perf microbenchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(PLGA_BUILD_PYTHON "Build the Python package plga_bench (pybind11)" ${PROJECT_IS_TOP_LEVEL})
 option(PLGA_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; instruments every plga target)" OFF)
 
 # warnings and sanitizers reach every plga target through this interface library
@@ -71,8 +72,23 @@ function(plga_module name)
   target_link_libraries(plga_${name} PUBLIC ${M_DEPS} PRIVATE plga_options)
 endfunction()
 
+if(PLGA_BUILD_PYTHON)
+  # Debian's interpreter, whose numpy and pytest setup.sh installs (not a pyenv or venv earlier on PATH)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  set(PLGA_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
+  # the module is a shared object that links every plga library
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 add_subdirectory(src)
 add_subdirectory(envs)
+if(PLGA_BUILD_PYTHON)
+  add_subdirectory(src/python)
+endif()
 
 if(PLGA_BUILD_TESTS)
   enable_testing()

@@ -17,11 +17,13 @@ packages=(
   wordnet-base             # lexical knowledge of the offline language model
   libbenchmark-dev         # bench/perf microbenchmarks
   libtorch-dev             # the policy CNNs and their training (PyTorch 1.13 C++ API, CPU)
+  python3-dev pybind11-dev python3-numpy  # the Python package plga_bench (docs/python.md)
 )
 
-# scripts/test.sh only: the Slurm cluster test, and the sanitizer build with libFuzzer (clang)
+# scripts/test.sh only: the Slurm cluster test, the sanitizer build with libFuzzer (clang), and the Python
+# package's tests and examples (pytest, PyTorch)
 if [ "${1:-}" = --test ]; then
-  packages+=(slurm-wlm munge clang)
+  packages+=(slurm-wlm munge clang python3-pytest python3-torch)
 fi
 
 missing=()

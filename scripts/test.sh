@@ -12,7 +12,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 [ "${PLGA_TEST_SANITIZE:-1}" = 0 ] && exit 0
 sanitize_dir=${SANITIZE_BUILD_DIR:-$root/build-sanitize}
 CC=clang CXX=clang++ BUILD_TYPE=RelWithDebInfo BUILD_DIR=$sanitize_dir "$root/scripts/build.sh" \
-  -DPLGA_WERROR=ON -DPLGA_BUILD_TESTS=ON -DPLGA_BUILD_BENCH=OFF -DPLGA_SANITIZE=ON -DPLGA_FUZZ=ON \
+  -DPLGA_WERROR=ON -DPLGA_BUILD_TESTS=ON -DPLGA_BUILD_BENCH=OFF -DPLGA_BUILD_PYTHON=OFF -DPLGA_SANITIZE=ON -DPLGA_FUZZ=ON \
   -DPLGA_FUZZ_SECONDS="${PLGA_FUZZ_SECONDS:-60}"
 # A sanitizer report fails the test it happens in. Left out: the Slurm test (scheduling, ran above) and the
 # ten tests that train hundreds of policies (the 3-seed method comparisons, the quick and bounds gates, two

@@ -31,6 +31,13 @@ plga_test(test_lm SOURCES ${PLGA_LM_TESTS} DEPS plga::lm)
 add_dependencies(test_lm plga-bench)  # the cache tests run the CLI
 plga_test(test_policy SOURCES policy/test_policy.cpp DEPS plga::policy)
 
+# the Python package, with Debian's pytest (tests/python)
+if(PLGA_BUILD_PYTHON)
+  add_test(NAME python_package COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_package PROPERTIES ENVIRONMENT
+    "LP_NUM_THREADS=0;PYTHONPATH=${PLGA_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1;PLGA_CLI=$<TARGET_FILE:plga-bench>")
+endif()
+
 # the job array of docs/cluster.md on a one-node Slurm started by the test (root, slurm-wlm and munge:
 # scripts/test.sh installs them)
 add_test(NAME slurm_job_array COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/test_slurm.sh ${CMAKE_SOURCE_DIR}

@@ -92,4 +92,28 @@ void BM_PickAndPlacePrimitive(benchmark::State& state) {
 }
 BENCHMARK(BM_PickAndPlacePrimitive)->Unit(benchmark::kMillisecond);
 
+// what plga_bench's reset + step do from Python, in C++: observe a test state, ground the oracle's choice,
+// execute it on a fresh world, observe the scene after (bench/perf/python_step.py times the Python side)
+void BM_EpisodeObserveStepObserve(benchmark::State& state) {
+  const auto env = plga::envs::make_env(ripe(), Catalog::standard());
+  const auto scenes = plga::envs::test_scenes(ripe(), 0);
+  plga::render::Renderer renderer(Catalog::standard(), ripe().settings.render, ripe().settings.workspace);
+  auto observe = [&](const plga::Scene& scene) {
+    const auto frame = renderer.render(scene);
+    const auto caption = plga::perception::caption(frame.segmentation, scene, renderer.camera());
+    benchmark::DoNotOptimize(plga::perception::phrases(caption, ripe().settings.workspace).size());
+  };
+  std::size_t i = 0;
+  for (auto _ : state) {
+    plga::Scene scene = scenes[i++ % scenes.size()];
+    observe(scene);
+    const auto episode = env->execute(scene, env->ground(scene, env->oracle_choice(scene)));
+    for (std::size_t k = 0; k < scene.objects.size(); ++k) scene.objects[k].pose = episode.final_poses[k];
+    observe(scene);
+    benchmark::DoNotOptimize(episode.success);
+  }
+  state.counters["episodes/s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_EpisodeObserveStepObserve)->Unit(benchmark::kMillisecond);
+
 }  // namespace

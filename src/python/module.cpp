@@ -1,0 +1,530 @@
+// plga_bench._core: the C++ suite as a Python module (docs/python.md). Scenes, physics, rendering, success
+// rules, demonstrations and the built-in methods are the CLI's own code; this file only converts values.
+// Python's own conventions (gym-style reset/step, evaluate) live in plga_bench/__init__.py.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <regex>
+
+#include <opencv2/imgproc.hpp>
+
+#include "abstraction/human.hpp"
+#include "abstraction/relevance.hpp"
+#include "config/participants.hpp"
+#include "core/error.hpp"
+#include "core/hash.hpp"
+#include "core/io.hpp"
+#include "envs/demos.hpp"
+#include "envs/registry.hpp"
+#include "harness/observe.hpp"
+#include "harness/train_eval.hpp"
+#include "lm/backends.hpp"
+#include "lm/cache.hpp"
+#include "perception/mask.hpp"
+
+namespace py = pybind11;
+using namespace pybind11::literals;
+
+namespace plga::python {
+namespace {
+
+// ---------------------------------------------------------------------------------------------- values
+
+py::object to_python(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
+
+py::array_t<std::uint8_t> image_array(const cv::Mat& m) {
+  PLGA_CHECK(m.type() == CV_8UC3 || m.type() == CV_8UC1, "image of an unexpected OpenCV type");
+  std::vector<py::ssize_t> shape = {m.rows, m.cols};
+  if (m.channels() == 3) shape.push_back(3);
+  py::array_t<std::uint8_t> out(shape);
+  const std::size_t row = static_cast<std::size_t>(m.cols) * m.channels();
+  for (int y = 0; y < m.rows; ++y) std::memcpy(out.mutable_data(y), m.ptr<std::uint8_t>(y), row);
+  return out;
+}
+
+// N images of one size stacked into one array (N x H x W [x 3])
+py::array_t<std::uint8_t> stack(const std::vector<cv::Mat>& images, int rows, int cols, int channels) {
+  std::vector<py::ssize_t> shape = {static_cast<py::ssize_t>(images.size()), rows, cols};
+  if (channels == 3) shape.push_back(3);
+  py::array_t<std::uint8_t> out(shape);
+  const std::size_t size = static_cast<std::size_t>(rows) * cols * channels;
+  for (std::size_t i = 0; i < images.size(); ++i) {
+    const cv::Mat m = images[i].isContinuous() ? images[i] : images[i].clone();
+    std::memcpy(out.mutable_data(static_cast<py::ssize_t>(i)), m.data, size);
+  }
+  return out;
+}
+
+py::array_t<double> waypoints_array(const Action& a) {
+  py::array_t<double> out({static_cast<py::ssize_t>(a.waypoints.size()), py::ssize_t(3)});
+  auto w = out.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < a.waypoints.size(); ++i) {
+    const auto k = static_cast<py::ssize_t>(i);
+    w(k, 0) = a.waypoints[i].x, w(k, 1) = a.waypoints[i].y, w(k, 2) = a.waypoints[i].yaw;
+  }
+  return out;
+}
+
+py::array_t<double> trajectory_array(const Trajectory& t) {
+  py::array_t<double> out({static_cast<py::ssize_t>(t.effector.size()), py::ssize_t(3)});
+  auto w = out.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < t.effector.size(); ++i)
+    for (int k = 0; k < 3; ++k) w(static_cast<py::ssize_t>(i), k) = t.effector[i][k];
+  return out;
+}
+
+std::vector<std::string> string_list(const py::handle& value, const std::string& where) {
+  if (py::isinstance<py::str>(value)) return {value.cast<std::string>()};
+  std::vector<std::string> out;
+  if (!py::isinstance<py::sequence>(value)) throw UserError(where + " must be a string or a list of strings");
+  for (const auto& item : value) {
+    if (!py::isinstance<py::str>(item)) throw UserError(where + " must be a string or a list of strings");
+    out.push_back(item.cast<std::string>());
+  }
+  return out;
+}
+
+// ------------------------------------------------------------------------------------------- scenarios
+
+std::filesystem::path scenarios_dir() { return assets_dir().parent_path() / "scenarios"; }
+
+std::vector<std::string> scenario_names() {
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(scenarios_dir(), ec))
+    if (e.path().extension() == ".yaml") out.push_back(e.path().stem().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// A name of scenarios/ ("ripe") or a path to a scenario file; personalised for `participant`.
+Scenario load_scenario(const std::string& name_or_file, const std::string& participant) {
+  std::filesystem::path file = name_or_file;
+  const bool is_path = name_or_file.find('/') != std::string::npos || name_or_file.ends_with(".yaml");
+  if (!is_path) {
+    const auto names = scenario_names();
+    static const std::regex name_rule("[a-z0-9][a-z0-9-]{0,63}");
+    if (!std::regex_match(name_or_file, name_rule) || std::find(names.begin(), names.end(), name_or_file) == names.end())
+      throw UserError("scenario '" + name_or_file + "' is not one of " + scenarios_dir().string() +
+                      did_you_mean(closest_match(name_or_file, names)) + "; allowed: " + join_allowed(names) +
+                      ", or a path to a scenario file");
+    file = scenarios_dir() / (name_or_file + ".yaml");
+  }
+  const Scenario scenario = Scenario::load(file, Catalog::standard());
+  if (!scenario.personal && participant.empty()) return scenario;
+  return for_participant(scenario, Participants::standard(), participant);
+}
+
+// "relevant" (the preference's ground truth), "language" (the command's), "all" (everything seen), or a
+// {"types": [...], "textures": [...] | "all"} dict
+RelevantFeatures features_of(const py::object& spec, const Scenario* scenario) {
+  if (py::isinstance<py::str>(spec)) {
+    const auto s = spec.cast<std::string>();
+    if (s == "relevant" && scenario) return scenario->relevant;
+    if (s == "language" && scenario) return scenario->language_relevant;
+    if (s == "all") return RelevantFeatures{Catalog::standard().type_names(), {}, true};
+    throw UserError("features '" + s + "' is not known; allowed: " + (scenario ? "relevant, language, " : "") +
+                    "all, or {\"types\": [...], \"textures\": [...]} (as demos() returns them)");
+  }
+  if (!py::isinstance<py::dict>(spec))
+    throw UserError("features must be 'relevant', 'language', 'all' or a dict {\"types\": [...], \"textures\": [...]}");
+  const auto d = spec.cast<py::dict>();
+  for (const auto& [key, value] : d) {
+    const std::string k = py::str(key);
+    if (k != "types" && k != "textures") throw UserError("features: key '" + k + "' is not known; allowed: types, textures");
+  }
+  if (!d.contains("types")) throw UserError("features: 'types' is missing (a list of catalog types)");
+  RelevantFeatures f;
+  f.types = string_list(d["types"], "features: 'types'");
+  const auto textures = d.contains("textures") ? string_list(d["textures"], "features: 'textures'") : std::vector<std::string>{"all"};
+  if (textures == std::vector<std::string>{"all"}) f.all_textures = true;
+  else f.textures = textures;
+  const Catalog& catalog = Catalog::standard();
+  for (const auto& t : f.types)
+    if (!catalog.has_type(t)) throw UserError("features: type '" + t + "' is not in the catalog" + did_you_mean(closest_match(t, catalog.type_names())));
+  for (const auto& t : f.textures)
+    if (!catalog.has_texture(t)) throw UserError("features: texture '" + t + "' is not in the catalog" + did_you_mean(closest_match(t, catalog.texture_names())));
+  return f;
+}
+
+// ------------------------------------------------------------------------------------ masks of an obs
+
+cv::Mat segmentation_of(const py::array& array) {
+  const auto a = py::array_t<std::uint8_t, py::array::c_style>::ensure(array);
+  if (!a || a.ndim() != 2 || !py::isinstance<py::array_t<std::uint8_t>>(array) || a.shape(0) < 1 || a.shape(1) < 1 ||
+      a.shape(0) > 4096 || a.shape(1) > 4096)
+    throw UserError("segmentation must be a 2-D uint8 array (obs[\"segmentation\"]), at most 4096 x 4096");
+  cv::Mat m(static_cast<int>(a.shape(0)), static_cast<int>(a.shape(1)), CV_8UC1);
+  std::memcpy(m.data, a.data(), static_cast<std::size_t>(a.size()));
+  return m;
+}
+
+// the policy-sized mask of the ids `wanted`, by the built-in rule (perception::instantiate): area averaging,
+// then any coverage
+cv::Mat small_mask(const cv::Mat& segmentation, const std::vector<int>& wanted) {
+  std::array<unsigned char, 256> lookup{};
+  for (int id : wanted)
+    if (id > 0 && id < 256) lookup[static_cast<std::size_t>(id)] = 255;
+  cv::Mat full, area, out;
+  cv::LUT(segmentation, cv::Mat(1, 256, CV_8UC1, lookup.data()), full);
+  cv::resize(full, area, cv::Size(perception::kMaskCols, perception::kMaskRows), 0, 0, cv::INTER_AREA);
+  cv::threshold(area, out, 0, 255, cv::THRESH_BINARY);
+  return out;
+}
+
+// obs["caption"] read back: id, type and texture of each entry
+std::vector<ObjectSpec> caption_objects(const py::handle& caption) {
+  if (!py::isinstance<py::list>(caption)) throw UserError("caption must be a list of dicts (obs[\"caption\"])");
+  std::vector<ObjectSpec> out;
+  for (const auto& entry : caption) {
+    if (!py::isinstance<py::dict>(entry) || !entry.contains("id") || !entry.contains("type") || !entry.contains("texture"))
+      throw UserError("caption: every entry is a dict with id, type and texture (obs[\"caption\"])");
+    ObjectSpec o;
+    o.id = entry["id"].cast<int>();
+    o.type = py::str(entry["type"]);
+    o.texture = py::str(entry["texture"]);
+    out.push_back(o);
+  }
+  return out;
+}
+
+// the 36 x 72 mask of an observation for a feature set, exactly as the built-in methods compute it
+py::array_t<std::uint8_t> mask_of_obs(const py::dict& obs, const py::object& features) {
+  if (!obs.contains("segmentation") || !obs.contains("caption")) throw UserError("mask: obs needs 'segmentation' and 'caption'");
+  const RelevantFeatures relevant = features_of(features, nullptr);
+  std::vector<int> wanted;
+  for (const auto& o : caption_objects(obs["caption"]))
+    if (relevant.matches(o.type, o.texture)) wanted.push_back(o.id);
+  return image_array(small_mask(segmentation_of(obs["segmentation"]), wanted));
+}
+
+// per thing of obs["things"], its 36 x 72 silhouette (things x 36 x 72)
+py::array_t<std::uint8_t> thing_masks(const py::dict& obs) {
+  if (!obs.contains("segmentation") || !obs.contains("things")) throw UserError("thing_masks: obs needs 'segmentation' and 'things'");
+  const cv::Mat segmentation = segmentation_of(obs["segmentation"]);
+  std::vector<cv::Mat> masks;
+  for (const auto& thing : obs["things"]) masks.push_back(small_mask(segmentation, thing.cast<std::vector<int>>()));
+  return stack(masks, perception::kMaskRows, perception::kMaskCols, 1);
+}
+
+// --------------------------------------------------------------------------------------------- the env
+
+py::list caption_list(const perception::SceneCaption& caption) {
+  py::list out;
+  for (const auto& c : caption.objects)
+    out.append(py::dict("id"_a = c.id, "type"_a = c.type, "texture"_a = c.texture, "pixels"_a = c.pixels,
+                        "centroid_px"_a = py::make_tuple(c.centroid_px.x(), c.centroid_px.y()),
+                        "centroid_world"_a = py::make_tuple(c.centroid_world.x(), c.centroid_world.y())));
+  return out;
+}
+
+// One scenario's states (a split of one seed) with a renderer: reset renders a state, step executes an
+// action on it physically and judges it.
+class Env {
+ public:
+  Env(const std::string& scenario, std::uint64_t seed, const std::string& participant, const std::string& split)
+      : scenario_(load_scenario(scenario, participant)),
+        env_(envs::make_env(scenario_, Catalog::standard())),
+        seed_(seed),
+        split_(split) {
+    if (split == "test") states_ = envs::test_scenes(scenario_, seed);
+    else if (split == "train") states_ = envs::demo_scenes(scenario_, seed);
+    else if (split == "training_like") states_ = envs::training_like_scenes(scenario_, seed);
+    else throw UserError("split '" + split + "' is not known; allowed: test, train (the demonstrations' states), training_like (the ceiling's)");
+  }
+
+  std::size_t size() const { return states_.size(); }
+
+  py::tuple reset(std::size_t state) {
+    if (state >= states_.size())
+      throw UserError("state " + std::to_string(state) + " is out of range; allowed: 0.." + std::to_string(states_.size() - 1));
+    current_ = state;
+    open_ = true;
+    const Scene& scene = states_[state];
+    return py::make_tuple(observation(scene), py::dict("state"_a = state, "context"_a = scene.context,
+                                                       "scene"_a = to_python(to_json(scene)), "split"_a = split_));
+  }
+
+  // the choose head's choice ({role: thing or [things]}) or the regress head's vector; UserError if malformed
+  py::tuple step(const py::object& action) {
+    if (!open_) throw UserError(current_ ? "this episode is over: call reset() first" : "call reset() before step()");
+    const Scene& scene = states_[*current_];
+    const Action a = py::isinstance<py::dict>(action) ? env_->ground(scene, choice_of(action.cast<py::dict>(), scene))
+                                                      : env_->decode(vector_of(action));
+    open_ = false;  // a malformed action above leaves the episode open
+    const envs::Episode e = env_->execute(scene, a);
+    Scene after = scene;
+    for (std::size_t i = 0; i < after.objects.size() && i < e.final_poses.size(); ++i) after.objects[i].pose = e.final_poses[i];
+    nlohmann::json record = {{"context", scene.context}, {"action", nlohmann::json::array()}, {"success", e.success}, {"outcome", e.outcome}};
+    for (const auto& w : a.waypoints) record["action"].push_back(to_json(w));
+    py::dict info("success"_a = e.success, "outcome"_a = e.outcome, "context"_a = scene.context,
+                  "waypoints"_a = waypoints_array(a), "trajectory"_a = trajectory_array(e.trajectory),
+                  "record"_a = to_python(record));
+    return py::make_tuple(observation(after), e.success ? 1.0 : 0.0, true, false, info);
+  }
+
+  py::dict oracle_choice() const {
+    const Scene& scene = opened();
+    const envs::Choice c = env_->oracle_choice(scene);
+    py::dict out;
+    const auto roles = env_->choice_roles();
+    for (std::size_t r = 0; r < roles.size(); ++r) {
+      if (roles[r].one) out[py::str(roles[r].name)] = c.chosen[r].front();
+      else out[py::str(roles[r].name)] = py::cast(c.chosen[r]);
+    }
+    return out;
+  }
+
+  py::array_t<std::uint8_t> mask(const py::object& features) {
+    const Scene& scene = opened();
+    const harness::Observation o = harness::observe(renderer(), scene, scenario_.settings.workspace);
+    return image_array(perception::instantiate(o.segmentation, scene, abstraction::keep(o.caption.features(), features_of(features, &scenario_))).small);
+  }
+
+  py::dict spec() const {
+    py::list roles;
+    for (const auto& r : env_->choice_roles()) roles.append(py::dict("name"_a = r.name, "one"_a = r.one));
+    return py::dict("scenario"_a = scenario_.name, "participant"_a = scenario_.participant, "family"_a = scenario_.family,
+                    "command"_a = scenario_.command, "seed"_a = seed_, "split"_a = split_, "states"_a = states_.size(),
+                    "choice_roles"_a = roles, "action_dim"_a = env_->action_dim(), "success_rule"_a = env_->success_rule(),
+                    "config_sha256"_a = sha256_hex(to_json(scenario_).dump()));
+  }
+
+ private:
+  const Scene& opened() const {
+    if (!current_) throw UserError("call reset() first");
+    return states_[*current_];
+  }
+
+  render::Renderer& renderer() {
+    if (!renderer_) renderer_ = std::make_unique<render::Renderer>(Catalog::standard(), scenario_.settings.render, scenario_.settings.workspace);
+    return *renderer_;
+  }
+
+  py::dict observation(const Scene& scene) {
+    const harness::Observation o = harness::observe(renderer(), scene, scenario_.settings.workspace);
+    py::list things;
+    for (const auto& thing : envs::things(scene)) {
+      py::list ids;
+      for (int i : thing) ids.append(scene.objects[static_cast<std::size_t>(i)].id);
+      things.append(ids);
+    }
+    return py::dict("rgb"_a = image_array(o.rgb), "segmentation"_a = image_array(o.segmentation),
+                    "caption"_a = caption_list(o.caption), "things"_a = things, "command"_a = scenario_.command);
+  }
+
+  envs::Choice choice_of(const py::dict& d, const Scene& scene) const {
+    const auto roles = env_->choice_roles();
+    const std::size_t count = envs::things(scene).size();
+    std::vector<std::string> names;
+    for (const auto& r : roles) names.push_back(r.name);
+    for (const auto& [key, value] : d) {
+      const std::string k = py::str(key);
+      if (std::find(names.begin(), names.end(), k) == names.end())
+        throw UserError("action: role '" + k + "' is not one of the " + scenario_.family + " family's; allowed: " + join_allowed(names));
+    }
+    envs::Choice c;
+    for (const auto& r : roles) {
+      c.chosen.emplace_back();
+      if (!d.contains(r.name)) {
+        if (r.one) throw UserError("action: role '" + r.name + "' is missing (one thing index, 0.." + std::to_string(count - 1) + ")");
+        continue;
+      }
+      const py::object v = d[py::str(r.name)];
+      std::vector<py::object> items;
+      if (py::isinstance<py::sequence>(v) && !py::isinstance<py::str>(v)) {
+        if (r.one) throw UserError("action: role '" + r.name + "' takes one thing index, not a list");
+        for (const auto& item : v) items.push_back(py::reinterpret_borrow<py::object>(item));
+      } else {
+        items.push_back(v);
+      }
+      for (const auto& item : items) {
+        if (!py::isinstance<py::int_>(item) && !py::hasattr(item, "__index__"))
+          throw UserError("action: role '" + r.name + "' needs thing indices (int), got " + std::string(py::str(py::type::of(item).attr("__name__"))));
+        const long long k = py::int_(item).cast<long long>();
+        if (k < 0 || k >= static_cast<long long>(count))
+          throw UserError("action: role '" + r.name + "': thing " + std::to_string(k) + " is out of range; allowed: 0.." + std::to_string(count - 1));
+        c.chosen.back().push_back(static_cast<int>(k));
+      }
+    }
+    return c;
+  }
+
+  std::vector<float> vector_of(const py::object& action) const {
+    const int dim = env_->action_dim();
+    std::vector<float> out;
+    if (!py::isinstance<py::sequence>(action) && !py::hasattr(action, "__array__"))
+      throw UserError("action must be a dict {role: thing} (choose head) or " + std::to_string(dim) + " numbers (regress head)");
+    const auto values = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(action);
+    if (!values || values.ndim() != 1 || values.size() != dim)
+      throw UserError("action: the regress head's vector has " + std::to_string(dim) + " numbers for the " + scenario_.family + " family");
+    for (py::ssize_t i = 0; i < values.size(); ++i) {
+      if (!std::isfinite(values.at(i))) throw UserError("action: value " + std::to_string(i) + " is not a finite number");
+      out.push_back(static_cast<float>(values.at(i)));
+    }
+    return out;
+  }
+
+  Scenario scenario_;
+  std::unique_ptr<envs::Env> env_;
+  std::uint64_t seed_;
+  std::string split_;
+  std::vector<Scene> states_;
+  std::unique_ptr<render::Renderer> renderer_;
+  std::optional<std::size_t> current_;
+  bool open_ = false;
+};
+
+// ------------------------------------------------------------------------------------- demonstrations
+
+py::dict demos(const std::string& name, std::uint64_t seed, const std::string& participant, const py::object& features) {
+  const Scenario scenario = load_scenario(name, participant);
+  const auto env = envs::make_env(scenario, Catalog::standard());
+  const RelevantFeatures relevant = features_of(features, &scenario);
+  const std::vector<Demo> all = envs::make_demos(scenario, *env, seed);
+  render::Renderer renderer(Catalog::standard(), scenario.settings.render, scenario.settings.workspace);
+  std::vector<cv::Mat> rgb, segmentation, masks;
+  py::array_t<float> actions({static_cast<py::ssize_t>(all.size()), static_cast<py::ssize_t>(env->action_dim())});
+  py::array_t<bool> success(static_cast<py::ssize_t>(all.size()));
+  py::list contexts, choices, scenes;
+  const auto roles = env->choice_roles();
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const Demo& d = all[i];
+    const harness::Observation o = harness::observe(renderer, d.scene, scenario.settings.workspace);
+    rgb.push_back(o.rgb);
+    segmentation.push_back(o.segmentation);
+    masks.push_back(perception::instantiate(o.segmentation, d.scene, abstraction::keep(o.caption.features(), relevant)).small);
+    const std::vector<float> v = env->encode(d.action);
+    std::copy(v.begin(), v.end(), actions.mutable_data(static_cast<py::ssize_t>(i)));
+    success.mutable_at(static_cast<py::ssize_t>(i)) = d.success;
+    contexts.append(d.scene.context);
+    scenes.append(to_python(to_json(d.scene)));
+    const envs::Choice c = env->oracle_choice(d.scene);
+    py::dict choice;
+    for (std::size_t r = 0; r < roles.size(); ++r) {
+      if (roles[r].one) choice[py::str(roles[r].name)] = c.chosen[r].front();
+      else choice[py::str(roles[r].name)] = py::cast(c.chosen[r]);
+    }
+    choices.append(choice);
+  }
+  const auto& camera = renderer.camera();
+  return py::dict("rgb"_a = stack(rgb, camera.height, camera.width, 3),
+                  "segmentation"_a = stack(segmentation, camera.height, camera.width, 1),
+                  "masks"_a = stack(masks, perception::kMaskRows, perception::kMaskCols, 1), "actions"_a = actions,
+                  "choices"_a = choices, "success"_a = success, "contexts"_a = contexts, "scenes"_a = scenes,
+                  "command"_a = scenario.command, "features"_a = to_python(abstraction::to_json(relevant)),
+                  "config"_a = to_python(to_json(scenario)), "config_sha256"_a = sha256_hex(to_json(scenario).dump()));
+}
+
+// ------------------------------------------------------------------------------- a Python language model
+
+constexpr std::size_t kMaxReplyBytes = 1 << 20;
+
+// An object with complete(messages) -> str, where messages is a list of {"role", "content"} dicts. What it
+// raises or returns wrongly is a failed call (a recorded failure), never a crash.
+class PythonModel : public lm::LanguageModel {
+ public:
+  explicit PythonModel(py::object object) : object_(std::move(object)) {
+    if (!py::hasattr(object_, "complete")) throw UserError("lm: the object has no complete(messages) method");
+    name_ = py::hasattr(object_, "model") ? std::string(py::str(object_.attr("model")))
+                                          : std::string(py::str(py::type::of(object_).attr("__name__")));
+    if (name_.empty() || name_.size() > 200 || first_invalid_utf8(name_) != std::string::npos)
+      throw UserError("lm: its model name must be 1..200 characters of UTF-8");
+  }
+  std::string backend() const override { return "python"; }
+  std::string model() const override { return name_; }
+  lm::Outcome complete(const lm::Request& request) override {
+    py::list messages;
+    for (const auto& m : request.messages) messages.append(py::dict("role"_a = m.role, "content"_a = m.content));
+    try {
+      const py::object out = object_.attr("complete")(messages);
+      if (!py::isinstance<py::str>(out))
+        return failed("body", "complete() returned " + std::string(py::str(py::type::of(out).attr("__name__"))) + ", not str");
+      lm::Reply reply;
+      reply.text = out.cast<std::string>();
+      reply.model = name_;
+      if (reply.text.size() > kMaxReplyBytes) return failed("too_large", "complete() returned more than 1 MiB");
+      return lm::Outcome::success(std::move(reply));
+    } catch (py::error_already_set& e) {
+      std::string what = e.what();
+      what = what.substr(0, what.find('\n'));
+      return failed("python", "complete() raised " + what);
+    }
+  }
+
+ private:
+  static lm::Outcome failed(const std::string& kind, const std::string& message) {
+    return lm::Outcome::failed(lm::Failure{kind, message, 0, 1});
+  }
+  py::object object_;
+  std::string name_;
+};
+
+std::unique_ptr<lm::LanguageModel> model_of(const py::object& lm, const Scenario& scenario, const std::string& cache) {
+  std::unique_ptr<lm::LanguageModel> model;
+  if (py::isinstance<py::str>(lm)) {
+    lm::BackendSpec spec;
+    spec.backend = lm.cast<std::string>();
+    spec.cache = cache;
+    lm::validate(spec, "lm");
+    return lm::make_model(spec, &scenario);
+  }
+  model = std::make_unique<PythonModel>(lm);
+  if (cache.empty()) return model;
+  return std::make_unique<lm::CachedModel>(std::move(model), cache);
+}
+
+py::dict train_eval(const std::string& name, const std::string& method, std::uint64_t seed, const std::string& participant,
+                    const py::object& lm, const std::string& head, int epochs, const std::string& cache) {
+  const Scenario scenario = load_scenario(name, participant);
+  harness::TrainEvalConfig config;
+  config.method = abstraction::parse_method(method);
+  config.seed = seed;
+  const auto& heads = harness::head_names();
+  const auto at = std::find(heads.begin(), heads.end(), head);
+  if (at == heads.end()) throw UserError("head '" + head + "' is not a head; allowed: " + join_allowed(heads));
+  config.head = static_cast<harness::Head>(at - heads.begin());
+  if (epochs != -1) {
+    if (epochs < 0 || epochs > 1000000) throw UserError("epochs " + std::to_string(epochs) + " is out of range; allowed: 0..1000000");
+    config.train.epochs = epochs;
+  }
+  const auto model = model_of(lm, scenario, cache);
+  const auto human = abstraction::simulated_human(scenario, Participants::standard());
+  const harness::TrainEvalResult r = harness::train_eval(scenario, config, *model, human.get());
+  return py::dict("record"_a = to_python(r.record), "timing"_a = to_python(r.timing));
+}
+
+}  // namespace
+}  // namespace plga::python
+
+PYBIND11_MODULE(_core, m) {
+  using namespace plga::python;
+  m.doc() = "plga-bench's C++ core (see docs/python.md; use the plga_bench package, not this module)";
+  static py::exception<plga::UserError> error(m, "Error", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const plga::UserError& e) {
+      error(e.what());
+    }
+  });
+  m.def("scenario_names", &scenario_names, "The scenarios of scenarios/, by name.");
+  py::class_<Env>(m, "Env")
+      .def(py::init<const std::string&, std::uint64_t, const std::string&, const std::string&>(), "scenario"_a, "seed"_a,
+           "participant"_a, "split"_a)
+      .def("__len__", &Env::size)
+      .def("reset", &Env::reset, "state"_a)
+      .def("step", &Env::step, "action"_a)
+      .def("oracle_choice", &Env::oracle_choice)
+      .def("mask", &Env::mask, "features"_a)
+      .def("spec", &Env::spec);
+  m.def("mask", &mask_of_obs, "obs"_a, "features"_a);
+  m.def("thing_masks", &thing_masks, "obs"_a);
+  m.def("demos", &demos, "scenario"_a, "seed"_a, "participant"_a, "features"_a);
+  m.def("train_eval", &train_eval, "scenario"_a, "method"_a, "seed"_a, "participant"_a, "lm"_a, "head"_a, "epochs"_a, "cache"_a);
+  m.def("version", [] { return to_python(plga::build_info()); });
+}

@@ -1,0 +1,165 @@
+"""plga-bench from Python: the suite's scenes, physics, success rules and methods, driven gym-style.
+
+    import plga_bench
+    env = plga_bench.make("ripe", seed=0)              # the seed's test states
+    obs, info = env.reset(0)                           # top-down RGB, segmentation, caption, things
+    obs, reward, terminated, truncated, info = env.step({"pick": 0, "onto": 2})
+
+Everything runs in the C++ core (plga_bench._core): the same seed gives the same bytes as the CLI.
+docs/python.md has the API and the observation and action layouts per family.
+"""
+import json
+import os
+import re
+
+from . import _core
+from ._core import Error
+
+__all__ = ["Error", "Env", "make", "scenarios", "demos", "mask", "thing_masks", "evaluate", "train_eval", "version"]
+
+_NAME = re.compile(r"[a-z0-9][a-z0-9_-]{0,63}\Z")
+_BUILT_IN = {"gcbc", "lga", "plga", "active_lga", "active_plga", "floor", "ceiling"}
+
+
+def scenarios():
+    """The names of the scenarios in scenarios/."""
+    return _core.scenario_names()
+
+
+def version():
+    """The build: version, git revision, compiler, build type."""
+    return _core.version()
+
+
+class Env:
+    """One scenario's states of one seed and split ("test", "train" for the demonstrations' states,
+    "training_like" for the ceiling's). An episode is one action: reset(i), then step(action)."""
+
+    def __init__(self, scenario, seed=0, participant=None, split="test"):
+        self._env = _core.Env(scenario, _seed(seed), participant or "", split)
+        self.spec = self._env.spec()
+        self._next = 0
+
+    def __len__(self):
+        return len(self._env)
+
+    def reset(self, state=None, *, seed=None, options=None):
+        """Observe state `state` (default: the one after the last reset, from 0). Returns (obs, info).
+        gymnasium's seed= must be None or the seed given to make(): states are fixed by it."""
+        if seed is not None and seed != self.spec["seed"]:
+            raise Error("reset: seed %r differs from make()'s %d; states are fixed by the seed given to make()" % (seed, self.spec["seed"]))
+        if state is None and options is not None:
+            state = options.get("state")
+        if state is None:
+            state = self._next % len(self)
+        if isinstance(state, bool) or not isinstance(state, int):
+            raise Error("reset: state must be an int in 0..%d" % (len(self) - 1))
+        if state < 0:
+            raise Error("state %d is out of range; allowed: 0..%d" % (state, len(self) - 1))
+        self._next = state + 1
+        return self._env.reset(state)
+
+    def step(self, action):
+        """Execute `action` physically and judge it by the scenario's success rule. action: the choose
+        head's {role: thing index (or a list for a many-things role)} or the regress head's vector of
+        spec["action_dim"] numbers. Returns (obs after, reward 1.0 or 0.0, terminated True, truncated
+        False, info with success, outcome, waypoints, trajectory)."""
+        return self._env.step(action)
+
+    def oracle_choice(self):
+        """What the oracle (a user holding the hidden preference) chooses in the current state."""
+        return self._env.oracle_choice()
+
+    def mask(self, features="relevant"):
+        """The 36 x 72 mask of the current state for a feature set: "relevant" (the preference's ground
+        truth), "language" (the command's), "all", or {"types": [...], "textures": [...] or "all"}."""
+        return self._env.mask(features)
+
+
+def make(scenario, seed=0, participant=None, split="test"):
+    """An Env for a scenario of scenarios/ by name ("ripe") or a path to a scenario file."""
+    return Env(scenario, seed, participant, split)
+
+
+def demos(scenario, seed=0, participant=None, features="relevant"):
+    """The oracle demonstrations of a seed, executed in Bullet, as arrays: rgb (N x H x W x 3 uint8),
+    segmentation (N x H x W), masks (N x 36 x 72 uint8, of `features`), actions (N x action_dim float32,
+    the regress head's encoding), success (N bool), choices (the oracle's, per demonstration), contexts,
+    scenes, command, features, config and its SHA-256."""
+    return _core.demos(scenario, _seed(seed), participant or "", features)
+
+
+def mask(obs, features):
+    """The 36 x 72 mask (uint8 0/255) of an observation for a feature set ({"types": [...], "textures":
+    [...] or "all"}, e.g. demos()["features"]), by the rule the built-in methods use."""
+    return _core.mask(obs, features)
+
+
+def thing_masks(obs):
+    """Per thing of obs["things"], its 36 x 72 silhouette by the same rule (things x 36 x 72 uint8)."""
+    return _core.thing_masks(obs)
+
+
+def evaluate(scenario, policy, *, seed=0, name="external", participant=None, split="test", out=None):
+    """Judge `policy` (obs -> action, see Env.step) on the seed's test states: one item record with the
+    keys of a built-in method's. A policy that raises or returns a malformed action fails that state
+    (recorded with why). With `out`, the record is also written there as NAME-SCENARIO[-P]-seedS.json."""
+    if not isinstance(name, str) or not _NAME.match(name) or name in _BUILT_IN:
+        raise Error("evaluate: name %r must be 1..64 of a-z, 0-9, '-', '_' and not a built-in method (%s)"
+                    % (name, ", ".join(sorted(_BUILT_IN))))
+    if not callable(policy):
+        raise Error("evaluate: policy must be callable (obs -> action)")
+    env = Env(scenario, seed, participant, split)
+    tests = []
+    for i in range(len(env)):
+        obs, info = env.reset(i)
+        try:
+            action = policy(obs)
+        except Exception as e:  # the policy's failure is this state's failure, not the run's
+            tests.append(_failed(info["context"], "error: policy raised %s: %s" % (type(e).__name__, _line(e))))
+            continue
+        try:
+            tests.append(env.step(action)[4]["record"])
+        except Error as e:
+            tests.append(_failed(info["context"], "error: %s" % _line(e)))
+    spec = env.spec
+    successes = sum(1 for t in tests if t["success"])
+    record = {"scenario": spec["scenario"], "participant": spec["participant"], "family": spec["family"],
+              "method": name, "head": "external", "seed": spec["seed"], "lm": None, "human": None,
+              "split": split, "config_sha256": spec["config_sha256"], "tests": tests,
+              "success_rate": successes / len(tests) if tests else 0.0, "error": None}
+    if out is not None:
+        os.makedirs(out, exist_ok=True)
+        stem = "-".join([name, spec["scenario"]] + ([spec["participant"]] if spec["participant"] else []))
+        path = os.path.join(out, "%s-seed%d.json" % (stem, spec["seed"]))
+        temporary = "%s.tmp%d" % (path, os.getpid())
+        with open(temporary, "w", encoding="utf-8") as f:
+            json.dump(record, f, indent=1, sort_keys=True)
+        os.replace(temporary, path)
+    return record
+
+
+def train_eval(scenario, method="plga", *, seed=0, participant=None, lm="offline", head="choose", epochs=None, cache=None):
+    """One work item of a built-in method, as `plga-bench train-eval` runs it: returns {"record",
+    "timing"}. lm: "offline", "oracle", or your own object with complete(messages) -> str (messages: a list
+    of {"role", "content"} dicts; an optional `model` attribute names it in records and cache keys). What
+    it raises or returns wrongly is a failed call, recorded. cache: a response cache file or directory."""
+    if epochs is not None and (isinstance(epochs, bool) or not isinstance(epochs, int)):
+        raise Error("train_eval: epochs must be an int in 0..1000000")
+    return _core.train_eval(scenario, method, _seed(seed), participant or "", lm, head,
+                            -1 if epochs is None else epochs, "" if cache is None else os.fspath(cache))
+
+
+def _seed(seed):
+    if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2 ** 64:
+        raise Error("seed must be an int in 0..2^64-1, got %r" % (seed,))
+    return seed
+
+
+def _failed(context, why):
+    return {"context": context, "action": [], "success": False, "outcome": why}
+
+
+def _line(e):
+    text = str(e).splitlines()
+    return text[0] if text else type(e).__name__

@@ -1,0 +1,184 @@
+"""The Python package against the C++ suite: real scenes, physics and success rules (run by ctest, which
+sets PYTHONPATH to build/python and PLGA_CLI to the plga-bench binary)."""
+import json
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+import plga_bench
+
+CLI = os.environ.get("PLGA_CLI", "plga-bench")
+SOURCE = os.path.join(os.path.dirname(__file__), "..", "..")
+
+
+def cli(*args):
+    return subprocess.run([CLI, *args], capture_output=True, text=True)
+
+
+def test_reset_observes_the_state_rendered_segmented_and_captioned():
+    env = plga_bench.make("ripe", seed=0)
+    assert len(env) == 5 and env.spec["family"] == "pick" and env.spec["command"] == "bring me a fruit"
+    assert [r["name"] for r in env.spec["choice_roles"]] == ["pick", "onto"]
+    obs, info = env.reset(0)
+    assert obs["rgb"].dtype == np.uint8 and obs["rgb"].shape == (128, 256, 3)
+    assert obs["segmentation"].shape == (128, 256)
+    ids = {c["id"] for c in obs["caption"]}
+    assert ids == set(np.unique(obs["segmentation"])) - {0}  # every captioned object is seen, and only those
+    assert {c["type"] for c in obs["caption"]} >= {"banana", "square"}
+    assert len(obs["things"]) == len(info["scene"]["objects"])
+    assert info["context"] in ("ripe banana near", "ripe banana far")
+
+
+def test_the_oracle_choice_succeeds_physically_and_the_episode_ends():
+    env = plga_bench.make("ripe", seed=0)
+    for i in range(len(env)):
+        env.reset(i)
+        obs, reward, terminated, truncated, info = env.step(env.oracle_choice())
+        assert (reward, terminated, truncated, info["success"], info["outcome"]) == (1.0, True, False, True, "ok")
+        assert info["trajectory"].shape[1] == 3 and len(info["trajectory"]) > 10
+    with pytest.raises(plga_bench.Error, match="this episode is over: call reset"):
+        env.step(env.oracle_choice())
+
+
+def test_a_wrong_choice_fails_by_the_rule_and_the_scene_after_shows_it():
+    env = plga_bench.make("ripe", seed=0)
+    obs, info = env.reset(0)
+    right = env.oracle_choice()
+    wrong = dict(right, pick=next(k for k, t in enumerate(obs["things"]) if k not in (right["pick"], right["onto"])))
+    after, reward, _, _, info = env.step(wrong)
+    assert reward == 0.0 and not info["success"] and info["outcome"] != "ok"
+    assert not np.array_equal(after["rgb"], obs["rgb"])  # something moved
+
+
+def test_malformed_actions_are_refused_with_the_allowed_values_and_leave_the_episode_open():
+    env = plga_bench.make("ripe", seed=0)
+    obs, _ = env.reset(1)
+    with pytest.raises(plga_bench.Error, match="role 'grab' is not one of the pick family's; allowed: pick, onto"):
+        env.step({"grab": 0, "onto": 1})
+    with pytest.raises(plga_bench.Error, match=r"thing 9 is out of range; allowed: 0\.\.%d" % (len(obs["things"]) - 1)):
+        env.step({"pick": 9, "onto": 1})
+    with pytest.raises(plga_bench.Error, match="role 'onto' is missing"):
+        env.step({"pick": 0})
+    with pytest.raises(plga_bench.Error, match="regress head's vector has 12 numbers"):
+        env.step([0.5, 0.1])
+    with pytest.raises(plga_bench.Error, match="value 3 is not a finite number"):
+        env.step([0.0] * 3 + [float("nan")] + [0.0] * 8)
+    assert env.step(env.oracle_choice())[1] == 1.0
+    with pytest.raises(plga_bench.Error, match=r"state 5 is out of range; allowed: 0\.\.4"):
+        env.reset(5)
+    with pytest.raises(plga_bench.Error, match="split 'val' is not known; allowed: test, train"):
+        plga_bench.make("ripe", split="val")
+
+
+def test_bad_input_raises_the_message_the_cli_prints(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("name: x\nfamily: pick\ncommand: 3\nbogus: 1\n")
+    with pytest.raises(plga_bench.Error) as raised:
+        plga_bench.make(str(bad))
+    printed = cli("demos", str(bad), "--out", str(tmp_path / "out"))
+    assert printed.returncode == 2
+    assert printed.stderr.strip() == "plga-bench: " + str(raised.value)
+    assert "bad.yaml:4:1: field 'bogus'" in str(raised.value)
+    with pytest.raises(plga_bench.Error, match="scenario 'rip' is not one of .* \\(did you mean 'ripe'\\?\\)"):
+        plga_bench.make("rip")
+    with pytest.raises(plga_bench.Error, match="scenario 'Ripe!' is not one of"):
+        plga_bench.make("Ripe!")  # a name is only ever one of scenarios/, never a path made of it
+    with pytest.raises(plga_bench.Error, match="YAML file 'no/such.yaml' cannot be read"):
+        plga_bench.make("no/such.yaml")
+    with pytest.raises(plga_bench.Error, match="seed must be an int"):
+        plga_bench.make("ripe", seed=-1)
+    with pytest.raises(plga_bench.Error, match="features: type 'bananna' is not in the catalog \\(did you mean 'banana'"):
+        plga_bench.demos("ripe", features={"types": ["bananna"]})
+
+
+def test_demonstrations_are_the_clis_bytes_and_deterministic(tmp_path):
+    d = plga_bench.demos("ripe", seed=3)
+    n = len(d["contexts"])
+    assert n == 20 and d["rgb"].shape == (n, 128, 256, 3) and d["masks"].shape == (n, 36, 72)
+    assert d["actions"].shape == (n, 12) and d["actions"].dtype == np.float32 and d["success"].all()
+    assert cli("demos", os.path.join(SOURCE, "scenarios", "ripe.yaml"), "--seed", "3", "--out", str(tmp_path)).returncode == 0
+    with open(tmp_path / "demos.jsonl") as f:
+        records = [json.loads(line) for line in f]
+    assert [r["scene"] for r in records] == d["scenes"]
+    again = plga_bench.demos("ripe", seed=3)
+    for key in ("rgb", "segmentation", "masks", "actions"):
+        assert again[key].tobytes() == d[key].tobytes()
+    # an observation's mask, from Python or from the env, is the demonstration's mask byte for byte
+    env = plga_bench.make("ripe", seed=3, split="train")
+    for i in (0, 19):
+        obs, _ = env.reset(i)
+        assert plga_bench.mask(obs, d["features"]).tobytes() == d["masks"][i].tobytes()
+        assert env.mask("relevant").tobytes() == d["masks"][i].tobytes()
+        silhouettes = plga_bench.thing_masks(obs)
+        assert silhouettes.shape == (len(obs["things"]), 36, 72) and (silhouettes.reshape(len(obs["things"]), -1).max(1) == 255).all()
+    # the relevant mask keeps the ripe tomato only; the language mask every tomato
+    language = plga_bench.demos("ripe", seed=3, features="language")
+    assert (language["masks"] > 0).sum() > (d["masks"] > 0).sum() > 0
+
+
+def test_the_regress_head_executes_the_encoded_demonstration():
+    d = plga_bench.demos("ripe", seed=0)
+    env = plga_bench.make("ripe", seed=0, split="train")
+    for i in (0, 10):
+        env.reset(i)
+        _, reward, _, _, info = env.step(d["actions"][i])
+        assert reward == 1.0, info["outcome"]
+
+
+def test_evaluate_judges_a_users_policy_and_records_its_failures(tmp_path):
+    oracle = plga_bench.make("ripe", seed=1)
+    calls = []
+
+    def policy(obs):
+        calls.append(obs["command"])
+        oracle.reset(len(calls) - 1)
+        if len(calls) == 2:
+            raise RuntimeError("my network diverged")
+        if len(calls) == 3:
+            return {"pick": 99, "onto": 0}
+        return oracle.oracle_choice()
+
+    record = plga_bench.evaluate("ripe", policy, seed=1, name="my-method", out=str(tmp_path))
+    assert [t["success"] for t in record["tests"]] == [True, False, False, True, True]
+    assert record["tests"][1]["outcome"] == "error: policy raised RuntimeError: my network diverged"
+    assert "thing 99 is out of range" in record["tests"][2]["outcome"]
+    assert record["success_rate"] == 0.6 and record["method"] == "my-method" and record["seed"] == 1
+    with open(tmp_path / "my-method-ripe-seed1.json") as f:
+        assert json.load(f) == record
+    with pytest.raises(plga_bench.Error, match="not a built-in method"):
+        plga_bench.evaluate("ripe", policy, name="plga")
+
+
+class KeywordModel:
+    """Answers every question yes when it names a fruit: a language model of the user's own."""
+    model = "keyword-fruit-1"
+
+    def __init__(self):
+        self.calls = 0
+
+    def complete(self, messages):
+        self.calls += 1
+        question = messages[-1]["content"].lower()
+        return "Yes" if any(w in question for w in ("tomato", "banana", "peach", "apple", "pepper")) else "No"
+
+
+def test_a_python_language_model_drives_lga_through_the_cache(tmp_path):
+    model = KeywordModel()
+    first = plga_bench.train_eval("ripe", "lga", seed=0, lm=model, epochs=2, cache=str(tmp_path / "cache"))
+    record = first["record"]
+    assert model.calls > 0 and record["error"] is None
+    assert record["lm"] == {"backend": "python", "model": "keyword-fruit-1"}
+    assert set(record["abstraction"]["relevant"]["types"]) == {"tomato", "banana"}
+
+    class Broken:
+        model = "keyword-fruit-1"
+
+        def complete(self, messages):
+            raise ConnectionError("no server")
+
+    replayed = plga_bench.train_eval("ripe", "lga", seed=0, lm=Broken(), epochs=2, cache=str(tmp_path / "cache"))
+    assert replayed["record"] == record  # every answer came from the cache
+    failed = plga_bench.train_eval("ripe", "lga", seed=0, lm=Broken(), epochs=2)["record"]
+    assert failed["success_rate"] == 0.0 and "complete() raised ConnectionError: no server" in failed["error"]
