@@ -52,6 +52,8 @@ find_package(OpenSSL REQUIRED)
 find_package(CURL REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# plga-bench export --format hdf5: Debian's serial libhdf5-dev (pkg-config; FindHDF5 needs a C compiler)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
 # libtorch-dev's config lives in /usr/lib/<arch>/cmake/Torch, on CMake's default search path; only
 # src/policy links it (privately), so no other target sees torch headers
 find_package(Torch REQUIRED)

@@ -18,12 +18,13 @@ packages=(
   libbenchmark-dev         # bench/perf microbenchmarks
   libtorch-dev             # the policy CNNs and their training (PyTorch 1.13 C++ API, CPU)
   python3-dev pybind11-dev python3-numpy  # the Python package plga_bench (docs/python.md)
+  libhdf5-dev              # plga-bench export --format hdf5
 )
 
 # scripts/test.sh only: the Slurm cluster test, the sanitizer build with libFuzzer (clang), and the Python
-# package's tests and examples (pytest, PyTorch)
+# package's tests and examples (pytest, PyTorch, h5py to read exports back)
 if [ "${1:-}" = --test ]; then
-  packages+=(slurm-wlm munge clang python3-pytest python3-torch)
+  packages+=(slurm-wlm munge clang python3-pytest python3-torch python3-h5py)
 fi
 
 missing=()

@@ -13,6 +13,7 @@ namespace plga::cli {
 
 int render_command(const std::vector<std::string>& argv);
 int demos_command(const std::vector<std::string>& argv);
+int export_command(const std::vector<std::string>& argv);
 int scenarios_command(const std::vector<std::string>& argv);
 int train_eval_command(const std::vector<std::string>& argv);
 int catalog_command(const std::vector<std::string>& argv);

@@ -26,6 +26,9 @@ usage:
       top-down RGB, segmentation, caption (feature set) and mask of one sampled scene
   plga-bench demos SCENARIO [--seed N] [--participant P] --out DIR
       oracle demonstrations executed in Bullet: demos.jsonl and contact_sheet.png
+  plga-bench export SCENARIO --format hdf5 [--seed N] [--participant P] [--features relevant|language|all] --out FILE
+      the demonstrations as robomimic-style HDF5: data/demo_i/obs/{rgb,segmentation,mask}, actions, rewards,
+      dones, with the scenario's config and its SHA-256 as attributes (docs/python.md)
   plga-bench scenarios SCENARIO... [--seed N] --out DIR
       the scenario table (DIR/scenarios.md) and a contact sheet per scenario (DIR/images/scenarios/)
       personalised scenarios take --participant P (assets/participants/; default: the first)
@@ -93,6 +96,7 @@ int main(int argc, char** argv) {
   try {
     if (command == "render") return plga::cli::render_command(rest);
     if (command == "demos") return plga::cli::demos_command(rest);
+    if (command == "export") return plga::cli::export_command(rest);
     if (command == "scenarios") return plga::cli::scenarios_command(rest);
     if (command == "train-eval") return plga::cli::train_eval_command(rest);
     if (command == "catalog") return plga::cli::catalog_command(rest);
@@ -103,7 +107,7 @@ int main(int argc, char** argv) {
     if (command == "merge") return plga::cli::merge_command(rest);
     if (command == "check") return plga::cli::check_command(rest);
     throw plga::UserError("unknown command '" + command +
-                          "'; commands: run, merge, check, render, demos, scenarios, train-eval, catalog, lm, cache, data (see plga-bench --help)");
+                          "'; commands: run, merge, check, render, demos, export, scenarios, train-eval, catalog, lm, cache, data (see plga-bench --help)");
   } catch (const plga::UserError& e) {
     std::cerr << "plga-bench: " << e.what() << "\n";
     return 2;

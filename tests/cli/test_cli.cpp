@@ -197,7 +197,7 @@ TEST_CASE("render and demos are byte-identical for a seed in the place and sweep
 }
 
 TEST_CASE("every command prints its own usage with --help, and --version names the build") {
-  for (const std::string command : {"run", "merge", "check", "render", "demos", "scenarios", "train-eval", "catalog", "lm", "cache", "data"}) {
+  for (const std::string command : {"run", "merge", "check", "render", "demos", "export", "scenarios", "train-eval", "catalog", "lm", "cache", "data"}) {
     const Run r = run(command + " --help");
     INFO(command << ": " << r.output);
     CHECK(r.status == 0);

@@ -182,3 +182,30 @@ def test_a_python_language_model_drives_lga_through_the_cache(tmp_path):
     assert replayed["record"] == record  # every answer came from the cache
     failed = plga_bench.train_eval("ripe", "lga", seed=0, lm=Broken(), epochs=2)["record"]
     assert failed["success_rate"] == 0.0 and "complete() raised ConnectionError: no server" in failed["error"]
+
+
+def test_the_hdf5_export_holds_the_demonstrations_in_robomimics_layout_byte_for_byte(tmp_path):
+    import h5py  # python3-h5py: scripts/setup.sh --test installs it
+    ripe = os.path.join(SOURCE, "scenarios", "ripe.yaml")
+    for name in ("a.h5", "b.h5"):
+        done = cli("export", ripe, "--seed", "2", "--features", "language", "--format", "hdf5", "--out", str(tmp_path / name))
+        assert done.returncode == 0, done.stderr
+    assert (tmp_path / "a.h5").read_bytes() == (tmp_path / "b.h5").read_bytes()  # no timestamps inside
+    d = plga_bench.demos("ripe", seed=2, features="language")
+    with h5py.File(tmp_path / "a.h5", "r") as f:
+        data = f["data"]
+        assert data.attrs["total"] == 20 and json.loads(data.attrs["env_args"])["env_name"] == "ripe"
+        assert data.attrs["config_sha256"] == d["config_sha256"] and json.loads(data.attrs["features"]) == d["features"]
+        for i in (0, 7, 19):
+            demo = data["demo_%d" % i]
+            assert demo.attrs["num_samples"] == 1 and demo.attrs["context"] == d["contexts"][i]
+            assert demo["obs/rgb"][0].tobytes() == d["rgb"][i].tobytes()
+            assert demo["obs/segmentation"][0].tobytes() == d["segmentation"][i].tobytes()
+            assert demo["obs/mask"][0].tobytes() == d["masks"][i].tobytes()
+            assert demo["actions"][0].tobytes() == d["actions"][i].tobytes()
+            assert demo["rewards"][0] == 1.0 and demo["dones"][0] == 1
+    bad = cli("export", ripe, "--format", "csv", "--out", str(tmp_path / "c.h5"))
+    assert bad.returncode == 2 and "export: flag --format: 'csv' is not known; allowed: hdf5" in bad.stderr
+    bad = cli("export", ripe, "--format", "hdf5", "--features", "ripe", "--out", str(tmp_path / "c.h5"))
+    assert bad.returncode == 2 and "'ripe' is not known; allowed: relevant, language, all" in bad.stderr
+    assert not (tmp_path / "c.h5").exists()
