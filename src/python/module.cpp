@@ -151,6 +151,18 @@ RelevantFeatures features_of(const py::object& spec, const Scenario* scenario) {
   return f;
 }
 
+// an int (or numpy integer) that is not a bool and fits 64 bits
+long long index_of(const py::handle& item, const std::string& where) {
+  if (py::isinstance<py::bool_>(item) || !py::hasattr(item, "__index__"))
+    throw UserError(where + " must be an int, got " + std::string(py::str(py::type::of(item).attr("__name__"))));
+  const py::object index = py::reinterpret_steal<py::object>(PyNumber_Index(item.ptr()));
+  if (!index) throw py::error_already_set();
+  int overflow = 0;
+  const long long k = PyLong_AsLongLongAndOverflow(index.ptr(), &overflow);
+  if (overflow) throw UserError(where + ": " + std::string(py::str(index)) + " is out of range");
+  return k;
+}
+
 // ------------------------------------------------------------------------------------ masks of an obs
 
 cv::Mat segmentation_of(const py::array& array) {
@@ -183,10 +195,13 @@ std::vector<ObjectSpec> caption_objects(const py::handle& caption) {
   for (const auto& entry : caption) {
     if (!py::isinstance<py::dict>(entry) || !entry.contains("id") || !entry.contains("type") || !entry.contains("texture"))
       throw UserError("caption: every entry is a dict with id, type and texture (obs[\"caption\"])");
+    const long long id = index_of(entry["id"], "caption: 'id'");
+    if (id < 1 || id > 255 || !py::isinstance<py::str>(entry["type"]) || !py::isinstance<py::str>(entry["texture"]))
+      throw UserError("caption: every entry has an id in 1..255 and a type and texture that are str (obs[\"caption\"])");
     ObjectSpec o;
-    o.id = entry["id"].cast<int>();
-    o.type = py::str(entry["type"]);
-    o.texture = py::str(entry["texture"]);
+    o.id = static_cast<int>(id);
+    o.type = entry["type"].cast<std::string>();
+    o.texture = entry["texture"].cast<std::string>();
     out.push_back(o);
   }
   return out;
@@ -207,7 +222,18 @@ py::array_t<std::uint8_t> thing_masks(const py::dict& obs) {
   if (!obs.contains("segmentation") || !obs.contains("things")) throw UserError("thing_masks: obs needs 'segmentation' and 'things'");
   const cv::Mat segmentation = segmentation_of(obs["segmentation"]);
   std::vector<cv::Mat> masks;
-  for (const auto& thing : obs["things"]) masks.push_back(small_mask(segmentation, thing.cast<std::vector<int>>()));
+  const py::object things = obs["things"];
+  if (!py::isinstance<py::list>(things)) throw UserError("thing_masks: obs['things'] must be a list of lists of object ids");
+  for (const auto& thing : things) {
+    if (!py::isinstance<py::list>(thing)) throw UserError("thing_masks: obs['things'] must be a list of lists of object ids");
+    std::vector<int> ids;
+    for (const auto& id : thing) {
+      const long long k = index_of(id, "thing_masks: an object id");
+      if (k < 1 || k > 255) throw UserError("thing_masks: object id " + std::to_string(k) + " is out of range; allowed: 1..255");
+      ids.push_back(static_cast<int>(k));
+    }
+    masks.push_back(small_mask(segmentation, ids));
+  }
   return stack(masks, perception::kMaskRows, perception::kMaskCols, 1);
 }
 
@@ -343,9 +369,7 @@ class Env {
         items.push_back(v);
       }
       for (const auto& item : items) {
-        if (!py::isinstance<py::int_>(item) && !py::hasattr(item, "__index__"))
-          throw UserError("action: role '" + r.name + "' needs thing indices (int), got " + std::string(py::str(py::type::of(item).attr("__name__"))));
-        const long long k = py::int_(item).cast<long long>();
+        const long long k = index_of(item, "action: role '" + r.name + "'");
         if (k < 0 || k >= static_cast<long long>(count))
           throw UserError("action: role '" + r.name + "': thing " + std::to_string(k) + " is out of range; allowed: 0.." + std::to_string(count - 1));
         c.chosen.back().push_back(static_cast<int>(k));

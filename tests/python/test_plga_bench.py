@@ -59,6 +59,15 @@ def test_malformed_actions_are_refused_with_the_allowed_values_and_leave_the_epi
         env.step({"grab": 0, "onto": 1})
     with pytest.raises(plga_bench.Error, match=r"thing 9 is out of range; allowed: 0\.\.%d" % (len(obs["things"]) - 1)):
         env.step({"pick": 9, "onto": 1})
+    with pytest.raises(plga_bench.Error, match="role 'pick' must be an int, got bool"):
+        env.step({"pick": True, "onto": 1})
+    with pytest.raises(plga_bench.Error, match="role 'pick': 1000000000000000000000 is out of range"):
+        env.step({"pick": 10 ** 21, "onto": 1})
+    with pytest.raises(plga_bench.Error, match="caption: 'id' must be an int, got str"):
+        plga_bench.mask({"segmentation": obs["segmentation"], "caption": [{"id": "1", "type": "banana", "texture": "red"}]},
+                        {"types": ["banana"]})
+    with pytest.raises(plga_bench.Error, match=r"obs\['things'\] must be a list of lists of object ids"):
+        plga_bench.thing_masks({"segmentation": obs["segmentation"], "things": 5})
     with pytest.raises(plga_bench.Error, match="role 'onto' is missing"):
         env.step({"pick": 0})
     with pytest.raises(plga_bench.Error, match="regress head's vector has 12 numbers"):

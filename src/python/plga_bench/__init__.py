@@ -54,7 +54,7 @@ class Env:
             state = self._next % len(self)
         if isinstance(state, bool) or not isinstance(state, int):
             raise Error("reset: state must be an int in 0..%d" % (len(self) - 1))
-        if state < 0:
+        if not 0 <= state < len(self):
             raise Error("state %d is out of range; allowed: 0..%d" % (state, len(self) - 1))
         self._next = state + 1
         return self._env.reset(state)
