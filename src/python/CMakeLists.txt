@@ -7,3 +7,5 @@ target_link_libraries(plga_python PRIVATE plga::harness plga::envs plga_options)
 add_custom_command(TARGET plga_python POST_BUILD
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/plga_bench/__init__.py
           ${PLGA_PYTHON_DIR}/plga_bench/__init__.py)
+# where the plga-bench executable is, for plga_bench.run (PLGA_CLI overrides it)
+file(GENERATE OUTPUT ${PLGA_PYTHON_DIR}/plga_bench/_build.py CONTENT "CLI = \"$<TARGET_FILE:plga-bench>\"\n")

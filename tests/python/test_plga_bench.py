@@ -218,3 +218,19 @@ def test_the_hdf5_export_holds_the_demonstrations_in_robomimics_layout_byte_for_
     bad = cli("export", ripe, "--format", "hdf5", "--features", "ripe", "--out", str(tmp_path / "c.h5"))
     assert bad.returncode == 2 and "'ripe' is not known; allowed: relevant, language, all" in bad.stderr
     assert not (tmp_path / "c.h5").exists()
+
+
+def test_run_drives_the_runner_in_its_own_process_and_returns_its_summary(tmp_path, capsys):
+    experiment = tmp_path / "tiny.yaml"
+    experiment.write_text("name: tiny\nscenario_dir: %s\nlm: {backend: oracle}\nseeds: [0]\ntrain: {epochs: 20}\n"
+                          "runs:\n  - scenarios: [ripe]\n    methods: [floor, plga]\n" % os.path.join(SOURCE, "scenarios"))
+    first = plga_bench.run(experiment, out=tmp_path / "out")
+    assert "report: " in capsys.readouterr().out
+    cells = {(c["scenario"], c["method"]): c for c in first["summary"]["cells"]}
+    assert set(cells) == {("ripe", "floor"), ("ripe", "plga")} and cells[("ripe", "plga")]["n"] == 1
+    records = (tmp_path / "out" / "records.jsonl").read_bytes()
+    again = plga_bench.run(experiment, out=tmp_path / "out", quiet=True)  # resumed: nothing to redo, same bytes
+    assert again["summary"] == first["summary"] and (tmp_path / "out" / "records.jsonl").read_bytes() == records
+    experiment.write_text(experiment.read_text().replace("[floor, plga]", "[floor, plgaa]"))
+    with pytest.raises(plga_bench.Error, match=r"tiny.yaml:8:22: field 'runs\[0\].methods\[1\]': 'plgaa' is not allowed \(did you mean 'plga'\?\)"):
+        plga_bench.run(experiment, out=tmp_path / "out2")

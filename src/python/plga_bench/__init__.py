@@ -11,11 +11,12 @@ docs/python.md has the API and the observation and action layouts per family.
 import json
 import os
 import re
+import subprocess
 
-from . import _core
+from . import _build, _core
 from ._core import Error
 
-__all__ = ["Error", "Env", "make", "scenarios", "demos", "mask", "thing_masks", "evaluate", "train_eval", "version"]
+__all__ = ["Error", "Env", "make", "scenarios", "demos", "mask", "thing_masks", "evaluate", "train_eval", "run", "version"]
 
 _NAME = re.compile(r"[a-z0-9][a-z0-9_-]{0,63}\Z")
 _BUILT_IN = {"gcbc", "lga", "plga", "active_lga", "active_plga", "floor", "ceiling"}
@@ -148,6 +149,38 @@ def train_eval(scenario, method="plga", *, seed=0, participant=None, lm="offline
         raise Error("train_eval: epochs must be an int in 0..1000000")
     return _core.train_eval(scenario, method, _seed(seed), participant or "", lm, head,
                             -1 if epochs is None else epochs, "" if cache is None else os.fspath(cache))
+
+
+def run(experiment, *, out=None, workers=None, seeds=None, shard=None, retry_failed=False, quiet=False):
+    """`plga-bench run EXPERIMENT` in its own process (its workers fork before OpenGL or libtorch start,
+    which this process may already have done): resumable, sharded, the same bytes. Its progress is printed
+    unless quiet. Returns {"out": the run directory, "summary": its summary.json (None for a shard)}; bad
+    input raises Error with the CLI's line, a run that stops early RuntimeError with its last line."""
+    args = [os.environ.get("PLGA_CLI", _build.CLI), "run", os.fspath(experiment)]
+    for flag, value in (("--out", out), ("--workers", workers), ("--seeds", seeds), ("--shard", shard)):
+        if value is not None:
+            args += [flag, os.fspath(value) if flag == "--out" else str(value)]
+    if retry_failed:
+        args.append("--retry-failed")
+    directory = None
+    with subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) as process:
+        for line in process.stdout:
+            if not quiet:
+                print(line, end="", flush=True)
+            found = re.match(r"report: (.*)/report\.html |shard \S+ complete in (.*); ", line)
+            if found:
+                directory = found.group(1) or found.group(2)
+        errors = [line for line in process.stderr.read().splitlines() if line.strip()]
+    if process.returncode == 2:
+        last = errors[-1] if errors else ""
+        raise Error(last[len("plga-bench: "):] if last.startswith("plga-bench: ") else last)
+    if process.returncode != 0 or directory is None:
+        raise RuntimeError("plga-bench run exited with %d: %s" % (process.returncode, errors[-1] if errors else ""))
+    summary = os.path.join(directory, "summary.json")
+    if shard is not None:
+        return {"out": directory, "summary": None}
+    with open(summary, encoding="utf-8") as f:
+        return {"out": directory, "summary": json.load(f)}
 
 
 def _seed(seed):
