@@ -234,3 +234,13 @@ def test_run_drives_the_runner_in_its_own_process_and_returns_its_summary(tmp_pa
     experiment.write_text(experiment.read_text().replace("[floor, plga]", "[floor, plgaa]"))
     with pytest.raises(plga_bench.Error, match=r"tiny.yaml:8:22: field 'runs\[0\].methods\[1\]': 'plgaa' is not allowed \(did you mean 'plga'\?\)"):
         plga_bench.run(experiment, out=tmp_path / "out2")
+
+
+def test_train_eval_from_python_writes_the_clis_record(tmp_path):
+    ripe = os.path.join(SOURCE, "scenarios", "ripe.yaml")
+    done = cli("train-eval", ripe, "--method", "plga", "--lm", "oracle", "--seed", "4", "--epochs", "30", "--out", str(tmp_path))
+    assert done.returncode == 0, done.stderr
+    with open(tmp_path / "record.json") as f:
+        from_cli = json.load(f)
+    from_python = plga_bench.train_eval("ripe", "plga", seed=4, lm="oracle", epochs=30)["record"]
+    assert from_python == from_cli and from_python["policy"]["weights_sha256"]
