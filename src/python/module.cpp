@@ -489,7 +489,6 @@ class PythonModel : public lm::LanguageModel {
 };
 
 std::unique_ptr<lm::LanguageModel> model_of(const py::object& lm, const Scenario& scenario, const std::string& cache) {
-  std::unique_ptr<lm::LanguageModel> model;
   if (py::isinstance<py::str>(lm)) {
     lm::BackendSpec spec;
     spec.backend = lm.cast<std::string>();
@@ -497,7 +496,7 @@ std::unique_ptr<lm::LanguageModel> model_of(const py::object& lm, const Scenario
     lm::validate(spec, "lm");
     return lm::make_model(spec, &scenario);
   }
-  model = std::make_unique<PythonModel>(lm);
+  std::unique_ptr<lm::LanguageModel> model = std::make_unique<PythonModel>(lm);
   if (cache.empty()) return model;
   return std::make_unique<lm::CachedModel>(std::move(model), cache);
 }
