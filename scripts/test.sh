@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The README's test command. Set up (with the test-only packages), build with warnings as errors and run
-# every test through ctest, the one-node Slurm test included; then build the suite again with clang under
-# AddressSanitizer and UndefinedBehaviorSanitizer and run it with every libFuzzer target (tests/fuzz) for
-# PLGA_FUZZ_SECONDS (60) each. PLGA_TEST_SANITIZE=0 skips the second part (for a quick local run only).
+# every test through ctest, the one-node Slurm test and the Python package's pytest suite included; then
+# build the suite again with clang under AddressSanitizer and UndefinedBehaviorSanitizer (without the Python
+# package) and run it with every libFuzzer target (tests/fuzz) for PLGA_FUZZ_SECONDS (60) each. PLGA_TEST_SANITIZE=0 skips the second part (for a quick local run only).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/setup.sh" --test
