@@ -35,7 +35,8 @@ plga_test(test_policy SOURCES policy/test_policy.cpp DEPS plga::policy)
 if(PLGA_BUILD_PYTHON)
   add_test(NAME python_package COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python_package PROPERTIES ENVIRONMENT
-    "LP_NUM_THREADS=0;PYTHONPATH=${PLGA_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1;PLGA_CLI=$<TARGET_FILE:plga-bench>")
+    "LP_NUM_THREADS=0;PYTHONPATH=${PLGA_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1;PLGA_CLI=$<TARGET_FILE:plga-bench>"
+    TIMEOUT 1500)
 endif()
 
 # the job array of docs/cluster.md on a one-node Slurm started by the test (root, slurm-wlm and munge:

@@ -20,15 +20,30 @@
 namespace plga::cli {
 namespace {
 
+// what the HDF5 library refused (its own error stack is switched off)
+struct Hdf5Error : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+void check(herr_t status, const std::string& what) {
+  if (status < 0) throw Hdf5Error("cannot write " + what);
+}
+
 // an HDF5 handle closed by its own close function (H5Fclose, H5Gclose, ...)
 class Handle {
  public:
-  Handle(hid_t id, herr_t (*close)(hid_t), const std::string& what) : id_(id), close_(close) {
-    if (id_ < 0) throw std::runtime_error("HDF5: cannot create " + what);
+  Handle(hid_t id, herr_t (*closer)(hid_t), const std::string& what) : id_(id), close_(closer) {
+    if (id_ < 0) throw Hdf5Error("cannot create " + what);
   }
   Handle(Handle&& other) noexcept : id_(other.id_), close_(other.close_) { other.id_ = -1; }
   ~Handle() {
     if (id_ >= 0) close_(id_);
+  }
+  /// Close now and check (a file's last writes happen here).
+  void close(const std::string& what) {
+    const herr_t status = close_(id_);
+    id_ = -1;
+    check(status, what);
   }
   Handle(const Handle&) = delete;
   Handle& operator=(const Handle&) = delete;
@@ -39,10 +54,6 @@ class Handle {
   hid_t id_;
   herr_t (*close_)(hid_t);
 };
-
-void check(herr_t status, const std::string& what) {
-  if (status < 0) throw std::runtime_error("HDF5: cannot write " + what);
-}
 
 // creation properties without modification times: the same data, the same bytes
 Handle untimed(hid_t kind) {
@@ -106,6 +117,7 @@ int export_command(const std::vector<std::string>& argv) {
   const std::filesystem::path out = args.require("out");
   if (out.has_parent_path() && !std::filesystem::is_directory(out.parent_path()))
     throw UserError("export: flag --out: directory '" + out.parent_path().string() + "' does not exist");
+  if (std::filesystem::is_directory(out)) throw UserError("export: flag --out: '" + out.string() + "' is a directory; give a file name");
 
   const auto env = envs::make_env(scenario, catalog);
   const std::vector<Demo> demos = envs::make_demos(scenario, *env, seed);
@@ -120,43 +132,53 @@ int export_command(const std::vector<std::string>& argv) {
   int succeeded = 0;
   try {
     const Handle fcpl = untimed(H5P_FILE_CREATE);
-    const Handle file(H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT), H5Fclose, temporary.string());
-    const Handle data = group(file, "data");
-    attribute(data, "total", static_cast<long long>(demos.size()));
-    attribute(data, "env_args", nlohmann::json{{"env_name", scenario.name}, {"type", "plga-bench"},
-                                               {"env_kwargs", {{"seed", seed}, {"participant", scenario.participant}}}}.dump());
-    attribute(data, "config", scenario_json.dump());
-    attribute(data, "config_sha256", sha256_hex(scenario_json.dump()));
-    attribute(data, "command", scenario.command);
-    attribute(data, "features", abstraction::to_json(relevant).dump());
-    attribute(data, "build", config["build"].dump());
+    Handle file(H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT), H5Fclose, temporary.string());
+    {  // every group and dataset closed before the file, whose close is checked
+      const Handle data = group(file, "data");
+      attribute(data, "total", static_cast<long long>(demos.size()));
+      attribute(data, "env_args", nlohmann::json{{"env_name", scenario.name}, {"type", "plga-bench"},
+                                                 {"env_kwargs", {{"seed", seed}, {"participant", scenario.participant}}}}.dump());
+      attribute(data, "config", scenario_json.dump());
+      attribute(data, "config_sha256", sha256_hex(scenario_json.dump()));
+      attribute(data, "command", scenario.command);
+      attribute(data, "features", abstraction::to_json(relevant).dump());
+      attribute(data, "build", config["build"].dump());
       for (std::size_t i = 0; i < demos.size(); ++i) {
-      const Demo& d = demos[i];
-      const harness::Observation o = harness::observe(renderer, d.scene, scenario.settings.workspace);
-      const Handle demo = group(data, "demo_" + std::to_string(i));
-      attribute(demo, "num_samples", 1);
-      attribute(demo, "context", d.scene.context);
-      attribute(demo, "scene", to_json(d.scene).dump());
-      attribute(demo, "outcome", d.outcome);
-      const Handle obs = group(demo, "obs");
-      dataset(obs, "rgb", H5T_NATIVE_UINT8, {1, rows, cols, 3}, bytes_of(o.rgb).data());
-      dataset(obs, "segmentation", H5T_NATIVE_UINT8, {1, rows, cols}, bytes_of(o.segmentation).data());
-      const cv::Mat mask = perception::instantiate(o.segmentation, d.scene, abstraction::keep(o.caption.features(), relevant)).small;
-      dataset(obs, "mask", H5T_NATIVE_UINT8, {1, hsize_t(perception::kMaskRows), hsize_t(perception::kMaskCols)}, bytes_of(mask).data());
-      const std::vector<float> action = env->encode(d.action);
-      dataset(demo, "actions", H5T_NATIVE_FLOAT, {1, action.size()}, action.data());
-      const double reward = d.success ? 1.0 : 0.0;
-      const std::uint8_t done = 1;
-      dataset(demo, "rewards", H5T_NATIVE_DOUBLE, {1}, &reward);
-      dataset(demo, "dones", H5T_NATIVE_UINT8, {1}, &done);
-      succeeded += d.success;
+        const Demo& d = demos[i];
+        const harness::Observation o = harness::observe(renderer, d.scene, scenario.settings.workspace);
+        const Handle demo = group(data, "demo_" + std::to_string(i));
+        attribute(demo, "num_samples", 1);
+        attribute(demo, "context", d.scene.context);
+        attribute(demo, "scene", to_json(d.scene).dump());
+        attribute(demo, "outcome", d.outcome);
+        const Handle obs = group(demo, "obs");
+        dataset(obs, "rgb", H5T_NATIVE_UINT8, {1, rows, cols, 3}, bytes_of(o.rgb).data());
+        dataset(obs, "segmentation", H5T_NATIVE_UINT8, {1, rows, cols}, bytes_of(o.segmentation).data());
+        const cv::Mat mask = perception::instantiate(o.segmentation, d.scene, abstraction::keep(o.caption.features(), relevant)).small;
+        dataset(obs, "mask", H5T_NATIVE_UINT8, {1, hsize_t(perception::kMaskRows), hsize_t(perception::kMaskCols)}, bytes_of(mask).data());
+        const std::vector<float> action = env->encode(d.action);
+        dataset(demo, "actions", H5T_NATIVE_FLOAT, {1, action.size()}, action.data());
+        const double reward = d.success ? 1.0 : 0.0;
+        const std::uint8_t done = 1;
+        dataset(demo, "rewards", H5T_NATIVE_DOUBLE, {1}, &reward);
+        dataset(demo, "dones", H5T_NATIVE_UINT8, {1}, &done);
+        succeeded += d.success;
+      }
     }
-    check(H5Fflush(file, H5F_SCOPE_GLOBAL), temporary.string());
-  } catch (const std::exception& e) {
+    file.close(temporary.string());
+  } catch (const Hdf5Error& e) {
     std::filesystem::remove(temporary);
-    throw UserError("export: cannot write '" + out.string() + "': " + e.what());
+    throw UserError("export: cannot write '" + out.string() + "': HDF5 " + e.what());
+  } catch (...) {
+    std::filesystem::remove(temporary);
+    throw;
   }
-  std::filesystem::rename(temporary, out);
+  std::error_code renamed;
+  std::filesystem::rename(temporary, out, renamed);
+  if (renamed) {
+    std::filesystem::remove(temporary);
+    throw UserError("export: cannot write '" + out.string() + "': " + renamed.message());
+  }
   std::cout << "export of '" << scenario.name << "' seed " << seed << ": " << demos.size() << " demonstrations (" << succeeded << " succeeded), "
             << features_name << " masks -> " << out.string() << "\n";
   return 0;

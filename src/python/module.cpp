@@ -24,6 +24,7 @@
 #include "harness/train_eval.hpp"
 #include "lm/backends.hpp"
 #include "lm/cache.hpp"
+#include "lm/openai.hpp"
 #include "perception/mask.hpp"
 
 namespace py = pybind11;
@@ -77,14 +78,23 @@ py::array_t<double> trajectory_array(const Trajectory& t) {
   return out;
 }
 
-std::vector<std::string> string_list(const py::handle& value, const std::string& where) {
-  if (py::isinstance<py::str>(value)) return {value.cast<std::string>()};
-  std::vector<std::string> out;
-  if (!py::isinstance<py::sequence>(value)) throw UserError(where + " must be a string or a list of strings");
-  for (const auto& item : value) {
-    if (!py::isinstance<py::str>(item)) throw UserError(where + " must be a string or a list of strings");
-    out.push_back(item.cast<std::string>());
+// a str as UTF-8; UserError for anything else (a lone surrogate cannot be encoded)
+std::string text_of(const py::handle& value, const std::string& where) {
+  if (!py::isinstance<py::str>(value)) throw UserError(where + " must be a str");
+  Py_ssize_t size = 0;
+  const char* utf8 = PyUnicode_AsUTF8AndSize(value.ptr(), &size);
+  if (!utf8) {
+    PyErr_Clear();
+    throw UserError(where + " is not valid Unicode (a lone surrogate)");
   }
+  return std::string(utf8, static_cast<std::size_t>(size));
+}
+
+std::vector<std::string> string_list(const py::handle& value, const std::string& where) {
+  if (py::isinstance<py::str>(value)) return {text_of(value, where)};
+  std::vector<std::string> out;
+  if (!py::isinstance<py::list>(value) && !py::isinstance<py::tuple>(value)) throw UserError(where + " must be a string or a list of strings");
+  for (const auto& item : value) out.push_back(text_of(item, where + " (each)"));
   return out;
 }
 
@@ -134,7 +144,7 @@ RelevantFeatures features_of(const py::object& spec, const Scenario* scenario) {
     throw UserError("features must be 'relevant', 'language', 'all' or a dict {\"types\": [...], \"textures\": [...]}");
   const auto d = spec.cast<py::dict>();
   for (const auto& [key, value] : d) {
-    const std::string k = py::str(key);
+    const std::string k = text_of(key, "features: a key");
     if (k != "types" && k != "textures") throw UserError("features: key '" + k + "' is not known; allowed: types, textures");
   }
   if (!d.contains("types")) throw UserError("features: 'types' is missing (a list of catalog types)");
@@ -156,7 +166,10 @@ long long index_of(const py::handle& item, const std::string& where) {
   if (py::isinstance<py::bool_>(item) || !py::hasattr(item, "__index__"))
     throw UserError(where + " must be an int, got " + std::string(py::str(py::type::of(item).attr("__name__"))));
   const py::object index = py::reinterpret_steal<py::object>(PyNumber_Index(item.ptr()));
-  if (!index) throw py::error_already_set();
+  if (!index) {  // an __index__ that raises (a numpy array, a float tensor)
+    PyErr_Clear();
+    throw UserError(where + " must be an int, got " + std::string(py::str(py::type::of(item).attr("__name__"))));
+  }
   int overflow = 0;
   const long long k = PyLong_AsLongLongAndOverflow(index.ptr(), &overflow);
   if (overflow) throw UserError(where + ": " + std::string(py::str(index)) + " is out of range");
@@ -165,9 +178,11 @@ long long index_of(const py::handle& item, const std::string& where) {
 
 // ------------------------------------------------------------------------------------ masks of an obs
 
-cv::Mat segmentation_of(const py::array& array) {
-  const auto a = py::array_t<std::uint8_t, py::array::c_style>::ensure(array);
-  if (!a || a.ndim() != 2 || !py::isinstance<py::array_t<std::uint8_t>>(array) || a.shape(0) < 1 || a.shape(1) < 1 ||
+cv::Mat segmentation_of(const py::handle& array) {
+  if (!py::isinstance<py::array_t<std::uint8_t>>(array))
+    throw UserError("segmentation must be a 2-D uint8 array (obs[\"segmentation\"]), at most 4096 x 4096");
+  const auto a = py::array_t<std::uint8_t, py::array::c_style>::ensure(array);  // a contiguous copy if strided
+  if (!a || a.ndim() != 2 || a.shape(0) < 1 || a.shape(1) < 1 ||
       a.shape(0) > 4096 || a.shape(1) > 4096)
     throw UserError("segmentation must be a 2-D uint8 array (obs[\"segmentation\"]), at most 4096 x 4096");
   cv::Mat m(static_cast<int>(a.shape(0)), static_cast<int>(a.shape(1)), CV_8UC1);
@@ -196,12 +211,11 @@ std::vector<ObjectSpec> caption_objects(const py::handle& caption) {
     if (!py::isinstance<py::dict>(entry) || !entry.contains("id") || !entry.contains("type") || !entry.contains("texture"))
       throw UserError("caption: every entry is a dict with id, type and texture (obs[\"caption\"])");
     const long long id = index_of(entry["id"], "caption: 'id'");
-    if (id < 1 || id > 255 || !py::isinstance<py::str>(entry["type"]) || !py::isinstance<py::str>(entry["texture"]))
-      throw UserError("caption: every entry has an id in 1..255 and a type and texture that are str (obs[\"caption\"])");
+    if (id < 1 || id > 255) throw UserError("caption: an id is out of range; allowed: 1..255 (obs[\"caption\"])");
     ObjectSpec o;
     o.id = static_cast<int>(id);
-    o.type = entry["type"].cast<std::string>();
-    o.texture = entry["texture"].cast<std::string>();
+    o.type = text_of(entry["type"], "caption: 'type'");
+    o.texture = text_of(entry["texture"], "caption: 'texture'");
     out.push_back(o);
   }
   return out;
@@ -248,6 +262,8 @@ py::list caption_list(const perception::SceneCaption& caption) {
   return out;
 }
 
+constexpr double kMaxActionValue = 10.0;  // the table is 1 m across: anything beyond is not an action
+
 // One scenario's states (a split of one seed) with a renderer: reset renders a state, step executes an
 // action on it physically and judges it.
 class Env {
@@ -262,6 +278,9 @@ class Env {
     else if (split == "training_like") states_ = envs::training_like_scenes(scenario_, seed);
     else throw UserError("split '" + split + "' is not known; allowed: test, train (the demonstrations' states), training_like (the ceiling's)");
   }
+
+  Env(const Env&) = delete;  // the family env refers to scenario_
+  Env& operator=(const Env&) = delete;
 
   std::size_t size() const { return states_.size(); }
 
@@ -349,7 +368,7 @@ class Env {
     std::vector<std::string> names;
     for (const auto& r : roles) names.push_back(r.name);
     for (const auto& [key, value] : d) {
-      const std::string k = py::str(key);
+      const std::string k = text_of(key, "action: a role");
       if (std::find(names.begin(), names.end(), k) == names.end())
         throw UserError("action: role '" + k + "' is not one of the " + scenario_.family + " family's; allowed: " + join_allowed(names));
     }
@@ -388,6 +407,8 @@ class Env {
       throw UserError("action: the regress head's vector has " + std::to_string(dim) + " numbers for the " + scenario_.family + " family");
     for (py::ssize_t i = 0; i < values.size(); ++i) {
       if (!std::isfinite(values.at(i))) throw UserError("action: value " + std::to_string(i) + " is not a finite number");
+      if (std::abs(values.at(i)) > kMaxActionValue)
+        throw UserError("action: value " + std::to_string(i) + " is out of range; allowed: -10..10 (m, or a quaternion part)");
       out.push_back(static_cast<float>(values.at(i)));
     }
     return out;
@@ -452,35 +473,64 @@ constexpr std::size_t kMaxReplyBytes = 1 << 20;
 // raises or returns wrongly is a failed call (a recorded failure), never a crash.
 class PythonModel : public lm::LanguageModel {
  public:
-  explicit PythonModel(py::object object) : object_(std::move(object)) {
+  // the name is part of every cache key: a str the object states, or its class's qualified name
+  PythonModel(py::object object, bool cached) : object_(std::move(object)) {
     if (!py::hasattr(object_, "complete")) throw UserError("lm: the object has no complete(messages) method");
-    name_ = py::hasattr(object_, "model") ? std::string(py::str(object_.attr("model")))
-                                          : std::string(py::str(py::type::of(object_).attr("__name__")));
-    if (name_.empty() || name_.size() > 200 || first_invalid_utf8(name_) != std::string::npos)
-      throw UserError("lm: its model name must be 1..200 characters of UTF-8");
+    if (py::hasattr(object_, "model")) {
+      name_ = text_of(object_.attr("model"), "lm: its `model` attribute");
+    } else if (cached) {
+      throw UserError("lm: with a cache, the object needs a `model` attribute (a str naming the model in cache keys)");
+    } else {
+      const py::handle type = py::type::of(object_);
+      name_ = text_of(type.attr("__module__"), "lm: its class's module") + "." + text_of(type.attr("__qualname__"), "lm: its class");
+    }
+    if (name_.empty() || name_.size() > 200) throw UserError("lm: its model name must be 1..200 characters");
   }
+  /// Ctrl-C (or SystemExit) inside complete(): the call fails so the work item ends, then train_eval raises it.
+  std::optional<py::error_already_set> interrupt;
   std::string backend() const override { return "python"; }
   std::string model() const override { return name_; }
   lm::Outcome complete(const lm::Request& request) override {
     py::list messages;
     for (const auto& m : request.messages) messages.append(py::dict("role"_a = m.role, "content"_a = m.content));
+    if (interrupt) return failed("interrupted", "interrupted");
     try {
       const py::object out = object_.attr("complete")(messages);
-      if (!py::isinstance<py::str>(out))
-        return failed("body", "complete() returned " + std::string(py::str(py::type::of(out).attr("__name__"))) + ", not str");
       lm::Reply reply;
-      reply.text = out.cast<std::string>();
+      reply.text = text_of(out, "complete()'s reply");
       reply.model = name_;
       if (reply.text.size() > kMaxReplyBytes) return failed("too_large", "complete() returned more than 1 MiB");
       return lm::Outcome::success(std::move(reply));
+    } catch (const UserError& e) {
+      return failed("body", e.what());
     } catch (py::error_already_set& e) {
-      std::string what = e.what();
-      what = what.substr(0, what.find('\n'));
-      return failed("python", "complete() raised " + what);
+      if (e.matches(PyExc_KeyboardInterrupt) || e.matches(PyExc_SystemExit)) {
+        interrupt = std::move(e);
+        return failed("interrupted", "interrupted");
+      }
+      return failed("python", "complete() raised " + redacted(e.what()));
     }
   }
 
  private:
+  // the exception's first line, bounded, every URL in it without credentials or query (a client's error
+  // may quote the URL it called, key included)
+  static std::string redacted(const std::string& what) {
+    std::string line = what.substr(0, what.find('\n')).substr(0, 300), out;
+    std::size_t at = 0;
+    while (at < line.size()) {
+      const std::size_t url = line.find("://", at);
+      if (url == std::string::npos) break;
+      std::size_t start = line.find_last_of(" '\"(<", url);
+      start = start == std::string::npos ? 0 : start + 1;
+      start = std::max(start, at);
+      std::size_t end = line.find_first_of(" '\")>", url);
+      if (end == std::string::npos) end = line.size();
+      out += line.substr(at, start - at) + lm::url_without_credentials(line.substr(start, end - start));
+      at = end;
+    }
+    return out + line.substr(std::min(at, line.size()));
+  }
   static lm::Outcome failed(const std::string& kind, const std::string& message) {
     return lm::Outcome::failed(lm::Failure{kind, message, 0, 1});
   }
@@ -496,7 +546,7 @@ std::unique_ptr<lm::LanguageModel> model_of(const py::object& lm, const Scenario
     lm::validate(spec, "lm");
     return lm::make_model(spec, &scenario);
   }
-  std::unique_ptr<lm::LanguageModel> model = std::make_unique<PythonModel>(lm);
+  std::unique_ptr<lm::LanguageModel> model = std::make_unique<PythonModel>(lm, !cache.empty());
   if (cache.empty()) return model;
   return std::make_unique<lm::CachedModel>(std::move(model), cache);
 }
@@ -518,6 +568,13 @@ py::dict train_eval(const std::string& name, const std::string& method, std::uin
   const auto model = model_of(lm, scenario, cache);
   const auto human = abstraction::simulated_human(scenario, Participants::standard());
   const harness::TrainEvalResult r = harness::train_eval(scenario, config, *model, human.get());
+  lm::LanguageModel* inner = model.get();
+  if (auto* cached = dynamic_cast<lm::CachedModel*>(inner)) inner = &cached->inner();
+  if (auto* python = dynamic_cast<PythonModel*>(inner); python && python->interrupt) {
+    python->interrupt->restore();
+    throw py::error_already_set();
+  }
+  if (PyErr_CheckSignals() != 0) throw py::error_already_set();  // Ctrl-C during the C++ stages
   return py::dict("record"_a = to_python(r.record), "timing"_a = to_python(r.timing));
 }
 

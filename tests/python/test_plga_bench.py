@@ -244,3 +244,68 @@ def test_train_eval_from_python_writes_the_clis_record(tmp_path):
         from_cli = json.load(f)
     from_python = plga_bench.train_eval("ripe", "plga", seed=4, lm="oracle", epochs=30)["record"]
     assert from_python == from_cli and from_python["policy"]["weights_sha256"]
+
+
+def test_a_sweep_takes_a_list_of_things_to_avoid_and_its_regress_vector():
+    d = plga_bench.demos("sharp", seed=0)
+    env = plga_bench.make("sharp", seed=0, split="train")
+    assert [r["name"] for r in env.spec["choice_roles"]] == ["sweep", "into", "avoid"] and env.spec["action_dim"] == 8
+    obs, info = env.reset(0)  # a knife on the way: the oracle avoids it
+    choice = env.oracle_choice()
+    assert isinstance(choice["avoid"], list) and len(choice["avoid"]) == 1
+    assert env.step(choice)[1] == 1.0
+    env.reset(0)
+    assert env.step(dict(choice, avoid=[]))[4]["outcome"] != "ok"  # straight over the knife
+    env.reset(0)
+    assert env.step(d["actions"][0])[1] == 1.0  # the regress head: the demonstration's own path
+    env.reset(np.int64(1))
+    with pytest.raises(plga_bench.Error, match=r"role 'avoid' must be an int, got ndarray"):
+        env.step(dict(choice, avoid=[np.zeros((1, 1))]))
+    with pytest.raises(plga_bench.Error, match=r"value 0 is out of range; allowed: -10\.\.10"):
+        env.step([1e39] * 8)
+    with pytest.raises(plga_bench.Error, match="action: a role is not valid Unicode"):
+        env.step({"\ud800": 0})
+
+
+def test_a_language_model_is_named_by_a_str_and_ctrl_c_stops_train_eval(tmp_path):
+    class Method:
+        def model(self):
+            return "x"
+
+        def complete(self, messages):
+            return "Yes"
+
+    with pytest.raises(plga_bench.Error, match="lm: its `model` attribute must be a str"):
+        plga_bench.train_eval("ripe", "lga", lm=Method(), epochs=1)
+
+    class Unnamed:
+        def complete(self, messages):
+            return "Yes"
+
+    with pytest.raises(plga_bench.Error, match="with a cache, the object needs a `model` attribute"):
+        plga_bench.train_eval("ripe", "lga", lm=Unnamed(), epochs=1, cache=str(tmp_path / "c"))
+    assert plga_bench.train_eval("ripe", "lga", lm=Unnamed(), epochs=1)["record"]["lm"]["model"].endswith(
+        "test_a_language_model_is_named_by_a_str_and_ctrl_c_stops_train_eval.<locals>.Unnamed")
+
+    class Interrupted:
+        model = "interrupted"
+
+        def complete(self, messages):
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        plga_bench.train_eval("ripe", "lga", lm=Interrupted(), epochs=1)
+
+    class Leaky:
+        model = "leaky"
+
+        def complete(self, messages):
+            raise ConnectionError("cannot reach https://user:pw@example.org/v1?key=sk-secret now")
+
+    error = plga_bench.train_eval("ripe", "lga", lm=Leaky(), epochs=1)["record"]["error"]
+    assert "example.org/v1" in error and "sk-secret" not in error and "pw@" not in error
+
+
+def test_export_refuses_a_directory_as_its_file(tmp_path):
+    done = cli("export", os.path.join(SOURCE, "scenarios", "ripe.yaml"), "--format", "hdf5", "--out", str(tmp_path))
+    assert done.returncode == 2 and "is a directory; give a file name" in done.stderr

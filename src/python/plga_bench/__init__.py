@@ -9,9 +9,11 @@ Everything runs in the C++ core (plga_bench._core): the same seed gives the same
 docs/python.md has the API and the observation and action layouts per family.
 """
 import json
+import operator
 import os
 import re
 import subprocess
+import tempfile
 
 from . import _build, _core
 from ._core import Error
@@ -50,10 +52,16 @@ class Env:
         if seed is not None and seed != self.spec["seed"]:
             raise Error("reset: seed %r differs from make()'s %d; states are fixed by the seed given to make()" % (seed, self.spec["seed"]))
         if state is None and options is not None:
+            if not isinstance(options, dict):
+                raise Error("reset: options must be a dict, e.g. {\"state\": 0}")
             state = options.get("state")
         if state is None:
             state = self._next % len(self)
-        if isinstance(state, bool) or not isinstance(state, int):
+        try:
+            state = operator.index(state)  # an int or a numpy integer, never a bool or a float
+        except TypeError:
+            state = None
+        if state is None or isinstance(state, bool):
             raise Error("reset: state must be an int in 0..%d" % (len(self) - 1))
         if not 0 <= state < len(self):
             raise Error("state %d is out of range; allowed: 0..%d" % (state, len(self) - 1))
@@ -102,9 +110,10 @@ def thing_masks(obs):
 
 
 def evaluate(scenario, policy, *, seed=0, name="external", participant=None, split="test", out=None):
-    """Judge `policy` (obs -> action, see Env.step) on the seed's test states: one item record with the
-    keys of a built-in method's. A policy that raises or returns a malformed action fails that state
-    (recorded with why). With `out`, the record is also written there as NAME-SCENARIO[-P]-seedS.json."""
+    """Judge `policy` (obs -> action, see Env.step) on the seed's states of `split` (the test states by
+    default): one item record with the keys of a built-in method's. A policy that raises or returns a
+    malformed action fails that state (recorded with why). With `out`, the record is also written there as
+    NAME-SCENARIO[-PARTICIPANT][-SPLIT]-seedS.json (no split in the name for the test states)."""
     if not isinstance(name, str) or not _NAME.match(name) or name in _BUILT_IN:
         raise Error("evaluate: name %r must be 1..64 of a-z, 0-9, '-', '_' and not a built-in method (%s)"
                     % (name, ", ".join(sorted(_BUILT_IN))))
@@ -121,7 +130,7 @@ def evaluate(scenario, policy, *, seed=0, name="external", participant=None, spl
             continue
         try:
             tests.append(env.step(action)[4]["record"])
-        except Error as e:
+        except Exception as e:  # a malformed action: plga_bench.Error, or whatever converting it raised
             tests.append(_failed(info["context"], "error: %s" % _line(e)))
     spec = env.spec
     successes = sum(1 for t in tests if t["success"])
@@ -131,7 +140,8 @@ def evaluate(scenario, policy, *, seed=0, name="external", participant=None, spl
               "success_rate": successes / len(tests) if tests else 0.0, "error": None}
     if out is not None:
         os.makedirs(out, exist_ok=True)
-        stem = "-".join([name, spec["scenario"]] + ([spec["participant"]] if spec["participant"] else []))
+        stem = "-".join([name, spec["scenario"]] + ([spec["participant"]] if spec["participant"] else [])
+                        + ([split] if split != "test" else []))
         path = os.path.join(out, "%s-seed%d.json" % (stem, spec["seed"]))
         temporary = "%s.tmp%d" % (path, os.getpid())
         with open(temporary, "w", encoding="utf-8") as f:
@@ -145,8 +155,8 @@ def train_eval(scenario, method="plga", *, seed=0, participant=None, lm="offline
     "timing"}. lm: "offline", "oracle", or your own object with complete(messages) -> str (messages: a list
     of {"role", "content"} dicts; an optional `model` attribute names it in records and cache keys). What
     it raises or returns wrongly is a failed call, recorded. cache: a response cache file or directory."""
-    if epochs is not None and (isinstance(epochs, bool) or not isinstance(epochs, int)):
-        raise Error("train_eval: epochs must be an int in 0..1000000")
+    if epochs is not None and (isinstance(epochs, bool) or not isinstance(epochs, int) or not 0 <= epochs <= 1000000):
+        raise Error("train_eval: epochs must be an int in 0..1000000, got %r" % (epochs,))
     return _core.train_eval(scenario, method, _seed(seed), participant or "", lm, head,
                             -1 if epochs is None else epochs, "" if cache is None else os.fspath(cache))
 
@@ -162,15 +172,17 @@ def run(experiment, *, out=None, workers=None, seeds=None, shard=None, retry_fai
             args += [flag, os.fspath(value) if flag == "--out" else str(value)]
     if retry_failed:
         args.append("--retry-failed")
-    directory = None
-    with subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) as process:
-        for line in process.stdout:
-            if not quiet:
-                print(line, end="", flush=True)
-            found = re.match(r"report: (.*)/report\.html |shard \S+ complete in (.*); ", line)
-            if found:
-                directory = found.group(1) or found.group(2)
-        errors = [line for line in process.stderr.read().splitlines() if line.strip()]
+    directory = os.fspath(out) if out is not None else None
+    with tempfile.TemporaryFile("w+", encoding="utf-8") as stderr:  # a file: a chatty child never blocks on it
+        with subprocess.Popen(args, stdout=subprocess.PIPE, stderr=stderr, text=True) as process:
+            for line in process.stdout:
+                if not quiet:
+                    print(line, end="", flush=True)
+                found = re.match(r"report: (.*)/report\.html |shard \S+ complete in (.*); ", line)
+                if found and directory is None:  # the experiment's default, results/runs/NAME
+                    directory = found.group(1) or found.group(2)
+        stderr.seek(0)
+        errors = [line for line in stderr.read().splitlines() if line.strip()]
     if process.returncode == 2:
         last = errors[-1] if errors else ""
         raise Error(last[len("plga-bench: "):] if last.startswith("plga-bench: ") else last)
