@@ -103,11 +103,14 @@ void BM_EpisodeObserveStepObserve(benchmark::State& state) {
     const auto caption = plga::perception::caption(frame.segmentation, scene, renderer.camera());
     benchmark::DoNotOptimize(plga::perception::phrases(caption, ripe().settings.workspace).size());
   };
+  std::vector<plga::envs::Choice> choices;  // outside the timing, as python_step.py does
+  for (const auto& scene : scenes) choices.push_back(env->oracle_choice(scene));
   std::size_t i = 0;
   for (auto _ : state) {
-    plga::Scene scene = scenes[i++ % scenes.size()];
+    const std::size_t at = i++ % scenes.size();
+    plga::Scene scene = scenes[at];
     observe(scene);
-    const auto episode = env->execute(scene, env->ground(scene, env->oracle_choice(scene)));
+    const auto episode = env->execute(scene, env->ground(scene, choices[at]));
     for (std::size_t k = 0; k < scene.objects.size(); ++k) scene.objects[k].pose = episode.final_poses[k];
     observe(scene);
     benchmark::DoNotOptimize(episode.success);
