@@ -1,7 +1,7 @@
 # The Python package plga_bench (docs/python.md): the C++ module _core beside the package's Python files in
 # build/python/plga_bench, found with PYTHONPATH=build/python. Debian's python3 and pybind11-dev.
 find_package(pybind11 2.10 CONFIG REQUIRED)
-pybind11_add_module(plga_python MODULE NO_EXTRAS module.cpp)
+pybind11_add_module(plga_python MODULE NO_EXTRAS module.cpp language_model.cpp)
 set_target_properties(plga_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${PLGA_PYTHON_DIR}/plga_bench)
 target_link_libraries(plga_python PRIVATE plga::harness plga::envs plga_options)
 # the package's Python files, copied whenever they change

@@ -1,5 +1,6 @@
-// plga_bench._core: the C++ suite as a Python module (docs/python.md). Scenes, physics, rendering, success
-// rules, demonstrations and the built-in methods are the CLI's own code; this file only converts values.
+// plga_bench._core: the C++ suite as a Python module (docs/python.md; the language-model side is in
+// language_model.cpp). Scenes, physics, rendering, success rules, demonstrations and the built-in methods
+// are the CLI's own code; this file only converts values.
 // Python's own conventions (gym-style reset/step, evaluate) live in plga_bench/__init__.py.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -12,7 +13,6 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "abstraction/human.hpp"
 #include "abstraction/relevance.hpp"
 #include "config/participants.hpp"
 #include "core/error.hpp"
@@ -21,21 +21,61 @@
 #include "envs/demos.hpp"
 #include "envs/registry.hpp"
 #include "harness/observe.hpp"
-#include "harness/train_eval.hpp"
-#include "lm/backends.hpp"
-#include "lm/cache.hpp"
-#include "lm/openai.hpp"
 #include "perception/mask.hpp"
+#include "python/bindings.hpp"
 
 namespace py = pybind11;
 using namespace pybind11::literals;
 
 namespace plga::python {
+
+py::object to_python(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
+
+// a str as UTF-8; UserError for anything else (a lone surrogate cannot be encoded)
+std::string text_of(const py::handle& value, const std::string& where) {
+  if (!py::isinstance<py::str>(value)) throw UserError(where + " must be a str");
+  Py_ssize_t size = 0;
+  const char* utf8 = PyUnicode_AsUTF8AndSize(value.ptr(), &size);
+  if (!utf8) {
+    PyErr_Clear();
+    throw UserError(where + " is not valid Unicode (a lone surrogate)");
+  }
+  return std::string(utf8, static_cast<std::size_t>(size));
+}
+
+namespace {
+std::filesystem::path scenarios_dir() { return assets_dir().parent_path() / "scenarios"; }
+}  // namespace
+
+std::vector<std::string> scenario_names() {
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(scenarios_dir(), ec))
+    if (e.path().extension() == ".yaml") out.push_back(e.path().stem().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+Scenario load_scenario(const std::string& name_or_file, const std::string& participant) {
+  std::filesystem::path file = name_or_file;
+  const bool is_path = name_or_file.find('/') != std::string::npos || name_or_file.ends_with(".yaml");
+  if (!is_path) {
+    const auto names = scenario_names();
+    static const std::regex name_rule("[a-z0-9][a-z0-9-]{0,63}");
+    if (!std::regex_match(name_or_file, name_rule) || std::find(names.begin(), names.end(), name_or_file) == names.end())
+      throw UserError("scenario '" + name_or_file + "' is not one of " + scenarios_dir().string() +
+                      did_you_mean(closest_match(name_or_file, names)) + "; allowed: " + join_allowed(names) +
+                      ", or a path to a scenario file");
+    file = scenarios_dir() / (name_or_file + ".yaml");
+  }
+  const Scenario scenario = Scenario::load(file, Catalog::standard());
+  if (!scenario.personal && participant.empty()) return scenario;
+  return for_participant(scenario, Participants::standard(), participant);
+}
+
 namespace {
 
 // ---------------------------------------------------------------------------------------------- values
-
-py::object to_python(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
 
 py::array_t<std::uint8_t> image_array(const cv::Mat& m) {
   PLGA_CHECK(m.type() == CV_8UC3 || m.type() == CV_8UC1, "image of an unexpected OpenCV type");
@@ -78,18 +118,6 @@ py::array_t<double> trajectory_array(const Trajectory& t) {
   return out;
 }
 
-// a str as UTF-8; UserError for anything else (a lone surrogate cannot be encoded)
-std::string text_of(const py::handle& value, const std::string& where) {
-  if (!py::isinstance<py::str>(value)) throw UserError(where + " must be a str");
-  Py_ssize_t size = 0;
-  const char* utf8 = PyUnicode_AsUTF8AndSize(value.ptr(), &size);
-  if (!utf8) {
-    PyErr_Clear();
-    throw UserError(where + " is not valid Unicode (a lone surrogate)");
-  }
-  return std::string(utf8, static_cast<std::size_t>(size));
-}
-
 std::vector<std::string> string_list(const py::handle& value, const std::string& where) {
   if (py::isinstance<py::str>(value)) return {text_of(value, where)};
   std::vector<std::string> out;
@@ -99,35 +127,6 @@ std::vector<std::string> string_list(const py::handle& value, const std::string&
 }
 
 // ------------------------------------------------------------------------------------------- scenarios
-
-std::filesystem::path scenarios_dir() { return assets_dir().parent_path() / "scenarios"; }
-
-std::vector<std::string> scenario_names() {
-  std::vector<std::string> out;
-  std::error_code ec;
-  for (const auto& e : std::filesystem::directory_iterator(scenarios_dir(), ec))
-    if (e.path().extension() == ".yaml") out.push_back(e.path().stem().string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-// A name of scenarios/ ("ripe") or a path to a scenario file; personalised for `participant`.
-Scenario load_scenario(const std::string& name_or_file, const std::string& participant) {
-  std::filesystem::path file = name_or_file;
-  const bool is_path = name_or_file.find('/') != std::string::npos || name_or_file.ends_with(".yaml");
-  if (!is_path) {
-    const auto names = scenario_names();
-    static const std::regex name_rule("[a-z0-9][a-z0-9-]{0,63}");
-    if (!std::regex_match(name_or_file, name_rule) || std::find(names.begin(), names.end(), name_or_file) == names.end())
-      throw UserError("scenario '" + name_or_file + "' is not one of " + scenarios_dir().string() +
-                      did_you_mean(closest_match(name_or_file, names)) + "; allowed: " + join_allowed(names) +
-                      ", or a path to a scenario file");
-    file = scenarios_dir() / (name_or_file + ".yaml");
-  }
-  const Scenario scenario = Scenario::load(file, Catalog::standard());
-  if (!scenario.personal && participant.empty()) return scenario;
-  return for_participant(scenario, Participants::standard(), participant);
-}
 
 // "relevant" (the preference's ground truth), "language" (the command's), "all" (everything seen), or a
 // {"types": [...], "textures": [...] | "all"} dict
@@ -463,119 +462,6 @@ py::dict demos(const std::string& name, std::uint64_t seed, const std::string& p
                   "choices"_a = choices, "success"_a = success, "contexts"_a = contexts, "scenes"_a = scenes,
                   "command"_a = scenario.command, "features"_a = to_python(abstraction::to_json(relevant)),
                   "config"_a = to_python(to_json(scenario)), "config_sha256"_a = sha256_hex(to_json(scenario).dump()));
-}
-
-// ------------------------------------------------------------------------------- a Python language model
-
-constexpr std::size_t kMaxReplyBytes = 1 << 20;
-
-// An object with complete(messages) -> str, where messages is a list of {"role", "content"} dicts. What it
-// raises or returns wrongly is a failed call (a recorded failure), never a crash.
-class PythonModel : public lm::LanguageModel {
- public:
-  // the name is part of every cache key: a str the object states, or its class's qualified name
-  PythonModel(py::object object, bool cached) : object_(std::move(object)) {
-    if (!py::hasattr(object_, "complete")) throw UserError("lm: the object has no complete(messages) method");
-    if (py::hasattr(object_, "model")) {
-      name_ = text_of(object_.attr("model"), "lm: its `model` attribute");
-    } else if (cached) {
-      throw UserError("lm: with a cache, the object needs a `model` attribute (a str naming the model in cache keys)");
-    } else {
-      const py::handle type = py::type::of(object_);
-      name_ = text_of(type.attr("__module__"), "lm: its class's module") + "." + text_of(type.attr("__qualname__"), "lm: its class");
-    }
-    if (name_.empty() || name_.size() > 200) throw UserError("lm: its model name must be 1..200 characters");
-  }
-  /// Ctrl-C (or SystemExit) inside complete(): the call fails so the work item ends, then train_eval raises it.
-  std::optional<py::error_already_set> interrupt;
-  std::string backend() const override { return "python"; }
-  std::string model() const override { return name_; }
-  lm::Outcome complete(const lm::Request& request) override {
-    py::list messages;
-    for (const auto& m : request.messages) messages.append(py::dict("role"_a = m.role, "content"_a = m.content));
-    if (interrupt) return failed("interrupted", "interrupted");
-    try {
-      const py::object out = object_.attr("complete")(messages);
-      lm::Reply reply;
-      reply.text = text_of(out, "complete()'s reply");
-      reply.model = name_;
-      if (reply.text.size() > kMaxReplyBytes) return failed("too_large", "complete() returned more than 1 MiB");
-      return lm::Outcome::success(std::move(reply));
-    } catch (const UserError& e) {
-      return failed("body", e.what());
-    } catch (py::error_already_set& e) {
-      if (e.matches(PyExc_KeyboardInterrupt) || e.matches(PyExc_SystemExit)) {
-        interrupt = std::move(e);
-        return failed("interrupted", "interrupted");
-      }
-      return failed("python", "complete() raised " + redacted(e.what()));
-    }
-  }
-
- private:
-  // the exception's first line, bounded, every URL in it without credentials or query (a client's error
-  // may quote the URL it called, key included)
-  static std::string redacted(const std::string& what) {
-    std::string line = what.substr(0, what.find('\n')).substr(0, 300), out;
-    std::size_t at = 0;
-    while (at < line.size()) {
-      const std::size_t url = line.find("://", at);
-      if (url == std::string::npos) break;
-      std::size_t start = line.find_last_of(" '\"(<", url);
-      start = start == std::string::npos ? 0 : start + 1;
-      start = std::max(start, at);
-      std::size_t end = line.find_first_of(" '\")>", url);
-      if (end == std::string::npos) end = line.size();
-      out += line.substr(at, start - at) + lm::url_without_credentials(line.substr(start, end - start));
-      at = end;
-    }
-    return out + line.substr(std::min(at, line.size()));
-  }
-  static lm::Outcome failed(const std::string& kind, const std::string& message) {
-    return lm::Outcome::failed(lm::Failure{kind, message, 0, 1});
-  }
-  py::object object_;
-  std::string name_;
-};
-
-std::unique_ptr<lm::LanguageModel> model_of(const py::object& lm, const Scenario& scenario, const std::string& cache) {
-  if (py::isinstance<py::str>(lm)) {
-    lm::BackendSpec spec;
-    spec.backend = lm.cast<std::string>();
-    spec.cache = cache;
-    lm::validate(spec, "lm");
-    return lm::make_model(spec, &scenario);
-  }
-  std::unique_ptr<lm::LanguageModel> model = std::make_unique<PythonModel>(lm, !cache.empty());
-  if (cache.empty()) return model;
-  return std::make_unique<lm::CachedModel>(std::move(model), cache);
-}
-
-py::dict train_eval(const std::string& name, const std::string& method, std::uint64_t seed, const std::string& participant,
-                    const py::object& lm, const std::string& head, int epochs, const std::string& cache) {
-  const Scenario scenario = load_scenario(name, participant);
-  harness::TrainEvalConfig config;
-  config.method = abstraction::parse_method(method);
-  config.seed = seed;
-  const auto& heads = harness::head_names();
-  const auto at = std::find(heads.begin(), heads.end(), head);
-  if (at == heads.end()) throw UserError("head '" + head + "' is not a head; allowed: " + join_allowed(heads));
-  config.head = static_cast<harness::Head>(at - heads.begin());
-  if (epochs != -1) {
-    if (epochs < 0 || epochs > 1000000) throw UserError("epochs " + std::to_string(epochs) + " is out of range; allowed: 0..1000000");
-    config.train.epochs = epochs;
-  }
-  const auto model = model_of(lm, scenario, cache);
-  const auto human = abstraction::simulated_human(scenario, Participants::standard());
-  const harness::TrainEvalResult r = harness::train_eval(scenario, config, *model, human.get());
-  lm::LanguageModel* inner = model.get();
-  if (auto* cached = dynamic_cast<lm::CachedModel*>(inner)) inner = &cached->inner();
-  if (auto* python = dynamic_cast<PythonModel*>(inner); python && python->interrupt) {
-    python->interrupt->restore();
-    throw py::error_already_set();
-  }
-  if (PyErr_CheckSignals() != 0) throw py::error_already_set();  // Ctrl-C during the C++ stages
-  return py::dict("record"_a = to_python(r.record), "timing"_a = to_python(r.timing));
 }
 
 }  // namespace
