@@ -10,14 +10,20 @@
 namespace plga::perception {
 
 Mask instantiate(const cv::Mat& segmentation, const Scene& scene, const FeatureSet& relevant) {
-  PLGA_CHECK(segmentation.type() == CV_8UC1, "segmentation must be CV_8UC1");
   const FeatureSet wanted = normalized(relevant);
-  std::array<unsigned char, 256> lookup{};
+  std::vector<int> ids;
   for (const auto& o : scene.objects) {
     PLGA_CHECK(o.id > 0 && o.id < 256, "object ids are 1..255, as in segmentation images");
-    if (std::binary_search(wanted.begin(), wanted.end(), Feature{o.type, o.texture}))
-      lookup[static_cast<std::size_t>(o.id)] = 255;
+    if (std::binary_search(wanted.begin(), wanted.end(), Feature{o.type, o.texture})) ids.push_back(o.id);
   }
+  return instantiate_ids(segmentation, ids);
+}
+
+Mask instantiate_ids(const cv::Mat& segmentation, const std::vector<int>& ids) {
+  PLGA_CHECK(segmentation.type() == CV_8UC1, "segmentation must be CV_8UC1");
+  std::array<unsigned char, 256> lookup{};
+  for (int id : ids)
+    if (id > 0 && id < 256) lookup[static_cast<std::size_t>(id)] = 255;
   Mask mask;
   cv::LUT(segmentation, cv::Mat(1, 256, CV_8UC1, lookup.data()), mask.full);
   // area averaging then any coverage: deterministic, and a thin object (a knife, a banana) never vanishes

@@ -16,5 +16,7 @@ struct Mask {
 
 /// Instantiate a feature set: the pixels of every object of `scene` whose (type, texture) is in `relevant`.
 Mask instantiate(const cv::Mat& segmentation, const Scene& scene, const FeatureSet& relevant);
+/// The same for a set of object ids (1..255; others are ignored): what instantiate does once it knows them.
+Mask instantiate_ids(const cv::Mat& segmentation, const std::vector<int>& ids);
 
 }  // namespace plga::perception

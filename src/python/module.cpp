@@ -13,6 +13,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "abstraction/methods.hpp"
 #include "abstraction/relevance.hpp"
 #include "config/participants.hpp"
 #include "core/error.hpp"
@@ -189,19 +190,6 @@ cv::Mat segmentation_of(const py::handle& array) {
   return m;
 }
 
-// the policy-sized mask of the ids `wanted`, by the built-in rule (perception::instantiate): area averaging,
-// then any coverage
-cv::Mat small_mask(const cv::Mat& segmentation, const std::vector<int>& wanted) {
-  std::array<unsigned char, 256> lookup{};
-  for (int id : wanted)
-    if (id > 0 && id < 256) lookup[static_cast<std::size_t>(id)] = 255;
-  cv::Mat full, area, out;
-  cv::LUT(segmentation, cv::Mat(1, 256, CV_8UC1, lookup.data()), full);
-  cv::resize(full, area, cv::Size(perception::kMaskCols, perception::kMaskRows), 0, 0, cv::INTER_AREA);
-  cv::threshold(area, out, 0, 255, cv::THRESH_BINARY);
-  return out;
-}
-
 // obs["caption"] read back: id, type and texture of each entry
 std::vector<ObjectSpec> caption_objects(const py::handle& caption) {
   if (!py::isinstance<py::list>(caption)) throw UserError("caption must be a list of dicts (obs[\"caption\"])");
@@ -227,7 +215,7 @@ py::array_t<std::uint8_t> mask_of_obs(const py::dict& obs, const py::object& fea
   std::vector<int> wanted;
   for (const auto& o : caption_objects(obs["caption"]))
     if (relevant.matches(o.type, o.texture)) wanted.push_back(o.id);
-  return image_array(small_mask(segmentation_of(obs["segmentation"]), wanted));
+  return image_array(perception::instantiate_ids(segmentation_of(obs["segmentation"]), wanted).small);
 }
 
 // per thing of obs["things"], its 36 x 72 silhouette (things x 36 x 72)
@@ -245,12 +233,22 @@ py::array_t<std::uint8_t> thing_masks(const py::dict& obs) {
       if (k < 1 || k > 255) throw UserError("thing_masks: object id " + std::to_string(k) + " is out of range; allowed: 1..255");
       ids.push_back(static_cast<int>(k));
     }
-    masks.push_back(small_mask(segmentation, ids));
+    masks.push_back(perception::instantiate_ids(segmentation, ids).small);
   }
   return stack(masks, perception::kMaskRows, perception::kMaskCols, 1);
 }
 
 // --------------------------------------------------------------------------------------------- the env
+
+// a choice as the choose head's action: {role: thing} for a one-thing role, {role: [things]} otherwise
+py::dict choice_dict(const std::vector<envs::ChoiceRole>& roles, const envs::Choice& c) {
+  py::dict out;
+  for (std::size_t r = 0; r < roles.size(); ++r) {
+    if (roles[r].one) out[py::str(roles[r].name)] = c.chosen[r].front();
+    else out[py::str(roles[r].name)] = py::cast(c.chosen[r]);
+  }
+  return out;
+}
 
 py::list caption_list(const perception::SceneCaption& caption) {
   py::list out;
@@ -313,14 +311,7 @@ class Env {
 
   py::dict oracle_choice() const {
     const Scene& scene = opened();
-    const envs::Choice c = env_->oracle_choice(scene);
-    py::dict out;
-    const auto roles = env_->choice_roles();
-    for (std::size_t r = 0; r < roles.size(); ++r) {
-      if (roles[r].one) out[py::str(roles[r].name)] = c.chosen[r].front();
-      else out[py::str(roles[r].name)] = py::cast(c.chosen[r]);
-    }
-    return out;
+    return choice_dict(env_->choice_roles(), env_->oracle_choice(scene));
   }
 
   py::array_t<std::uint8_t> mask(const py::object& features) {
@@ -447,13 +438,7 @@ py::dict demos(const std::string& name, std::uint64_t seed, const std::string& p
     success.mutable_at(static_cast<py::ssize_t>(i)) = d.success;
     contexts.append(d.scene.context);
     scenes.append(to_python(to_json(d.scene)));
-    const envs::Choice c = env->oracle_choice(d.scene);
-    py::dict choice;
-    for (std::size_t r = 0; r < roles.size(); ++r) {
-      if (roles[r].one) choice[py::str(roles[r].name)] = c.chosen[r].front();
-      else choice[py::str(roles[r].name)] = py::cast(c.chosen[r]);
-    }
-    choices.append(choice);
+    choices.append(choice_dict(roles, env->oracle_choice(d.scene)));
   }
   const auto& camera = renderer.camera();
   return py::dict("rgb"_a = stack(rgb, camera.height, camera.width, 3),
@@ -493,4 +478,5 @@ PYBIND11_MODULE(_core, m) {
   m.def("demos", &demos, "scenario"_a, "seed"_a, "participant"_a, "features"_a);
   m.def("train_eval", &train_eval, "scenario"_a, "method"_a, "seed"_a, "participant"_a, "lm"_a, "head"_a, "epochs"_a, "cache"_a);
   m.def("version", [] { return to_python(plga::build_info()); });
+  m.def("method_names", &plga::abstraction::method_names, "The built-in methods, as experiment files name them.");
 }

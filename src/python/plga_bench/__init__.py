@@ -21,7 +21,7 @@ from ._core import Error
 __all__ = ["Error", "Env", "make", "scenarios", "demos", "mask", "thing_masks", "evaluate", "train_eval", "run", "version"]
 
 _NAME = re.compile(r"[a-z0-9][a-z0-9_-]{0,63}\Z")
-_BUILT_IN = {"gcbc", "lga", "plga", "active_lga", "active_plga", "floor", "ceiling"}
+_BUILT_IN = set(_core.method_names())
 
 
 def scenarios():
