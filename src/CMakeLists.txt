@@ -30,7 +30,7 @@ endif()
 target_compile_options(plga_policy PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off)
 plga_module(abstraction SOURCES abstraction/relevance.cpp abstraction/preference.cpp abstraction/human.cpp
             abstraction/methods.cpp DEPS plga::lm plga::config)
-plga_module(harness SOURCES harness/observe.cpp harness/train_eval.cpp harness/experiment.cpp
+plga_module(harness SOURCES harness/observe.cpp harness/train_eval.cpp harness/external.cpp harness/experiment.cpp
             harness/runner.cpp harness/results.cpp harness/report.cpp harness/stats.cpp harness/figures.cpp
             DEPS plga::abstraction plga::perception plga::envs plga::policy)
 add_subdirectory(cli)

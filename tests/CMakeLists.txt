@@ -22,7 +22,7 @@ plga_test(test_render SOURCES render/test_textures.cpp render/test_renderer.cpp 
 plga_test(test_perception SOURCES perception/test_captioner.cpp DEPS plga::perception plga::envs)
 plga_test(test_envs SOURCES envs/test_pick.cpp envs/test_scenarios.cpp DEPS plga::envs plga::abstraction)
 plga_test(test_abstraction SOURCES abstraction/test_methods.cpp DEPS plga::harness plga::envs)
-plga_test(test_train_eval SOURCES harness/test_train_eval.cpp DEPS plga::harness plga::envs)
+plga_test(test_train_eval SOURCES harness/test_train_eval.cpp harness/test_external.cpp DEPS plga::harness plga::envs)
 plga_test(test_results SOURCES harness/test_stats.cpp harness/test_figures.cpp harness/test_experiment.cpp DEPS plga::harness)
 plga_test(test_cli SOURCES cli/test_cli.cpp cli/test_run.cpp cli/test_bad_input.cpp DEPS plga::render plga::core)
 add_dependencies(test_cli plga-bench)

@@ -17,8 +17,7 @@ namespace plga::harness {
 namespace fs = std::filesystem;
 
 std::string WorkItem::id() const {
-  return scenario + (participant.empty() ? "" : "." + participant) + "." + abstraction::name_of(method) + ".s" +
-         std::to_string(seed);
+  return scenario + (participant.empty() ? "" : "." + participant) + "." + method + ".s" + std::to_string(seed);
 }
 
 namespace {
@@ -126,6 +125,30 @@ fs::path scenario_path(const YamlView& v, const fs::path& base, const fs::path& 
          ", or a path ending in .yaml");
 }
 
+// `external: {NAME: {answers: DIR, description: TEXT}}`; DIR relative to the experiment file
+std::vector<ExternalMethod> load_external(const YamlView& v) {
+  std::vector<ExternalMethod> out;
+  for (const auto& [name, block] : v.entries()) {
+    const auto& built_in = abstraction::method_names();
+    const bool valid = !name.empty() && name.size() <= 64 && std::isalnum(static_cast<unsigned char>(name[0])) &&
+                       std::all_of(name.begin(), name.end(), [](char c) {
+                         return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '_';
+                       });
+    if (!valid) block.fail("external method '" + name + "': a name is 1..64 of a-z, 0-9, '-' and '_', starting with a letter or digit");
+    if (std::find(built_in.begin(), built_in.end(), name) != built_in.end())
+      block.fail("external method '" + name + "' has a built-in method's name; allowed: any other name (built-in: " + join_allowed(built_in) + ")");
+    block.expect_keys({"answers", "description"});
+    ExternalMethod m;
+    m.name = name;
+    m.given = block["answers"].as_string();
+    if (m.given.empty()) block["answers"].fail("expected a directory of answers files, relative to the experiment file");
+    m.answers = (fs::path(v.file()).parent_path() / m.given).lexically_normal();
+    if (auto d = block.get("description")) m.description = d->as_string();
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
 std::vector<std::string> participant_names() {
   std::vector<std::string> names;
   for (const auto& p : Participants::standard().all()) names.push_back(p.name);
@@ -158,7 +181,7 @@ std::vector<std::uint64_t> parse_seeds(const std::string& text, const std::strin
 Experiment load_experiment(const fs::path& file, const ExperimentOverrides& overrides) {
   const YamlView root = YamlView::load_file(file);
   root.expect_keys({"name", "description", "scenario_dir", "lm", "human", "workers", "item_timeout", "seeds", "train",
-                    "policy", "abstraction", "runs", "overrides"});
+                    "policy", "abstraction", "external", "runs", "overrides"});
   const Catalog& catalog = Catalog::standard();
   const fs::path base = file.parent_path();
   Experiment x;
@@ -194,16 +217,22 @@ Experiment load_experiment(const fs::path& file, const ExperimentOverrides& over
   if (auto v = root.get("overrides"))
     for (const auto& [name, block] : v->entries()) scenario_overrides.emplace(name, block);
 
+  if (auto v = root.get("external")) x.external = load_external(*v);
+  std::vector<std::string> method_names = abstraction::method_names();
+  for (const auto& m : x.external) method_names.push_back(m.name);
+
   const YamlView runs = root["runs"];
   if (runs.items().empty()) runs.fail("expected at least one run (scenarios and methods)");
-  std::set<std::string> used_overrides, seen;
+  std::set<std::string> used_overrides, used_external, seen;
   for (const YamlView& run : runs.items()) {
     run.expect_keys({"scenarios", "methods", "participants"});
-    std::vector<abstraction::Method> methods;
+    std::vector<std::string> methods;
     const YamlView method_list = run["methods"];
-    for (const auto& m : method_list.is_sequence() ? method_list.items() : std::vector<YamlView>{method_list})
-      methods.push_back(abstraction::parse_method(m.as_choice(abstraction::method_names())));
-    if (methods.empty()) method_list.fail("expected at least one method; allowed: " + join_allowed(abstraction::method_names()));
+    for (const auto& m : method_list.is_sequence() ? method_list.items() : std::vector<YamlView>{method_list}) {
+      methods.push_back(m.as_choice(method_names));
+      used_external.insert(methods.back());
+    }
+    if (methods.empty()) method_list.fail("expected at least one method; allowed: " + join_allowed(method_names));
     const YamlView scenario_list = run["scenarios"];
     const auto scenario_items = scenario_list.is_sequence() ? scenario_list.items() : std::vector<YamlView>{scenario_list};
     if (scenario_items.empty()) scenario_list.fail("expected at least one scenario");
@@ -221,7 +250,7 @@ Experiment load_experiment(const fs::path& file, const ExperimentOverrides& over
         entry.fail("scenario '" + r.scenario.name + "' is in two runs; give it one run with all its methods");
       for (std::size_t i = 0; i < methods.size(); ++i)
         for (std::size_t j = 0; j < i; ++j)
-          if (methods[i] == methods[j]) method_list.fail("method '" + abstraction::name_of(methods[i]) + "' is listed twice");
+          if (methods[i] == methods[j]) method_list.fail("method '" + methods[i] + "' is listed twice");
       if (auto p = run.get("participants")) {
         if (!r.scenario.personal)
           p->fail("scenario '" + r.scenario.name + "' is generic; participants belong to personalised scenarios (give them a run of their own)");
@@ -251,6 +280,8 @@ Experiment load_experiment(const fs::path& file, const ExperimentOverrides& over
   }
   for (const auto& [name, block] : scenario_overrides)
     if (!used_overrides.count(name)) block.fail("overrides scenario '" + name + "', which no run uses");
+  for (const auto& m : x.external)
+    if (!used_external.count(m.name)) root["external"][m.name].fail("external method '" + m.name + "' is in no run's methods");
   if (x.items().empty()) root.fail("the experiment has no work items");
   // names hold no '.', and scenarios, participants, methods and seeds are each unique: so are the IDs
   std::set<std::string> ids;
@@ -263,18 +294,31 @@ std::vector<WorkItem> Experiment::items() const {
   for (const ScenarioRun& r : runs) {
     const std::vector<std::string> who = r.participants.empty() ? std::vector<std::string>{""} : r.participants;
     for (const auto& p : who)
-      for (auto m : r.methods)
+      for (const auto& m : r.methods)
         for (auto s : seeds) {
           WorkItem w;
           w.index = out.size();
           w.scenario = r.scenario.name;
           w.participant = p;
           w.method = m;
+          w.built_in = external_method(m) ? std::nullopt : std::optional(abstraction::parse_method(m));
           w.seed = s;
           out.push_back(w);
         }
   }
   return out;
+}
+
+const ExternalMethod* Experiment::external_method(const std::string& method) const {
+  for (const auto& m : external)
+    if (m.name == method) return &m;
+  return nullptr;
+}
+
+fs::path Experiment::answers_file(const WorkItem& item) const {
+  const ExternalMethod* m = external_method(item.method);
+  PLGA_CHECK(m != nullptr, "answers_file of the built-in item " + item.id());
+  return m->answers / (item.id() + ".json");
 }
 
 Scenario Experiment::scenario_for(const WorkItem& item) const {
@@ -292,6 +336,15 @@ nlohmann::json train_json(const policy::TrainSettings& t) {
 
 nlohmann::json Experiment::item_config(const WorkItem& item) const {
   const Scenario s = scenario_for(item);
+  if (!item.built_in) {
+    // an external method's result is decided by its answers and the states (and how they are judged)
+    const fs::path answers = answers_file(item);
+    return {{"scenario", plga::to_json(s)},
+            {"method", item.method},
+            {"seed", item.seed},
+            {"answers_sha256", fs::exists(answers) ? file_sha256(answers) : std::string("missing")},
+            {"assets", {{"catalog", file_sha256(Catalog::standard().file())}}}};
+  }
   // the files answers come from; the cache, timeouts and retries change how, never what
   nlohmann::json assets = {{"catalog", file_sha256(Catalog::standard().file())},
                            {"prompts", file_sha256(assets_dir() / "prompts" / "plga.yaml")}};
@@ -304,7 +357,7 @@ nlohmann::json Experiment::item_config(const WorkItem& item) const {
     model["wordnet_sha256"] = lm::WordNet::standard().sha256();
   }
   return {{"scenario", plga::to_json(s)},
-          {"method", abstraction::name_of(item.method)},
+          {"method", item.method},
           {"seed", item.seed},
           {"lm", model},
           {"human", human},
@@ -317,20 +370,21 @@ nlohmann::json Experiment::item_config(const WorkItem& item) const {
 nlohmann::json Experiment::to_json() const {
   nlohmann::json run_list = nlohmann::json::array(), item_list = nlohmann::json::array();
   for (const ScenarioRun& r : runs) {
-    nlohmann::json methods = nlohmann::json::array();
-    for (auto m : r.methods) methods.push_back(abstraction::name_of(m));
     run_list.push_back({{"scenario", r.scenario.name},
                         {"given_as", r.given},
                         {"personal", r.scenario.personal},
                         {"family", r.scenario.family},
-                        {"methods", methods},
+                        {"methods", r.methods},
                         {"participants", r.participants},
                         {"scenario_sha256", sha256_hex(plga::to_json(r.scenario).dump())},
                         {"effective", plga::to_json(r.scenario)}});
   }
   for (const WorkItem& w : items())
     item_list.push_back({{"id", w.id()}, {"scenario", w.scenario}, {"participant", w.participant},
-                         {"method", abstraction::name_of(w.method)}, {"seed", w.seed}});
+                         {"method", w.method}, {"seed", w.seed}});
+  nlohmann::json external_list = nlohmann::json::array();
+  for (const auto& m : external)
+    external_list.push_back({{"name", m.name}, {"answers", m.given}, {"description", m.description}});
   return {{"name", name},
           {"description", description},
           {"file", file.filename().string()},
@@ -341,6 +395,7 @@ nlohmann::json Experiment::to_json() const {
           {"train", train_json(train)},
           {"policy", {{"head", head_names()[static_cast<std::size_t>(head)]}}},
           {"abstraction", {{"kappa", abstraction.kappa}, {"epsilon", abstraction.epsilon}}},
+          {"external", external_list},
           {"runs", run_list},
           {"items", item_list}};
 }

@@ -23,16 +23,27 @@ struct WorkItem {
   std::size_t index = 0;    ///< position in the experiment's order (scenario, participant, method, seed)
   std::string scenario;     ///< scenario name
   std::string participant;  ///< "" for a generic scenario
-  abstraction::Method method = abstraction::Method::plga;
+  std::string method = "plga";  ///< as files name it: a built-in method's name or an external method's
+  std::optional<abstraction::Method> built_in = abstraction::Method::plga;  ///< empty for an external method
   std::uint64_t seed = 0;
   /// "ripe.plga.s0", "favorite-food.p01.active-plga.s2": file names and record keys
   std::string id() const;
 };
 
+/// A method that runs outside the suite (a user's policy, in Python or anything else): its answers per test
+/// state come from one answers file per item, DIR/ITEM-ID.json (plga_bench.evaluate(..., out=DIR) writes
+/// them; harness/external.hpp reads them), and are executed and judged here like a built-in method's.
+struct ExternalMethod {
+  std::string name;
+  std::filesystem::path answers;  ///< the directory of answers files
+  std::string given;              ///< the directory as the experiment file names it (relative to the file)
+  std::string description;
+};
+
 /// One `runs:` entry after loading: a scenario (experiment overrides applied) and what to run on it.
 struct ScenarioRun {
   Scenario scenario;
-  std::vector<abstraction::Method> methods;
+  std::vector<std::string> methods;  ///< built-in and external, in the file's order
   std::vector<std::string> participants;  ///< personalised scenarios only; never empty for them
   std::string given;                      ///< as the experiment file names it ("ripe" or a path)
 };
@@ -52,8 +63,13 @@ struct Experiment {
   policy::TrainSettings train;
   Head head = Head::choose;  ///< `policy: {head: choose|regress}`
   abstraction::AbstractionSettings abstraction;
+  std::vector<ExternalMethod> external;  ///< `external:`, in the file's order
   std::vector<ScenarioRun> runs;
 
+  /// The external method of that name, or nullptr.
+  const ExternalMethod* external_method(const std::string& method) const;
+  /// An external item's answers file (DIR/ITEM-ID.json).
+  std::filesystem::path answers_file(const WorkItem& item) const;
   /// Every work item, in the canonical order that records.jsonl and the summaries follow.
   std::vector<WorkItem> items() const;
   /// The scenario as the item's participant sees it.
@@ -73,7 +89,8 @@ struct ExperimentOverrides {
 };
 
 /// Load and check an experiment; every problem is a UserError naming file:line:col, the field and what is
-/// allowed: unknown scenarios, methods, backends and participants, an empty seed list, bad settings.
+/// allowed: unknown scenarios, methods, backends and participants, an empty seed list, bad settings. (An
+/// external method's answers files are checked when a run needs them: harness/external.hpp.)
 Experiment load_experiment(const std::filesystem::path& file, const ExperimentOverrides& overrides = {});
 
 /// "3" (seeds 0, 1, 2), "0,4,7" or "10-19": for --seeds. UserError naming `what` otherwise.

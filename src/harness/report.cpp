@@ -39,14 +39,24 @@ std::string p_text(double p) {
   return p < 0.0001 ? "<0.0001" : num(p, 4);
 }
 
-cv::Scalar method_color(const std::string& m) {
+// the external methods of the run, in the experiment file's order
+std::vector<std::string> external_names(const Aggregate& a) {
+  std::vector<std::string> out;
+  for (const auto& m : a.experiment.value("external", json::array())) out.push_back(m["name"]);
+  return out;
+}
+
+cv::Scalar method_color(const std::string& m, const std::vector<std::string>& external) {
   if (m == "gcbc") return {160, 160, 160};
   if (m == "lga") return {86, 180, 233};
   if (m == "plga") return {230, 159, 0};
   if (m == "active-plga") return {213, 94, 0};
+  if (m == "active-lga") return {0, 158, 115};
   if (m == "floor") return {60, 60, 60};
   if (m == "ceiling") return {204, 121, 167};
-  return {0, 158, 115};  // active-lga
+  static const cv::Scalar palette[] = {{0, 114, 178}, {240, 228, 66}, {120, 60, 160}, {140, 90, 40}, {20, 20, 20}};
+  const auto at = static_cast<std::size_t>(std::find(external.begin(), external.end(), m) - external.begin());
+  return palette[at % std::size(palette)];
 }
 
 std::string cell_text(const Cell* c) {
@@ -164,14 +174,16 @@ figures::BarChart success_chart(const Aggregate& a, bool personal, const std::st
   figures::BarChart chart;
   chart.title = title;
   chart.y_label = "test success";
-  std::vector<std::string> methods;
-  for (const auto& m : abstraction::method_names())
+  std::vector<std::string> methods, known = abstraction::method_names();
+  const std::vector<std::string> external = external_names(a);
+  known.insert(known.end(), external.begin(), external.end());
+  for (const auto& m : known)
     for (const Cell& c : a.cells)
       if (c.personal == personal && c.method == m) {
         methods.push_back(m);
         break;
       }
-  for (const auto& m : methods) chart.series.push_back({m, method_color(m)});
+  for (const auto& m : methods) chart.series.push_back({m, method_color(m, external)});
   for (const auto& run : a.experiment["runs"]) {
     if (run["personal"] != personal) continue;
     figures::BarGroup g;
@@ -201,6 +213,7 @@ void write_report(const fs::path& out, const Aggregate& a) {
   ensure_output_dir(out / "figures");
   const json paper = json::parse(read_text_file(assets_dir() / "paper" / "results.json", "the paper's numbers"));
   const std::string name = a.experiment["name"];
+  const std::vector<std::string> externals = external_names(a);
   bool any_generic = false, any_personal = false;
   for (const Cell& c : a.cells) (c.personal ? any_personal : any_generic) = true;
 
@@ -295,17 +308,23 @@ void write_report(const fs::path& out, const Aggregate& a) {
 
   if (any_generic) {
     heading("Generic scenarios");
-    std::vector<std::vector<std::string>> rows = {{"scenario", "floor", "GCBC", "LGA", "PLGA", "ceiling", "p PLGA > LGA (Holm)", "paper GCBC / LGA / PLGA", "paper p"}};
+    std::vector<std::vector<std::string>> rows = {{"scenario", "floor", "GCBC", "LGA", "PLGA"}};
+    for (const auto& x : externals) rows[0].push_back(x);
+    for (const char* c : {"ceiling", "p PLGA > LGA (Holm)", "paper GCBC / LGA / PLGA", "paper p"}) rows[0].push_back(c);
     for (const auto& run : a.experiment["runs"]) {
       if (run["personal"]) continue;
       const std::string s = run["scenario"];
       const TestRow* t = find_test(a, "generic: plga > lga", s);
       const json* pn = paper["generic"].contains(s) ? &paper["generic"][s] : nullptr;
-      rows.push_back({s, cell_text(a.cell(s, "floor")), cell_text(a.cell(s, "gcbc")), cell_text(a.cell(s, "lga")),
-                      cell_text(a.cell(s, "plga")), cell_text(a.cell(s, "ceiling")),
-                      t ? (t->test.testable ? p_text(t->test.p) + " (" + p_text(t->p_holm) + ")" : t->test.note) : "",
-                      pn ? num((*pn)["gcbc"]) + " / " + num((*pn)["lga"]) + " / " + num((*pn)["plga"]) : "",
-                      pn ? p_text((*pn)["p_plga_gt_lga"]) : ""});
+      std::vector<std::string> row = {s, cell_text(a.cell(s, "floor")), cell_text(a.cell(s, "gcbc")), cell_text(a.cell(s, "lga")),
+                                      cell_text(a.cell(s, "plga"))};
+      for (const auto& x : externals) row.push_back(cell_text(a.cell(s, x)));
+      for (std::string c : {cell_text(a.cell(s, "ceiling")),
+                            t ? (t->test.testable ? p_text(t->test.p) + " (" + p_text(t->p_holm) + ")" : t->test.note) : "",
+                            pn ? num((*pn)["gcbc"]) + " / " + num((*pn)["lga"]) + " / " + num((*pn)["plga"]) : "",
+                            pn ? p_text((*pn)["p_plga_gt_lga"]) : ""})
+        row.push_back(c);
+      rows.push_back(row);
     }
     table(rows);
     write_chart(out / "figures" / "success_generic.png", success_chart(a, false, name + ": success on the generic scenarios"));
@@ -313,8 +332,10 @@ void write_report(const fs::path& out, const Aggregate& a) {
   }
   if (any_personal) {
     heading("Personalised scenarios");
-    std::vector<std::vector<std::string>> rows = {{"scenario", "floor", "GCBC", "LGA", "PLGA (passive)", "active PLGA", "active LGA", "ceiling",
-                                                   "p active PLGA > LGA (Holm)", "p active > passive PLGA (Holm)", "paper active / passive / LGA / GCBC", "paper p"}};
+    std::vector<std::vector<std::string>> rows = {{"scenario", "floor", "GCBC", "LGA", "PLGA (passive)", "active PLGA", "active LGA"}};
+    for (const auto& x : externals) rows[0].push_back(x);
+    for (const char* c : {"ceiling", "p active PLGA > LGA (Holm)", "p active > passive PLGA (Holm)", "paper active / passive / LGA / GCBC", "paper p"})
+      rows[0].push_back(c);
     for (const auto& run : a.experiment["runs"]) {
       if (!run["personal"]) continue;
       const std::string s = run["scenario"];
@@ -324,11 +345,15 @@ void write_report(const fs::path& out, const Aggregate& a) {
       };
       const json* pn = paper["personalised"].contains(s) ? &paper["personalised"][s] : nullptr;
       const std::size_t people = run["participants"].size();
-      rows.push_back({s + " (" + std::to_string(people) + (people == 1 ? " participant)" : " participants)"), cell_text(a.cell(s, "floor")),
-                      cell_text(a.cell(s, "gcbc")), cell_text(a.cell(s, "lga")), cell_text(a.cell(s, "plga")), cell_text(a.cell(s, "active-plga")),
-                      cell_text(a.cell(s, "active-lga")), cell_text(a.cell(s, "ceiling")), p_of("personalised: active-plga > lga"), p_of("personalised: active-plga > plga"),
-                      pn ? num((*pn)["active-plga"]) + " / " + num((*pn)["plga"]) + " / " + num((*pn)["lga"]) + " / " + num((*pn)["gcbc"]) : "",
-                      pn ? p_text((*pn)["p_active_plga_gt_lga"]) : ""});
+      std::vector<std::string> row = {s + " (" + std::to_string(people) + (people == 1 ? " participant)" : " participants)"), cell_text(a.cell(s, "floor")),
+                                      cell_text(a.cell(s, "gcbc")), cell_text(a.cell(s, "lga")), cell_text(a.cell(s, "plga")),
+                                      cell_text(a.cell(s, "active-plga")), cell_text(a.cell(s, "active-lga"))};
+      for (const auto& x : externals) row.push_back(cell_text(a.cell(s, x)));
+      for (std::string c : {cell_text(a.cell(s, "ceiling")), p_of("personalised: active-plga > lga"), p_of("personalised: active-plga > plga"),
+                            pn ? num((*pn)["active-plga"]) + " / " + num((*pn)["plga"]) + " / " + num((*pn)["lga"]) + " / " + num((*pn)["gcbc"]) : "",
+                            pn ? p_text((*pn)["p_active_plga_gt_lga"]) : ""})
+        row.push_back(c);
+      rows.push_back(row);
     }
     table(rows);
     write_chart(out / "figures" / "success_personalised.png", success_chart(a, true, name + ": success on the personalised scenarios"));
@@ -347,6 +372,32 @@ void write_report(const fs::path& out, const Aggregate& a) {
     para("Active PLGA asks only when the entropy exceeds epsilon and takes one sentence; active LGA asks every time and has "
          "the participant tick every relevant feature. The paper measured the difference in a user study (" +
          paper["effort"].get<std::string>() + "); simulated participants cannot fill in a questionnaire, so this run reports the work asked of them instead.");
+  }
+
+  // each external method beside the built-in ones: its score and the one-sided tests against them
+  if (!externals.empty()) {
+    heading("External methods");
+    para("Methods that ran outside the suite: their answers files were executed in Bullet and judged by each scenario's "
+         "rule, like the built-in methods' choices. p: one-sided Welch, the method > the built-in one, with Holm's "
+         "correction over the scenarios of each pair.");
+    for (const auto& m : a.experiment["external"]) {
+      const std::string x = m["name"];
+      heading(x + (m.value("description", "").empty() ? "" : ": " + m["description"].get<std::string>()), 3);
+      std::vector<std::vector<std::string>> rows = {{"scenario", x}};
+      const char* built_ins[] = {"gcbc", "lga", "plga", "active-plga"};
+      for (const char* b : built_ins) rows[0].push_back("p > " + std::string(b) + " (Holm)");
+      for (const auto& run : a.experiment["runs"]) {
+        const std::string s = run["scenario"];
+        if (!a.cell(s, x)) continue;
+        std::vector<std::string> row = {s, cell_text(a.cell(s, x))};
+        for (const char* b : built_ins) {
+          const TestRow* t = find_test(a, "external: " + x + " > " + b, s);
+          row.push_back(!t ? "" : t->test.testable ? p_text(t->test.p) + " (" + p_text(t->p_holm) + ")" : t->test.note);
+        }
+        rows.push_back(row);
+      }
+      table(rows);
+    }
   }
 
   // what bounds every score: policies that ignore the preference, and the oracle mask in distribution
@@ -444,7 +495,10 @@ void write_report(const fs::path& out, const Aggregate& a) {
       const fs::path obs = results_layout::image(out, id, "obs");
       if (!fs::exists(obs)) continue;
       if (inputs.empty()) inputs.push_back({render::read_png(obs), "observation"});
-      if (abstraction::uses_mask(abstraction::parse_method(method))) inputs.push_back({render::read_png(results_layout::image(out, id, "input")), method + " mask"});
+      const auto& built_in = abstraction::method_names();
+      const bool mask = std::find(built_in.begin(), built_in.end(), method) != built_in.end() &&
+                        abstraction::uses_mask(abstraction::parse_method(method));
+      if (mask) inputs.push_back({render::read_png(results_layout::image(out, id, "input")), method + " mask"});
       actions.push_back({render::read_png(results_layout::image(out, id, "action")), method + " action"});
     }
     if (inputs.empty()) continue;

@@ -24,7 +24,7 @@ fs::path image(const fs::path& out, const std::string& id, const std::string& wh
 }  // namespace results_layout
 
 nlohmann::json failed_record(const WorkItem& item, const std::string& error) {
-  return {{"scenario", item.scenario}, {"participant", item.participant}, {"method", abstraction::name_of(item.method)},
+  return {{"scenario", item.scenario}, {"participant", item.participant}, {"method", item.method},
           {"seed", item.seed},         {"tests", nlohmann::json::array()}, {"success_rate", 0.0},
           {"error", error}};
 }
@@ -255,6 +255,14 @@ Aggregate aggregate_unchecked(const fs::path& out) {
     if (const Cell* p = a.cell(s, "plga"); p && !p->entropies.empty())
       (run["personal"] ? personal_entropy : generic_entropy).push_back(stats::mean(p->entropies));
   }
+  // each external method against the built-in ones beside it, one family per pair
+  for (const auto& external : a.experiment.value("external", json::array()))
+    for (const char* built_in : {"gcbc", "lga", "plga", "active-plga"})
+      for (const auto& run : a.experiment["runs"]) {
+        const std::string s = run["scenario"], x = external["name"];
+        if (a.cell(s, x) && a.cell(s, built_in))
+          add_test(a.tests, "external: " + x + " > " + built_in, s, x, built_in, sample(a.cell(s, x)), sample(a.cell(s, built_in)));
+      }
   if (!generic_entropy.empty() || !personal_entropy.empty())
     add_test(a.tests, "entropy: personalised > generic", "(per-scenario mean, plga)", "personalised", "generic", personal_entropy, generic_entropy);
   std::map<std::string, std::vector<std::size_t>> families;

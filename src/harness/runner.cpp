@@ -26,6 +26,8 @@
 #include "core/error.hpp"
 #include "core/hash.hpp"
 #include "core/io.hpp"
+#include "envs/demos.hpp"
+#include "harness/external.hpp"
 #include "harness/results.hpp"
 #include "harness/train_eval.hpp"
 #include "render/image_io.hpp"
@@ -90,6 +92,21 @@ void write_images(const fs::path& out, const WorkItem& item, const Scenario& s, 
   render::write_png(results_layout::image(out, item.id(), "action"), render::draw_action(t.rgb, camera, t.action, &t.executed, 1));
 }
 
+// a built-in method's item trains and tests its policy; an external one's executes its answers
+TrainEvalResult execute_item(const Experiment& x, const WorkItem& item, const Scenario& s) {
+  if (!item.built_in) return evaluate_external(s, item.method, item.seed, x.answers_file(item));
+  const auto model = lm::make_model(x.lm, &s);
+  const auto human = x.human == "tty" ? abstraction::tty_human(std::cin, std::cerr)
+                                      : abstraction::simulated_human(s, Participants::standard());
+  TrainEvalConfig config;
+  config.method = *item.built_in;
+  config.seed = item.seed;
+  config.train = x.train;
+  config.head = x.head;
+  config.abstraction = x.abstraction;
+  return train_eval(s, config, *model, human.get());
+}
+
 // one item, in a worker: the record is written last, so its presence means the item is complete
 void run_item(const Experiment& x, const WorkItem& item, const fs::path& out) {
   const auto start = Clock::now();
@@ -97,16 +114,7 @@ void run_item(const Experiment& x, const WorkItem& item, const fs::path& out) {
   std::string renderer;
   try {
     const Scenario s = x.scenario_for(item);
-    const auto model = lm::make_model(x.lm, &s);
-    const auto human = x.human == "tty" ? abstraction::tty_human(std::cin, std::cerr)
-                                        : abstraction::simulated_human(s, Participants::standard());
-    TrainEvalConfig config;
-    config.method = item.method;
-    config.seed = item.seed;
-    config.train = x.train;
-    config.head = x.head;
-    config.abstraction = x.abstraction;
-    const TrainEvalResult r = train_eval(s, config, *model, human.get());
+    const TrainEvalResult r = execute_item(x, item, s);
     record = r.record;
     seconds = r.timing;
     renderer = r.renderer;
@@ -218,6 +226,9 @@ void check_out_dir(const Experiment& x, const fs::path& out, const std::vector<W
       for (const auto& old : before.value("runs", nlohmann::json::array()))
         if (old["scenario"] == run["scenario"] && old.value("scenario_sha256", "") != run.value("scenario_sha256", ""))
           fields += (fields.empty() ? "scenario " : ", scenario ") + run["scenario"].get<std::string>();
+    if (!item.built_in)
+      throw UserError(out.string() + " holds a record of " + item.id() + " made from other answers (" + x.answers_file(item).string() +
+                      " changed, or the scenario did); give another --out to keep both, or remove " + results_layout::record(out, item.id()).string());
     throw UserError(out.string() + " holds a record of " + item.id() + " made with different settings" +
                     (fields.empty() ? std::string(" (the scenario, catalog, prompt, participant or vector files changed)") : " (" + fields + " differ)") +
                     "; give another --out to keep both, or remove " + out.string());
@@ -303,6 +314,29 @@ void reap(pid_t pid) {
   }
 }
 
+// refuse, before any work, external items whose answers files are missing or do not fit them (a file that
+// changes after this check fails its item instead)
+void check_answers(const Experiment& x, const std::vector<WorkItem>& all, const std::deque<std::size_t>& queue) {
+  std::size_t missing = 0, external = 0;
+  std::string first_missing;
+  for (std::size_t index : queue) {
+    const WorkItem& item = all[index];
+    if (item.built_in) continue;
+    ++external;
+    const fs::path file = x.answers_file(item);
+    if (!fs::exists(file)) {
+      if (missing++ == 0) first_missing = file.string();
+      continue;
+    }
+    const Scenario s = x.scenario_for(item);
+    (void)read_answers(file, s, item.method, item.seed, envs::test_scenes(s, item.seed).size());
+  }
+  if (missing)
+    throw UserError(std::to_string(missing) + " of the " + std::to_string(external) + " external items to run have no answers file (first: " +
+                    first_missing + "); write them with plga_bench.evaluate(..., out=DIR) for each item, or let plga_bench.run(..., " +
+                    "policies={NAME: policy}) write them");
+}
+
 }  // namespace
 
 RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::ostream& log) {
@@ -331,6 +365,7 @@ RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::o
     if (needs_run(out, item, options.retry_failed)) queue.push_back(item.index);
     else ++result.reused;
   }
+  check_answers(x, all, queue);
   const int wanted = x.workers > 0 ? x.workers : core_count();
   result.workers = std::max(1, std::min<int>(wanted, static_cast<int>(std::max<std::size_t>(queue.size(), 1))));
   log << "experiment " << x.name << (options.shard.whole() ? "" : " shard " + options.shard.text()) << ": "
@@ -391,7 +426,7 @@ RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::o
     if (has_error(record)) ++result.failed;
     progress.finished(item, record, seconds);
     w.item.reset();
-    if (!abstraction::uses_lm(item.method)) return;
+    if (!item.built_in || !abstraction::uses_lm(*item.built_in)) return;
     const std::string error = has_error(record) ? record["error"].get<std::string>() : "";
     if (error.rfind(kLmUnavailable, 0) != 0) {
       ++lm_answered;

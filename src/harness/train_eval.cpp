@@ -17,6 +17,14 @@
 
 namespace plga::harness {
 
+nlohmann::json trial_json(const Trial& t) {
+  nlohmann::json waypoints = nlohmann::json::array();
+  for (const auto& w : t.action.waypoints) waypoints.push_back(to_json(w));
+  nlohmann::json out = {{"context", t.scene.context}, {"action", waypoints}, {"success", t.success}, {"outcome", t.outcome}};
+  if (!t.choice.is_null()) out["choice"] = t.choice;
+  return out;
+}
+
 const std::vector<std::string>& head_names() {
   static const std::vector<std::string> names = {"choose", "regress"};
   return names;
@@ -64,14 +72,6 @@ nlohmann::json item_json(const Scenario& scenario, const TrainEvalConfig& config
           {"head", head_names()[static_cast<std::size_t>(config.head)]},
           {"seed", config.seed},
           {"lm", {{"backend", model.backend()}, {"model", model.model()}}}};
-}
-
-nlohmann::json trial_json(const Trial& t) {
-  nlohmann::json waypoints = nlohmann::json::array();
-  for (const auto& w : t.action.waypoints) waypoints.push_back(to_json(w));
-  nlohmann::json out = {{"context", t.scene.context}, {"action", waypoints}, {"success", t.success}, {"outcome", t.outcome}};
-  if (!t.choice.is_null()) out["choice"] = t.choice;
-  return out;
 }
 
 // `image` moved so that the thing's silhouette is at its centre (zeros come in at the border)

@@ -63,6 +63,9 @@ struct TrainEvalResult {
   nlohmann::json timing;  ///< wall seconds per stage: demos, render, lm, train, eval
 };
 
+/// A trial as a record's tests[] entry: context, executed waypoints, success, outcome (and choice).
+nlohmann::json trial_json(const Trial& trial);
+
 TrainEvalResult train_eval(const Scenario& scenario, const TrainEvalConfig& config, lm::LanguageModel& model,
                            abstraction::Human* human);
 

@@ -21,6 +21,8 @@
 #include "core/io.hpp"
 #include "envs/demos.hpp"
 #include "envs/registry.hpp"
+#include "harness/experiment.hpp"
+#include "harness/external.hpp"
 #include "harness/observe.hpp"
 #include "perception/mask.hpp"
 #include "python/bindings.hpp"
@@ -259,17 +261,12 @@ py::list caption_list(const perception::SceneCaption& caption) {
   return out;
 }
 
-constexpr double kMaxActionValue = 10.0;  // the table is 1 m across: anything beyond is not an action
-
 // One scenario's states (a split of one seed) with a renderer: reset renders a state, step executes an
 // action on it physically and judges it.
 class Env {
  public:
-  Env(const std::string& scenario, std::uint64_t seed, const std::string& participant, const std::string& split)
-      : scenario_(load_scenario(scenario, participant)),
-        env_(envs::make_env(scenario_, Catalog::standard())),
-        seed_(seed),
-        split_(split) {
+  Env(Scenario scenario, std::uint64_t seed, const std::string& split)
+      : scenario_(std::move(scenario)), env_(envs::make_env(scenario_, Catalog::standard())), seed_(seed), split_(split) {
     if (split == "test") states_ = envs::test_scenes(scenario_, seed);
     else if (split == "train") states_ = envs::demo_scenes(scenario_, seed);
     else if (split == "training_like") states_ = envs::training_like_scenes(scenario_, seed);
@@ -295,13 +292,15 @@ class Env {
   py::tuple step(const py::object& action) {
     if (!open_) throw UserError(current_ ? "this episode is over: call reset() first" : "call reset() before step()");
     const Scene& scene = states_[*current_];
-    const Action a = py::isinstance<py::dict>(action) ? env_->ground(scene, choice_of(action.cast<py::dict>(), scene))
-                                                      : env_->decode(vector_of(action));
+    const nlohmann::json answer = py::isinstance<py::dict>(action) ? choice_json(action.cast<py::dict>()) : vector_json(action);
+    const Action a = harness::ground_answer(*env_, scene, answer, scenario_.family);
     open_ = false;  // a malformed action above leaves the episode open
     const envs::Episode e = env_->execute(scene, a);
     Scene after = scene;
     for (std::size_t i = 0; i < after.objects.size() && i < e.final_poses.size(); ++i) after.objects[i].pose = e.final_poses[i];
-    nlohmann::json record = {{"context", scene.context}, {"action", nlohmann::json::array()}, {"success", e.success}, {"outcome", e.outcome}};
+    // what an answers file keeps of the step (harness/external.hpp): a run executes `answer` again
+    nlohmann::json record = {{"context", scene.context}, {"answer", answer}, {"action", nlohmann::json::array()},
+                             {"success", e.success}, {"outcome", e.outcome}};
     for (const auto& w : a.waypoints) record["action"].push_back(to_json(w));
     py::dict info("success"_a = e.success, "outcome"_a = e.outcome, "context"_a = scene.context,
                   "waypoints"_a = waypoints_array(a), "trajectory"_a = trajectory_array(e.trajectory),
@@ -326,7 +325,7 @@ class Env {
     return py::dict("scenario"_a = scenario_.name, "participant"_a = scenario_.participant, "family"_a = scenario_.family,
                     "command"_a = scenario_.command, "seed"_a = seed_, "split"_a = split_, "states"_a = states_.size(),
                     "choice_roles"_a = roles, "action_dim"_a = env_->action_dim(), "success_rule"_a = env_->success_rule(),
-                    "config_sha256"_a = sha256_hex(to_json(scenario_).dump()));
+                    "config_sha256"_a = harness::scenario_sha256(scenario_));
   }
 
  private:
@@ -352,55 +351,32 @@ class Env {
                     "caption"_a = caption_list(o.caption), "things"_a = things, "command"_a = scenario_.command);
   }
 
-  envs::Choice choice_of(const py::dict& d, const Scene& scene) const {
-    const auto roles = env_->choice_roles();
-    const std::size_t count = envs::things(scene).size();
-    std::vector<std::string> names;
-    for (const auto& r : roles) names.push_back(r.name);
+  // the choose head's {role: thing or [things]} as JSON ints; roles and ranges are checked by ground_answer
+  static nlohmann::json choice_json(const py::dict& d) {
+    nlohmann::json out = nlohmann::json::object();
     for (const auto& [key, value] : d) {
-      const std::string k = text_of(key, "action: a role");
-      if (std::find(names.begin(), names.end(), k) == names.end())
-        throw UserError("action: role '" + k + "' is not one of the " + scenario_.family + " family's; allowed: " + join_allowed(names));
-    }
-    envs::Choice c;
-    for (const auto& r : roles) {
-      c.chosen.emplace_back();
-      if (!d.contains(r.name)) {
-        if (r.one) throw UserError("action: role '" + r.name + "' is missing (one thing index, 0.." + std::to_string(count - 1) + ")");
-        continue;
-      }
-      const py::object v = d[py::str(r.name)];
-      std::vector<py::object> items;
-      if (py::isinstance<py::sequence>(v) && !py::isinstance<py::str>(v)) {
-        if (r.one) throw UserError("action: role '" + r.name + "' takes one thing index, not a list");
-        for (const auto& item : v) items.push_back(py::reinterpret_borrow<py::object>(item));
+      const std::string role = text_of(key, "action: a role");
+      const std::string where = "action: role '" + role + "'";
+      if (py::isinstance<py::sequence>(value) && !py::isinstance<py::str>(value)) {
+        out[role] = nlohmann::json::array();
+        for (const auto& item : value) out[role].push_back(index_of(item, where));
       } else {
-        items.push_back(v);
-      }
-      for (const auto& item : items) {
-        const long long k = index_of(item, "action: role '" + r.name + "'");
-        if (k < 0 || k >= static_cast<long long>(count))
-          throw UserError("action: role '" + r.name + "': thing " + std::to_string(k) + " is out of range; allowed: 0.." + std::to_string(count - 1));
-        c.chosen.back().push_back(static_cast<int>(k));
+        out[role] = index_of(value, where);
       }
     }
-    return c;
+    return out;
   }
 
-  std::vector<float> vector_of(const py::object& action) const {
-    const int dim = env_->action_dim();
-    std::vector<float> out;
+  // the regress head's vector as JSON numbers; its length and values are checked by ground_answer
+  nlohmann::json vector_json(const py::object& action) const {
+    const std::string expected = std::to_string(env_->action_dim()) + " numbers (regress head)";
     if (!py::isinstance<py::sequence>(action) && !py::hasattr(action, "__array__"))
-      throw UserError("action must be a dict {role: thing} (choose head) or " + std::to_string(dim) + " numbers (regress head)");
+      throw UserError("action must be a dict {role: thing} (choose head) or " + expected);
     const auto values = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(action);
-    if (!values || values.ndim() != 1 || values.size() != dim)
-      throw UserError("action: the regress head's vector has " + std::to_string(dim) + " numbers for the " + scenario_.family + " family");
-    for (py::ssize_t i = 0; i < values.size(); ++i) {
-      if (!std::isfinite(values.at(i))) throw UserError("action: value " + std::to_string(i) + " is not a finite number");
-      if (std::abs(values.at(i)) > kMaxActionValue)
-        throw UserError("action: value " + std::to_string(i) + " is out of range; allowed: -10..10 (m, or a quaternion part)");
-      out.push_back(static_cast<float>(values.at(i)));
-    }
+    if (!values || values.ndim() != 1)
+      throw UserError("action: the regress head's vector has " + std::to_string(env_->action_dim()) + " numbers for the " + scenario_.family + " family");
+    nlohmann::json out = nlohmann::json::array();
+    for (py::ssize_t i = 0; i < values.size(); ++i) out.push_back(values.at(i));
     return out;
   }
 
@@ -413,6 +389,33 @@ class Env {
   std::optional<std::size_t> current_;
   bool open_ = false;
 };
+
+// ---------------------------------------------------------------------------------------- experiments
+
+harness::Experiment experiment_of(const std::string& file, const std::string& seeds) {
+  harness::ExperimentOverrides overrides;
+  if (!seeds.empty()) overrides.seeds = harness::parse_seeds(seeds, "seeds");
+  return harness::load_experiment(file, overrides);
+}
+
+// the external methods' work items of an experiment: id, method, scenario, participant, seed, answers file
+py::list external_items(const std::string& file, const std::string& seeds) {
+  const harness::Experiment x = experiment_of(file, seeds);
+  py::list out;
+  for (const auto& item : x.items())
+    if (!item.built_in)
+      out.append(py::dict("id"_a = item.id(), "method"_a = item.method, "scenario"_a = item.scenario,
+                          "participant"_a = item.participant, "seed"_a = item.seed, "answers"_a = x.answers_file(item).string()));
+  return out;
+}
+
+// the test states of one of an experiment's items, the scenario as the experiment has it
+std::unique_ptr<Env> item_env(const std::string& file, const std::string& seeds, const std::string& id) {
+  const harness::Experiment x = experiment_of(file, seeds);
+  for (const auto& item : x.items())
+    if (item.id() == id) return std::make_unique<Env>(x.scenario_for(item), item.seed, "test");
+  throw UserError(file + ": no work item '" + id + "'");
+}
 
 // ------------------------------------------------------------------------------------- demonstrations
 
@@ -465,14 +468,18 @@ PYBIND11_MODULE(_core, m) {
   });
   m.def("scenario_names", &scenario_names, "The scenarios of scenarios/, by name.");
   py::class_<Env>(m, "Env")
-      .def(py::init<const std::string&, std::uint64_t, const std::string&, const std::string&>(), "scenario"_a, "seed"_a,
-           "participant"_a, "split"_a)
+      .def(py::init([](const std::string& scenario, std::uint64_t seed, const std::string& participant, const std::string& split) {
+             return std::make_unique<Env>(load_scenario(scenario, participant), seed, split);
+           }),
+           "scenario"_a, "seed"_a, "participant"_a, "split"_a)
       .def("__len__", &Env::size)
       .def("reset", &Env::reset, "state"_a)
       .def("step", &Env::step, "action"_a)
       .def("oracle_choice", &Env::oracle_choice)
       .def("mask", &Env::mask, "features"_a)
       .def("spec", &Env::spec);
+  m.def("external_items", &external_items, "experiment"_a, "seeds"_a);
+  m.def("item_env", &item_env, "experiment"_a, "seeds"_a, "id"_a);
   m.def("mask", &mask_of_obs, "obs"_a, "features"_a);
   m.def("thing_masks", &thing_masks, "obs"_a);
   m.def("demos", &demos, "scenario"_a, "seed"_a, "participant"_a, "features"_a);

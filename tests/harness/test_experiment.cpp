@@ -120,7 +120,44 @@ TEST_CASE("the committed experiment files load, with the paper's shape") {
   // the same shape: every scenario and method of the paper's sweep (the bounds are bench/bounds.yaml's)
   std::set<std::string> a, b;
   for (const auto& i : paper.items())
-    if (!plga::abstraction::is_bound(i.method)) a.insert(i.scenario + "/" + plga::abstraction::name_of(i.method));
-  for (const auto& i : quick.items()) b.insert(i.scenario + "/" + plga::abstraction::name_of(i.method));
+    if (!plga::abstraction::is_bound(*i.built_in)) a.insert(i.scenario + "/" + i.method);
+  for (const auto& i : quick.items()) b.insert(i.scenario + "/" + i.method);
   REQUIRE(a == b);
+}
+
+TEST_CASE("an external method is declared once and named in runs, its items pointing at answers files") {
+  const auto x = load_experiment(experiment_file(
+      "seeds: 2\nexternal:\n  my-cnn: {answers: answers/cnn, description: a CNN}\n"
+      "runs:\n  - {scenarios: [ripe], methods: [lga, my-cnn]}\n"));
+  const auto items = x.items();
+  REQUIRE(items.size() == 4);
+  REQUIRE(items[2].id() == "ripe.my-cnn.s0");
+  REQUIRE(items[2].method == "my-cnn");
+  REQUIRE(!items[2].built_in);
+  REQUIRE(items[0].built_in == plga::abstraction::Method::lga);
+  REQUIRE(x.answers_file(items[2]) == x.file.parent_path() / "answers" / "cnn" / "ripe.my-cnn.s0.json");
+  REQUIRE(x.to_json()["external"][0]["answers"] == "answers/cnn");  // as written: no machine's path in results
+  // the answers decide the item's result: another file is another configuration
+  const std::string missing = plga::harness::config_sha256(x, items[2]);
+  fs::create_directories(x.answers_file(items[2]).parent_path());
+  plga::test::write_file(x.answers_file(items[2]), "{}");
+  REQUIRE(plga::harness::config_sha256(x, items[2]) != missing);
+  REQUIRE(plga::harness::config_sha256(x, items[0]) != plga::harness::config_sha256(x, items[2]));
+}
+
+TEST_CASE("external methods are refused with the field and what is allowed") {
+  REQUIRE_THAT(refusal("seeds: 1\nexternal:\n  My.CNN: {answers: a}\n" + kRuns),
+               Contains("field 'external.My.CNN'") && Contains("a name is 1..64 of a-z, 0-9, '-' and '_'"));
+  REQUIRE_THAT(refusal("seeds: 1\nexternal:\n  plga: {answers: a}\n" + kRuns),
+               Contains("external method 'plga' has a built-in method's name") && Contains("active-plga"));
+  REQUIRE_THAT(refusal("seeds: 1\nexternal:\n  cnn: {answer: a}\nruns:\n  - {scenarios: [ripe], methods: [cnn]}\n"),
+               Contains("'answer'") && Contains("answers, description"));
+  REQUIRE_THAT(refusal("seeds: 1\nexternal:\n  cnn: {answers: ''}\nruns:\n  - {scenarios: [ripe], methods: [cnn]}\n"),
+               Contains("expected a directory of answers files"));
+  REQUIRE_THAT(refusal("seeds: 1\nexternal:\n  cnn: {answers: a}\n" + kRuns),
+               Contains("external method 'cnn' is in no run's methods"));
+  REQUIRE_THAT(refusal("seeds: 1\nexternal:\n  cnn: {answers: a}\nruns:\n  - {scenarios: [ripe], methods: [cnm]}\n"),
+               Contains("'cnm'") && Contains("cnn") && Contains("active-plga"));
+  REQUIRE_THAT(refusal("seeds: 1\nexternal:\n  cnn: {answers: a}\nruns:\n  - {scenarios: [ripe], methods: [cnn, cnn]}\n"),
+               Contains("method 'cnn' is listed twice"));
 }

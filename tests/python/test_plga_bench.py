@@ -154,8 +154,10 @@ def test_evaluate_judges_a_users_policy_and_records_its_failures(tmp_path):
     assert record["tests"][1]["outcome"] == "error: policy raised RuntimeError: my network diverged"
     assert "thing 99 is out of range" in record["tests"][2]["outcome"]
     assert record["success_rate"] == 0.6 and record["method"] == "my-method" and record["seed"] == 1
-    with open(tmp_path / "my-method-ripe-seed1.json") as f:
+    with open(tmp_path / "ripe.my-method.s1.json") as f:  # the answers file of run's item ripe.my-method.s1
         assert json.load(f) == record
+    assert set(record["tests"][0]["answer"]) == {"pick", "onto"}  # what a run executes again
+    assert record["tests"][1]["answer"] is None and record["tests"][2]["answer"] is None  # failed: none to execute
     with pytest.raises(plga_bench.Error, match="not a built-in method"):
         plga_bench.evaluate("ripe", policy, name="plga")
 
@@ -234,6 +236,77 @@ def test_run_drives_the_runner_in_its_own_process_and_returns_its_summary(tmp_pa
     experiment.write_text(experiment.read_text().replace("[floor, plga]", "[floor, plgaa]"))
     with pytest.raises(plga_bench.Error, match=r"tiny.yaml:8:22: field 'runs\[0\].methods\[1\]': 'plgaa' is not allowed \(did you mean 'plga'\?\)"):
         plga_bench.run(experiment, out=tmp_path / "out2")
+
+
+def oracle_of(experiment_seeds, scenario="ripe"):
+    """A policy answering as the oracle on the items of one external method, called seed by seed in order."""
+    envs = [plga_bench.make(scenario, seed=s) for s in experiment_seeds]
+    calls = []
+
+    def policy(obs):
+        k = len(calls)
+        calls.append(k)
+        env = envs[k // len(envs[0])]
+        env.reset(k % len(envs[0]))
+        assert obs["command"] == env.spec["command"]
+        return env.oracle_choice()
+    return policy
+
+
+def test_an_external_method_runs_beside_the_built_in_ones_in_the_summary_tests_report_and_check(tmp_path):
+    experiment = tmp_path / "mine.yaml"
+    experiment.write_text("name: mine\nscenario_dir: %s\nlm: {backend: oracle}\nseeds: 2\n"
+                          "external:\n  my-oracle: {answers: answers/oracle, description: 'the oracle, from Python'}\n"
+                          "  nearest: {answers: answers/nearest}\n"
+                          "runs:\n  - scenarios: [ripe]\n    methods: [floor, my-oracle, nearest]\n" % os.path.join(SOURCE, "scenarios"))
+    out = tmp_path / "out"
+    first = plga_bench.run(experiment, out=out, quiet=True,
+                           policies={"my-oracle": oracle_of([0, 1]), "nearest": lambda obs: {"pick": 0, "onto": 1}})
+    cells = {c["method"]: c for c in first["summary"]["cells"]}
+    assert cells["my-oracle"]["mean"] == 1.0 and cells["my-oracle"]["n"] == 2 and cells["my-oracle"]["errors"] == 0
+    assert cells["nearest"]["mean"] < 1.0
+    record = json.loads((out / "items" / "ripe.my-oracle.s1.json").read_text())
+    assert record["head"] == "external" and all(t["outcome"] == "ok" for t in record["tests"])
+    stats = (out / "stats.csv").read_text()
+    assert "external: my-oracle > lga" not in stats  # no LGA in this run: nothing to test against
+    report = (out / "report.md").read_text()
+    assert "| scenario | floor | GCBC | LGA | PLGA | my-oracle | nearest | ceiling |" in report
+    assert "### my-oracle: the oracle, from Python" in report
+    # the gate works on it: a reference from this run passes, one that expects less of it fails
+    assert cli("check", str(out), "--write-reference", str(tmp_path / "ref.json")).returncode == 0
+    reference = json.loads((tmp_path / "ref.json").read_text())
+    for c in reference["cells"]:
+        if c["method"] == "my-oracle":
+            c["success"] = 0.2
+    (tmp_path / "low.json").write_text(json.dumps(reference))
+    low = cli("check", str(out), "--against", str(tmp_path / "low.json"))
+    assert low.returncode == 1 and "ripe my-oracle: success 1.00, reference 0.20" in low.stdout
+    # the same policies again: the same answers, so the run resumes with the same bytes
+    records = (out / "records.jsonl").read_bytes()
+    plga_bench.run(experiment, out=out, quiet=True,
+                   policies={"my-oracle": oracle_of([0, 1]), "nearest": lambda obs: {"pick": 0, "onto": 1}})
+    assert (out / "records.jsonl").read_bytes() == records
+    # another policy under the same name: refused, naming the answers file, not mixed into the old results
+    with pytest.raises(plga_bench.Error, match=r"made from other answers \(.*ripe.nearest.s0.json changed"):
+        plga_bench.run(experiment, out=out, quiet=True, policies={"nearest": lambda obs: {"pick": 1, "onto": 0}})
+
+
+def test_a_run_refuses_missing_or_foreign_answers_before_any_work(tmp_path):
+    experiment = tmp_path / "mine.yaml"
+    experiment.write_text("name: mine\nscenario_dir: %s\nseeds: 1\nexternal:\n  cnn: {answers: answers}\n"
+                          "runs:\n  - scenarios: [ripe, stable]\n    methods: [cnn]\n" % os.path.join(SOURCE, "scenarios"))
+    with pytest.raises(plga_bench.Error, match=r"2 of the 2 external items to run have no answers file \(first: .*answers/ripe.cnn.s0.json\)"):
+        plga_bench.run(experiment, out=tmp_path / "out", quiet=True)
+    # answers made on another seed's states under this item's name
+    record = plga_bench.evaluate("ripe", lambda obs: {"pick": 0, "onto": 1}, seed=3, name="cnn")
+    (tmp_path / "answers").mkdir()
+    (tmp_path / "answers" / "ripe.cnn.s0.json").write_text(json.dumps(record))
+    plga_bench.evaluate("stable", lambda obs: {"pick": 0, "onto": 1}, seed=0, name="cnn", out=tmp_path / "answers")
+    with pytest.raises(plga_bench.Error, match=r"ripe.cnn.s0.json: field 'seed' is 3, but this item's is 0"):
+        plga_bench.run(experiment, out=tmp_path / "out", quiet=True)
+    with pytest.raises(plga_bench.Error, match="policies: cnm names no external method of .*; allowed: cnn"):
+        plga_bench.run(experiment, out=tmp_path / "out", policies={"cnm": lambda obs: {}})
+    assert not (tmp_path / "out" / "items").exists() or not any((tmp_path / "out" / "items").iterdir())
 
 
 def test_train_eval_from_python_writes_the_clis_record(tmp_path):

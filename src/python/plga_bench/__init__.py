@@ -39,8 +39,17 @@ class Env:
     "training_like" for the ceiling's). An episode is one action: reset(i), then step(action)."""
 
     def __init__(self, scenario, seed=0, participant=None, split="test"):
-        self._env = _core.Env(scenario, _seed(seed), participant or "", split)
-        self.spec = self._env.spec()
+        self._wrap(_core.Env(scenario, _seed(seed), participant or "", split))
+
+    @classmethod
+    def _of(cls, core_env):  # an Env over states the C++ side made (an experiment's item)
+        env = cls.__new__(cls)
+        env._wrap(core_env)
+        return env
+
+    def _wrap(self, core_env):
+        self._env = core_env
+        self.spec = core_env.spec()
         self._next = 0
 
     def __len__(self):
@@ -111,15 +120,24 @@ def thing_masks(obs):
 
 def evaluate(scenario, policy, *, seed=0, name="external", participant=None, split="test", out=None):
     """Judge `policy` (obs -> action, see Env.step) on the seed's states of `split` (the test states by
-    default): one item record with the keys of a built-in method's. A policy that raises or returns a
-    malformed action fails that state (recorded with why). With `out`, the record is also written there as
-    NAME-SCENARIO[-PARTICIPANT][-SPLIT]-seedS.json (no split in the name for the test states)."""
-    if not isinstance(name, str) or not _NAME.match(name) or name in _BUILT_IN:
-        raise Error("evaluate: name %r must be 1..64 of a-z, 0-9, '-', '_' and not a built-in method (%s)"
-                    % (name, ", ".join(sorted(_BUILT_IN))))
+    default): one item record with the keys of a built-in method's, each test with the policy's answer. A
+    policy that raises or returns a malformed action fails that state (recorded with why). With `out`, the
+    record is also written there as the answers file of the work item SCENARIO[.PARTICIPANT].NAME.sSEED
+    (.json; other splits add .SPLIT): an experiment's external method NAME with `answers: out` runs it."""
+    _check_name(name, "evaluate")
     if not callable(policy):
         raise Error("evaluate: policy must be callable (obs -> action)")
     env = Env(scenario, seed, participant, split)
+    record = _judge(env, policy, name)
+    if out is not None:
+        spec = env.spec
+        stem = ".".join([spec["scenario"]] + ([spec["participant"]] if spec["participant"] else []) + [name, "s%d" % spec["seed"]]
+                        + ([split] if split != "test" else []))
+        _write_json(os.path.join(os.fspath(out), stem + ".json"), record)
+    return record
+
+
+def _judge(env, policy, name):
     tests = []
     for i in range(len(env)):
         obs, info = env.reset(i)
@@ -134,20 +152,24 @@ def evaluate(scenario, policy, *, seed=0, name="external", participant=None, spl
             tests.append(_failed(info["context"], "error: %s" % _line(e)))
     spec = env.spec
     successes = sum(1 for t in tests if t["success"])
-    record = {"scenario": spec["scenario"], "participant": spec["participant"], "family": spec["family"],
-              "method": name, "head": "external", "seed": spec["seed"], "lm": None, "human": None,
-              "split": split, "config_sha256": spec["config_sha256"], "tests": tests,
-              "success_rate": successes / len(tests) if tests else 0.0, "error": None}
-    if out is not None:
-        os.makedirs(out, exist_ok=True)
-        stem = "-".join([name, spec["scenario"]] + ([spec["participant"]] if spec["participant"] else [])
-                        + ([split] if split != "test" else []))
-        path = os.path.join(out, "%s-seed%d.json" % (stem, spec["seed"]))
-        temporary = "%s.tmp%d" % (path, os.getpid())
-        with open(temporary, "w", encoding="utf-8") as f:
-            json.dump(record, f, indent=1, sort_keys=True)
-        os.replace(temporary, path)
-    return record
+    return {"scenario": spec["scenario"], "participant": spec["participant"], "family": spec["family"],
+            "method": name, "head": "external", "seed": spec["seed"],
+            "split": spec["split"], "config_sha256": spec["config_sha256"], "tests": tests,
+            "success_rate": successes / len(tests) if tests else 0.0, "error": None}
+
+
+def _write_json(path, value):
+    os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
+    temporary = "%s.tmp%d" % (path, os.getpid())
+    with open(temporary, "w", encoding="utf-8") as f:
+        json.dump(value, f, indent=1, sort_keys=True)
+    os.replace(temporary, path)
+
+
+def _check_name(name, where):
+    if not isinstance(name, str) or not _NAME.match(name) or name in _BUILT_IN:
+        raise Error("%s: name %r must be 1..64 of a-z, 0-9, '-', '_' and not a built-in method (%s)"
+                    % (where, name, ", ".join(sorted(_BUILT_IN))))
 
 
 def train_eval(scenario, method="plga", *, seed=0, participant=None, lm="offline", head="choose", epochs=None, cache=None):
@@ -161,11 +183,16 @@ def train_eval(scenario, method="plga", *, seed=0, participant=None, lm="offline
                             -1 if epochs is None else epochs, "" if cache is None else os.fspath(cache))
 
 
-def run(experiment, *, out=None, workers=None, seeds=None, shard=None, retry_failed=False, quiet=False):
+def run(experiment, *, policies=None, out=None, workers=None, seeds=None, shard=None, retry_failed=False, quiet=False):
     """`plga-bench run EXPERIMENT` in its own process (its workers fork before OpenGL or libtorch start,
     which this process may already have done): resumable, sharded, the same bytes. Its progress is printed
-    unless quiet. Returns {"out": the run directory, "summary": its summary.json (None for a shard)}; bad
-    input raises Error with the CLI's line, a run that stops early RuntimeError with its last line."""
+    unless quiet. policies: {external method name: policy}, each judged first on every work item of that
+    method (the scenarios as the experiment has them) and written to the method's `answers` directory;
+    the run then executes those answers beside the built-in methods. Returns {"out": the run directory,
+    "summary": its summary.json (None for a shard)}; bad input raises Error with the CLI's line, a run
+    that stops early RuntimeError with its last line."""
+    if policies is not None:
+        _answer_items(os.fspath(experiment), policies, "" if seeds is None else str(seeds))
     args = [os.environ.get("PLGA_CLI", _build.CLI), "run", os.fspath(experiment)]
     for flag, value in (("--out", out), ("--workers", workers), ("--seeds", seeds), ("--shard", shard)):
         if value is not None:
@@ -195,6 +222,24 @@ def run(experiment, *, out=None, workers=None, seeds=None, shard=None, retry_fai
         return {"out": directory, "summary": json.load(f)}
 
 
+def _answer_items(experiment, policies, seeds):
+    if not isinstance(policies, dict):
+        raise Error("run: policies must be a dict {external method name: policy}")
+    items = _core.external_items(experiment, seeds)
+    named = {item["method"] for item in items}
+    for name, policy in policies.items():
+        _check_name(name, "run: policies")
+        if name not in named:
+            raise Error("run: policies: %s names no external method of %s; allowed: %s"
+                        % (name, experiment, ", ".join(sorted(named)) or "none (the file has no external: block)"))
+        if not callable(policy):
+            raise Error("run: policies: %s must be callable (obs -> action)" % name)
+    for item in items:
+        if item["method"] in policies:
+            env = Env._of(_core.item_env(experiment, seeds, item["id"]))
+            _write_json(item["answers"], _judge(env, policies[item["method"]], item["method"]))
+
+
 def _seed(seed):
     if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2 ** 64:
         raise Error("seed must be an int in 0..2^64-1, got %r" % (seed,))
@@ -202,7 +247,7 @@ def _seed(seed):
 
 
 def _failed(context, why):
-    return {"context": context, "action": [], "success": False, "outcome": why}
+    return {"context": context, "answer": None, "action": [], "success": False, "outcome": why[:500]}
 
 
 def _line(e):
