@@ -19,6 +19,7 @@ packages=(
   libtorch-dev             # the policy CNNs and their training (PyTorch 1.13 C++ API, CPU)
   python3-dev pybind11-dev python3-numpy  # the Python package plga_bench (docs/python.md)
   libhdf5-dev              # plga-bench export --format hdf5
+  libboost-math-dev        # Student's t distribution for the Welch tests (header-only)
 )
 
 # scripts/test.sh only: the Slurm cluster test, the sanitizer build with libFuzzer (clang), and the Python

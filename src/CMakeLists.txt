@@ -33,4 +33,5 @@ plga_module(abstraction SOURCES abstraction/relevance.cpp abstraction/preference
 plga_module(harness SOURCES harness/observe.cpp harness/train_eval.cpp harness/external.cpp harness/experiment.cpp
             harness/runner.cpp harness/results.cpp harness/report.cpp harness/stats.cpp harness/figures.cpp
             DEPS plga::abstraction plga::perception plga::envs plga::policy)
+target_link_libraries(plga_harness PRIVATE Boost::headers)
 add_subdirectory(cli)

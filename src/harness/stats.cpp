@@ -7,6 +7,9 @@
 #include <numeric>
 #include <stdexcept>
 
+#include <boost/math/distributions/students_t.hpp>
+#include <boost/math/special_functions/beta.hpp>
+
 namespace plga::harness::stats {
 
 namespace {
@@ -30,36 +33,8 @@ double sample_variance(const std::vector<double>& x) {
   return squared_deviations(x) / static_cast<double>(x.size() - 1);
 }
 
-/// Continued fraction for I_x(a, b), evaluated with the modified Lentz method; converges fast for
-/// x < (a + 1) / (a + b + 2).
-double beta_continued_fraction(double a, double b, double x) {
-  constexpr double tiny = 1e-300;
-  constexpr double eps = 1e-16;
-  constexpr int max_terms = 10000;
-
-  // the fraction is 1 / (1 + d1 / (1 + d2 / (1 + ...))); f tracks its value, c and d the Lentz ratios
-  double c = 1.0;
-  double d = 1.0 - (a + b) * x / (a + 1.0);
-  if (std::fabs(d) < tiny) d = tiny;
-  d = 1.0 / d;
-  double f = d;
-  for (int m = 1; m <= max_terms; ++m) {
-    const double k = static_cast<double>(m);
-    for (int parity = 0; parity < 2; ++parity) {
-      const double coeff = parity == 0 ? k * (b - k) * x / ((a + 2.0 * k - 1.0) * (a + 2.0 * k))
-                                       : -(a + k) * (a + b + k) * x / ((a + 2.0 * k) * (a + 2.0 * k + 1.0));
-      d = 1.0 + coeff * d;
-      if (std::fabs(d) < tiny) d = tiny;
-      c = 1.0 + coeff / c;
-      if (std::fabs(c) < tiny) c = tiny;
-      d = 1.0 / d;
-      const double delta = c * d;
-      f *= delta;
-      if (parity == 1 && std::fabs(delta - 1.0) < eps) return f;
-    }
-  }
-  return f;  // not converged within max_terms; only reachable for extreme a, b
-}
+// Boost.Math's errors as exceptions, caught below: a series that does not converge is no p value
+using Policy = boost::math::policies::policy<>;
 
 }  // namespace
 
@@ -100,31 +75,21 @@ Interval wilson(int successes, int trials, double z) {
 
 double incomplete_beta(double a, double b, double x) {
   if (std::isnan(a) || std::isnan(b) || std::isnan(x) || a <= 0.0 || b <= 0.0 || x < 0.0 || x > 1.0) return kNaN;
-  if (x == 0.0) return 0.0;
-  if (x == 1.0) return 1.0;
-  // x^a (1-x)^b / B(a, b), in logs so large a, b do not overflow
-  const double log_front =
-      a * std::log(x) + b * std::log1p(-x) - (std::lgamma(a) + std::lgamma(b) - std::lgamma(a + b));
-  const double front = std::exp(log_front);
-  // the fraction converges quickly only below the mean of the beta distribution; above it use
-  // I_x(a, b) = 1 - I_{1-x}(b, a)
-  if (x > (a + 1.0) / (a + b + 2.0)) return 1.0 - front * beta_continued_fraction(b, a, 1.0 - x) / b;
-  return front * beta_continued_fraction(a, b, x) / a;
+  try {
+    return boost::math::ibeta(a, b, x, Policy());
+  } catch (const std::exception&) {
+    return kNaN;
+  }
 }
 
 double student_t_cdf(double t, double df) {
   if (std::isnan(t) || std::isnan(df) || df <= 0.0) return kNaN;
   if (std::isinf(t)) return t > 0.0 ? 1.0 : 0.0;
-  const double t2 = t * t;
-  if (t2 < df) {
-    // near the centre the two-sided mass I_{t^2/(df+t^2)}(1/2, df/2) is small and accurate, whereas
-    // 1 - I_{df/(df+t^2)} would cancel
-    const double central = incomplete_beta(0.5, 0.5 * df, t2 / (df + t2));
-    return t >= 0.0 ? 0.5 + 0.5 * central : 0.5 - 0.5 * central;
+  try {
+    return boost::math::cdf(boost::math::students_t_distribution<double, Policy>(df), t);
+  } catch (const std::exception&) {
+    return kNaN;
   }
-  // in the tails the one-sided mass is computed directly so tiny p-values keep their precision
-  const double tail = 0.5 * incomplete_beta(0.5 * df, 0.5, df / (df + t2));
-  return t > 0.0 ? 1.0 - tail : tail;
 }
 
 TTest welch_greater(const std::vector<double>& a, const std::vector<double>& b) {
@@ -138,7 +103,9 @@ TTest welch_greater(const std::vector<double>& a, const std::vector<double>& b) 
   const double t = (mean(a) - mean(b)) / std::sqrt(se2);
   const double df = se2 * se2 / (sa * sa / (na - 1.0) + sb * sb / (nb - 1.0));
   // upper tail by symmetry, so small p-values are not lost to 1 - (value near 1)
-  return {t, df, student_t_cdf(-t, df), true, ""};
+  const double p = student_t_cdf(-t, df);
+  if (std::isnan(p)) return {t, df, kNaN, false, "the t distribution's CDF did not converge (t " + std::to_string(t) + ", df " + std::to_string(df) + ")"};
+  return {t, df, p, true, ""};
 }
 
 std::vector<double> holm(const std::vector<double>& p) {

@@ -1,6 +1,7 @@
 #pragma once
 // Summary statistics and significance tests for the benchmark's reported numbers: means, standard errors,
-// Wilson intervals for success rates, one-sided Welch t-tests and Holm's correction. Standard library only.
+// Wilson intervals for success rates, one-sided Welch t-tests and Holm's correction. The t distribution
+// and the incomplete beta function are Boost.Math's (libboost-math-dev, header-only).
 #include <string>
 #include <vector>
 
@@ -30,11 +31,12 @@ struct Interval {
 /// 0 <= successes <= trials.
 Interval wilson(int successes, int trials, double z = 1.959963984540054);
 
-/// Regularized incomplete beta function I_x(a, b) for a, b > 0 and x in [0, 1]; NaN outside that domain.
+/// Regularized incomplete beta function I_x(a, b) for a, b > 0 and x in [0, 1]; NaN outside that domain or
+/// when Boost.Math's evaluation fails.
 double incomplete_beta(double a, double b, double x);
 
 /// Cumulative distribution function of Student's t with df > 0 degrees of freedom (df need not be an integer).
-/// t = -inf gives 0, t = +inf gives 1; NaN for NaN arguments or df <= 0.
+/// t = -inf gives 0, t = +inf gives 1; NaN for NaN arguments, df <= 0, or an evaluation that fails.
 double student_t_cdf(double t, double df);
 
 /// Result of a t-test. When testable is false, p is NaN and note says why.
@@ -47,7 +49,8 @@ struct TTest {
 };
 
 /// One-sided Welch t-test of H1: mean(a) > mean(b), with sample variances and Welch–Satterthwaite degrees of
-/// freedom. Not testable when either group has fewer than 2 values or both groups are constant.
+/// freedom. Not testable when either group has fewer than 2 values, both groups are constant, or the CDF
+/// cannot be evaluated (the note says which).
 TTest welch_greater(const std::vector<double>& a, const std::vector<double>& b);
 
 /// Holm–Bonferroni adjusted p-values, in the input order: step-down, monotone, capped at 1. NaN entries stay

@@ -82,7 +82,7 @@ TEST_CASE("a missing or malformed answer fails its own state, saying why, and th
   const json& t = r.record["tests"];
   REQUIRE_THAT(t[0]["outcome"].get<std::string>(), Equals("error: policy raised ValueError: no ripe fruit"));
   REQUIRE_THAT(t[1]["outcome"].get<std::string>(), Contains("action: role 'pick': thing 99 is out of range; allowed: 0.."));
-  REQUIRE_THAT(t[2]["outcome"].get<std::string>(), Contains("role 'grab' is not one of the pick family's; allowed: onto, pick"));
+  REQUIRE_THAT(t[2]["outcome"].get<std::string>(), Contains("role 'grab' is not one of the pick family's; allowed: pick, onto"));
   REQUIRE_THAT(t[3]["outcome"].get<std::string>(), Contains("the regress head's vector has"));
   for (int i = 0; i < 4; ++i) REQUIRE(!t[i]["success"].get<bool>());
   const std::size_t n = t.size();
