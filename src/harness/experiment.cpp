@@ -9,6 +9,7 @@
 #include "core/hash.hpp"
 #include "core/io.hpp"
 #include "envs/registry.hpp"
+#include "harness/external.hpp"
 #include "lm/embeddings.hpp"
 #include "lm/wordnet.hpp"
 #include "lm/openai.hpp"
@@ -143,7 +144,11 @@ std::vector<ExternalMethod> load_external(const YamlView& v) {
     m.given = block["answers"].as_string();
     if (m.given.empty()) block["answers"].fail("expected a directory of answers files, relative to the experiment file");
     m.answers = (fs::path(v.file()).parent_path() / m.given).lexically_normal();
-    if (auto d = block.get("description")) m.description = d->as_string();
+    if (auto d = block.get("description")) {
+      m.description = d->as_string();
+      if (m.description.size() > 200 || m.description.find_first_of("\r\n") != std::string::npos)
+        d->fail("a description is one line of at most 200 characters (it heads the method's section of the report)");
+    }
     out.push_back(std::move(m));
   }
   return out;
@@ -338,11 +343,10 @@ nlohmann::json Experiment::item_config(const WorkItem& item) const {
   const Scenario s = scenario_for(item);
   if (!item.built_in) {
     // an external method's result is decided by its answers and the states (and how they are judged)
-    const fs::path answers = answers_file(item);
     return {{"scenario", plga::to_json(s)},
             {"method", item.method},
             {"seed", item.seed},
-            {"answers_sha256", fs::exists(answers) ? file_sha256(answers) : std::string("missing")},
+            {"answers_sha256", answers_digest(answers_file(item), s, item.method, item.seed)},
             {"assets", {{"catalog", file_sha256(Catalog::standard().file())}}}};
   }
   // the files answers come from; the cache, timeouts and retries change how, never what
@@ -382,10 +386,7 @@ nlohmann::json Experiment::to_json() const {
   for (const WorkItem& w : items())
     item_list.push_back({{"id", w.id()}, {"scenario", w.scenario}, {"participant", w.participant},
                          {"method", w.method}, {"seed", w.seed}});
-  nlohmann::json external_list = nlohmann::json::array();
-  for (const auto& m : external)
-    external_list.push_back({{"name", m.name}, {"answers", m.given}, {"description", m.description}});
-  return {{"name", name},
+  nlohmann::json out = {{"name", name},
           {"description", description},
           {"file", file.filename().string()},
           {"lm", lm::to_json(lm)},
@@ -395,9 +396,11 @@ nlohmann::json Experiment::to_json() const {
           {"train", train_json(train)},
           {"policy", {{"head", head_names()[static_cast<std::size_t>(head)]}}},
           {"abstraction", {{"kappa", abstraction.kappa}, {"epsilon", abstraction.epsilon}}},
-          {"external", external_list},
           {"runs", run_list},
           {"items", item_list}};
+  // only when there are any: experiment.json stays as it was for the experiments before external methods
+  for (const auto& m : external) out["external"].push_back({{"name", m.name}, {"answers", m.given}, {"description", m.description}});
+  return out;
 }
 
 }  // namespace plga::harness

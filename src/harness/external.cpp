@@ -23,6 +23,24 @@ constexpr std::size_t kMaxOutcome = 1000;  // a failure's text from the file, ke
 
 std::string type_of(const json& v) { return v.is_number_integer() ? "int" : v.is_number() ? "float" : v.type_name(); }
 
+// a value from the file, for a message: a string quoted and cut, anything else by its type (never dumped:
+// a deeply nested value would exhaust the stack)
+std::string shown(const json& v) {
+  if (!v.is_string()) return std::string("a JSON ") + v.type_name();
+  const std::string& text = v.get_ref<const std::string&>();
+  std::string out;
+  for (char c : text.substr(0, 64)) out += (c == '\n' || c == '\r') ? ' ' : c;
+  return "'" + out + (text.size() > 64 ? "...'" : "'");
+}
+
+// at most `bytes` bytes of UTF-8 text, cut at a character boundary
+std::string cut_utf8(const std::string& text, std::size_t bytes) {
+  if (text.size() <= bytes) return text;
+  std::size_t end = bytes;
+  while (end > 0 && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) --end;
+  return text.substr(0, end) + "...";
+}
+
 envs::Choice choice_of(const envs::Env& env, const Scene& scene, const json& answer, const std::string& family) {
   const auto roles = env.choice_roles();
   const std::size_t count = envs::things(scene).size();
@@ -40,11 +58,15 @@ envs::Choice choice_of(const envs::Env& env, const Scene& scene, const json& ans
     }
     const json& v = answer[r.name];
     if (v.is_array() && r.one) throw UserError("action: role '" + r.name + "' takes one thing index, not a list");
+    if (v.is_array() && v.size() > count)
+      throw UserError("action: role '" + r.name + "' lists " + std::to_string(v.size()) + " things; the scene has " + std::to_string(count));
     for (const json& item : v.is_array() ? v : json::array({v})) {
       if (!item.is_number_integer()) throw UserError("action: role '" + r.name + "' must be an int, got " + type_of(item));
       const bool negative = item.is_number_integer() && !item.is_number_unsigned() && item.get<std::int64_t>() < 0;
       if (negative || item.get<std::uint64_t>() >= count)
         throw UserError("action: role '" + r.name + "': thing " + item.dump() + " is out of range; allowed: 0.." + std::to_string(count - 1));
+      if (std::find(c.chosen.back().begin(), c.chosen.back().end(), item.get<int>()) != c.chosen.back().end())
+        throw UserError("action: role '" + r.name + "' lists thing " + item.dump() + " twice");
       c.chosen.back().push_back(item.get<int>());
     }
   }
@@ -54,7 +76,7 @@ envs::Choice choice_of(const envs::Env& env, const Scene& scene, const json& ans
 std::vector<float> vector_of(const envs::Env& env, const json& answer, const std::string& family) {
   const int dim = env.action_dim();
   if (answer.size() != static_cast<std::size_t>(dim))
-    throw UserError("action: the regress head's vector has " + std::to_string(dim) + " numbers for the " + family + " family");
+    throw UserError(regress_length_message(dim, answer.size(), family));
   std::vector<float> out;
   for (std::size_t i = 0; i < answer.size(); ++i) {
     const json& v = answer[i];
@@ -73,6 +95,11 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 
 }  // namespace
 
+std::string regress_length_message(int dim, std::size_t got, const std::string& family) {
+  return "action: the regress head's vector must have " + std::to_string(dim) + " numbers for the " + family + " family, got " +
+         std::to_string(got);
+}
+
 Action ground_answer(const envs::Env& env, const Scene& scene, const json& answer, const std::string& family) {
   if (answer.is_object()) return env.ground(scene, choice_of(env, scene, answer, family));
   if (answer.is_array()) return env.decode(vector_of(env, answer, family));
@@ -82,21 +109,25 @@ Action ground_answer(const envs::Env& env, const Scene& scene, const json& answe
 
 std::string scenario_sha256(const Scenario& scenario) { return sha256_hex(plga::to_json(scenario).dump()); }
 
-std::vector<Answer> read_answers(const fs::path& file, const Scenario& scenario, const std::string& method,
-                               std::uint64_t seed, std::size_t states) {
+Answers read_answers(const fs::path& file, const Scenario& scenario, const std::string& method, std::uint64_t seed,
+                     std::size_t states) {
   const std::string where = file.string();
   if (!fs::exists(file))
     throw UserError(where + ": no answers file for this item; write it with plga_bench.evaluate(..., name=\"" + method +
                     "\", out=DIR) or plga_bench.run(..., policies={\"" + method + "\": policy})");
-  const json j = json::parse(read_text_file(file, "answers file", kMaxAnswersBytes), nullptr, false);
-  if (j.is_discarded() || !j.is_object()) throw UserError(where + ": not a JSON object (an answers file, as plga_bench.evaluate writes it)");
+  json j;
+  try {
+    j = json::parse(read_text_file(file, "answers file", kMaxAnswersBytes));
+  } catch (const json::parse_error& e) {
+    throw UserError(where + ": not valid JSON (at byte " + std::to_string(e.byte) + "); an answers file is a JSON object as plga_bench.evaluate writes it");
+  }
+  if (!j.is_object()) throw UserError(where + ": not a JSON object (an answers file, as plga_bench.evaluate writes it)");
   auto field = [&](const char* key, bool (json::*is)() const noexcept, const char* what) -> const json& {
     if (!j.contains(key) || !(j[key].*is)()) throw UserError(where + ": field '" + key + "' must be " + what);
     return j[key];
   };
-  auto expect = [&](const char* key, const std::string& got, const std::string& wanted) {
-    if (got != wanted)
-      throw UserError(where + ": field '" + key + "' is '" + got + "', but this item's is '" + wanted + "'");
+  auto expect = [&](const char* key, const json& got, const std::string& wanted) {
+    if (got != wanted) throw UserError(where + ": field '" + key + "' is " + shown(got) + ", but this item's is '" + wanted + "'");
   };
   expect("method", field("method", &json::is_string, "the method's name"), method);
   expect("scenario", field("scenario", &json::is_string, "the scenario's name"), scenario.name);
@@ -104,24 +135,40 @@ std::vector<Answer> read_answers(const fs::path& file, const Scenario& scenario,
   if (field("seed", &json::is_number_unsigned, "a non-negative integer").get<std::uint64_t>() != seed)
     throw UserError(where + ": field 'seed' is " + j["seed"].dump() + ", but this item's is " + std::to_string(seed));
   if (j.contains("split") && j["split"] != "test")
-    throw UserError(where + ": field 'split' is " + j["split"].dump() + "; a run judges the test states (split \"test\")");
+    throw UserError(where + ": field 'split' is " + shown(j["split"]) + "; a run judges the test states (split 'test')");
   if (field("config_sha256", &json::is_string, "the SHA-256 of the scenario's configuration") != scenario_sha256(scenario))
     throw UserError(where + ": field 'config_sha256' is not this item's scenario configuration (" + scenario_sha256(scenario).substr(0, 12) +
                     "...): the answers are for other states; evaluate the policy on the experiment's scenario again");
   const json& tests = field("tests", &json::is_array, "a list with one entry per test state");
   if (tests.size() != states)
     throw UserError(where + ": field 'tests' has " + std::to_string(tests.size()) + " entries; this item has " + std::to_string(states) + " test states");
-  std::vector<Answer> answers;
+  Answers out;
+  // what the run executes, and only that, decides the digest: not a missing answer's text (which may hold
+  // an address that differs per process), nor the file's other fields or formatting
+  json canonical = json::array();
   for (std::size_t i = 0; i < tests.size(); ++i) {
     const json& t = tests[i];
     const std::string at = where + ": tests[" + std::to_string(i) + "]";
     if (!t.is_object() || !t.contains("answer"))
       throw UserError(at + " must be an object with 'answer' (the policy's action, or null where it gave none)");
-    if (t.contains("outcome") && (!t["outcome"].is_string() || t["outcome"].get<std::string>().size() > kMaxOutcome))
-      throw UserError(at + ": field 'outcome' must be a text of at most " + std::to_string(kMaxOutcome) + " bytes");
-    answers.push_back({t["answer"], t["answer"].is_null() ? t.value("outcome", std::string("error: the policy gave no answer")) : ""});
+    if (t.contains("outcome") && !t["outcome"].is_string()) throw UserError(at + ": field 'outcome' must be a text");
+    Answer a{t["answer"], ""};
+    if (a.action.is_null()) a.why_none = cut_utf8(t.value("outcome", std::string("error: the policy gave no answer")), kMaxOutcome);
+    canonical.push_back(a.action);
+    out.answers.push_back(std::move(a));
   }
-  return answers;
+  out.sha256 = sha256_hex(json{{"method", method}, {"scenario", scenario.name}, {"participant", scenario.participant},
+                               {"seed", seed}, {"config_sha256", scenario_sha256(scenario)}, {"answers", canonical}}.dump());
+  return out;
+}
+
+std::string answers_digest(const fs::path& file, const Scenario& scenario, const std::string& method, std::uint64_t seed) {
+  if (!fs::exists(file)) return "missing";
+  try {
+    return read_answers(file, scenario, method, seed, envs::test_scenes(scenario, seed).size()).sha256;
+  } catch (const std::exception& e) {
+    return std::string("unreadable: ") + e.what();
+  }
 }
 
 TrainEvalResult evaluate_external(const Scenario& scenario, const std::string& method, std::uint64_t seed,
@@ -129,14 +176,15 @@ TrainEvalResult evaluate_external(const Scenario& scenario, const std::string& m
   TrainEvalResult r;
   r.record = {{"scenario", scenario.name}, {"participant", scenario.participant}, {"family", scenario.family},
               {"method", method}, {"head", "external"}, {"seed", seed},
-              {"answers", {{"file", answers.filename().string()},
-                           {"sha256", fs::exists(answers) ? file_sha256(answers) : std::string("missing")}}}};
+              {"answers", {{"file", answers.filename().string()}, {"sha256", "missing"}}}};
   try {
     const Catalog& catalog = Catalog::standard();
     const auto env = envs::make_env(scenario, catalog);
     auto t = Clock::now();
     const std::vector<Scene> tests = envs::test_scenes(scenario, seed);
-    const std::vector<Answer> given = read_answers(answers, scenario, method, seed, tests.size());
+    const Answers read = read_answers(answers, scenario, method, seed, tests.size());
+    const std::vector<Answer>& given = read.answers;
+    r.record["answers"]["sha256"] = read.sha256;
     r.seconds.demos = since(t);
     render::Renderer renderer(catalog, scenario.settings.render, scenario.settings.workspace);
     r.renderer = renderer.gl_description();

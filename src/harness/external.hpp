@@ -30,11 +30,27 @@ struct Answer {
   std::string why_none;
 };
 
-/// The answers of an answers file, one per test state, after checking
-/// that the file is for this item: method, scenario, participant, seed, the scenario's configuration
-/// (config_sha256) and the number of states. UserError naming the file, the field and what was expected.
-std::vector<Answer> read_answers(const std::filesystem::path& file, const Scenario& scenario,
-                                         const std::string& method, std::uint64_t seed, std::size_t states);
+/// An answers file as read: one answer per test state, and the SHA-256 of what the run executes (method,
+/// scenario, participant, seed, configuration and the actions; not why an answer is missing, nor the file's
+/// other fields or formatting).
+struct Answers {
+  std::vector<Answer> answers;
+  std::string sha256;
+};
+
+/// The answers of an answers file, one per test state, after checking that the file is for this item:
+/// method, scenario, participant, seed, the scenario's configuration (config_sha256) and the number of
+/// states. UserError naming the file, the field and what was expected. An `outcome` over 1000 bytes is cut.
+Answers read_answers(const std::filesystem::path& file, const Scenario& scenario, const std::string& method,
+                     std::uint64_t seed, std::size_t states);
+
+/// Answers::sha256 of an item's answers file; "missing" without one, "unreadable: why" for one that does not
+/// fit the item (never throws: it is part of the item's configuration).
+std::string answers_digest(const std::filesystem::path& file, const Scenario& scenario, const std::string& method,
+                           std::uint64_t seed);
+
+/// "action: the regress head's vector must have DIM numbers for the FAMILY family, got N".
+std::string regress_length_message(int dim, std::size_t got, const std::string& family);
 
 /// The SHA-256 of a scenario's configuration, as answers files and plga_bench's spec() carry it.
 std::string scenario_sha256(const Scenario& scenario);

@@ -110,6 +110,7 @@ TrainEvalResult execute_item(const Experiment& x, const WorkItem& item, const Sc
 // one item, in a worker: the record is written last, so its presence means the item is complete
 void run_item(const Experiment& x, const WorkItem& item, const fs::path& out) {
   const auto start = Clock::now();
+  const nlohmann::json header = item_header(x, item);  // the configuration as the item starts
   nlohmann::json record, seconds = nlohmann::json::object();
   std::string renderer;
   try {
@@ -128,7 +129,7 @@ void run_item(const Experiment& x, const WorkItem& item, const fs::path& out) {
   } catch (const std::exception& e) {  // the model or the human could not even be made: a recorded failure
     record = failed_record(item, e.what());
   }
-  record.update(item_header(x, item));
+  record.update(header);
   seconds["total"] = std::chrono::duration<double>(Clock::now() - start).count();
   write_json_atomic(results_layout::timing(out, item.id()),
                     {{"item", item.id()}, {"seconds", seconds}, {"renderer", renderer}, {"host", host_name()},
@@ -226,9 +227,13 @@ void check_out_dir(const Experiment& x, const fs::path& out, const std::vector<W
       for (const auto& old : before.value("runs", nlohmann::json::array()))
         if (old["scenario"] == run["scenario"] && old.value("scenario_sha256", "") != run.value("scenario_sha256", ""))
           fields += (fields.empty() ? "scenario " : ", scenario ") + run["scenario"].get<std::string>();
+    if (!item.built_in && !fs::exists(x.answers_file(item)))
+      throw UserError(out.string() + " holds a record of " + item.id() + " made from the answers file " + x.answers_file(item).string() +
+                      ", which is missing now; restore it, or give another --out");
     if (!item.built_in)
       throw UserError(out.string() + " holds a record of " + item.id() + " made from other answers (" + x.answers_file(item).string() +
-                      " changed, or the scenario did); give another --out to keep both, or remove " + results_layout::record(out, item.id()).string());
+                      " changed, or the scenario did); give another --out, or remove " + results_layout::record(out, item.id()).string() +
+                      " to judge the new answers there");
     throw UserError(out.string() + " holds a record of " + item.id() + " made with different settings" +
                     (fields.empty() ? std::string(" (the scenario, catalog, prompt, participant or vector files changed)") : " (" + fields + " differ)") +
                     "; give another --out to keep both, or remove " + out.string());
@@ -343,20 +348,8 @@ RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::o
   const auto start = Clock::now();
   const fs::path out = options.out;
   const std::vector<WorkItem> all = x.items();
-  ensure_output_dir(out);
   check_out_dir(x, out, all);
   check_shard_count(out, options.shard);
-  remove_stale_temporaries(out);  // what a run killed mid-write (or a full disk) left behind
-  ensure_output_dir(out / "items");
-  ensure_output_dir(out / "images");
-  write_json_atomic(out / "experiment.json", x.to_json());
-  // make the language model once before any work: a bad endpoint, a missing replay cache or missing data
-  // is refused here, and the offline model's lexicon, loaded now, is shared by every forked worker
-  {
-    const Scenario first = x.scenario_for(all.front());
-    (void)lm::make_model(x.lm, &first);
-  }
-
   RunOutcome result;
   std::deque<std::size_t> queue;
   for (const WorkItem& item : all) {
@@ -366,6 +359,20 @@ RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::o
     else ++result.reused;
   }
   check_answers(x, all, queue);
+  ensure_output_dir(out);
+  remove_stale_temporaries(out);  // what a run killed mid-write (or a full disk) left behind
+  ensure_output_dir(out / "items");
+  ensure_output_dir(out / "images");
+  write_json_atomic(out / "experiment.json", x.to_json());
+  // make the language model once before any work: a bad endpoint, a missing replay cache or missing data
+  // is refused here, and the offline model's lexicon, loaded now, is shared by every forked worker
+  // (an experiment of external methods only needs none)
+  for (const WorkItem& item : all)
+    if (item.built_in && abstraction::uses_lm(*item.built_in)) {
+      const Scenario s = x.scenario_for(item);
+      (void)lm::make_model(x.lm, &s);
+      break;
+    }
   const int wanted = x.workers > 0 ? x.workers : core_count();
   result.workers = std::max(1, std::min<int>(wanted, static_cast<int>(std::max<std::size_t>(queue.size(), 1))));
   log << "experiment " << x.name << (options.shard.whole() ? "" : " shard " + options.shard.text()) << ": "

@@ -24,6 +24,7 @@
 #include "harness/experiment.hpp"
 #include "harness/external.hpp"
 #include "harness/observe.hpp"
+#include "harness/runner.hpp"
 #include "perception/mask.hpp"
 #include "python/bindings.hpp"
 
@@ -372,9 +373,11 @@ class Env {
     const std::string expected = std::to_string(env_->action_dim()) + " numbers (regress head)";
     if (!py::isinstance<py::sequence>(action) && !py::hasattr(action, "__array__"))
       throw UserError("action must be a dict {role: thing} (choose head) or " + expected);
-    const auto values = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(action);
-    if (!values || values.ndim() != 1)
-      throw UserError("action: the regress head's vector has " + std::to_string(env_->action_dim()) + " numbers for the " + scenario_.family + " family");
+    const py::array raw = py::array::ensure(action);  // its shape first: a huge array is refused uncopied
+    if (!raw || raw.ndim() != 1 || raw.size() != env_->action_dim())
+      throw UserError(harness::regress_length_message(env_->action_dim(), raw ? static_cast<std::size_t>(raw.size()) : 0, scenario_.family));
+    const auto values = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(raw);
+    if (!values) throw UserError("action: the regress head's vector must hold numbers");
     nlohmann::json out = nlohmann::json::array();
     for (py::ssize_t i = 0; i < values.size(); ++i) out.push_back(values.at(i));
     return out;
@@ -398,15 +401,19 @@ harness::Experiment experiment_of(const std::string& file, const std::string& se
   return harness::load_experiment(file, overrides);
 }
 
-// the external methods' work items of an experiment: id, method, scenario, participant, seed, answers file
-py::list external_items(const std::string& file, const std::string& seeds) {
+// an experiment's name and the external methods' work items of a shard ("" for all): id, method, scenario,
+// participant, seed, answers file
+py::dict external_items(const std::string& file, const std::string& seeds, const std::string& shard) {
   const harness::Experiment x = experiment_of(file, seeds);
-  py::list out;
+  const harness::Shard slice = shard.empty() ? harness::Shard{} : harness::parse_shard(shard);
+  py::list items;
   for (const auto& item : x.items())
-    if (!item.built_in)
-      out.append(py::dict("id"_a = item.id(), "method"_a = item.method, "scenario"_a = item.scenario,
-                          "participant"_a = item.participant, "seed"_a = item.seed, "answers"_a = x.answers_file(item).string()));
-  return out;
+    if (!item.built_in && slice.has(item))
+      items.append(py::dict("id"_a = item.id(), "method"_a = item.method, "scenario"_a = item.scenario,
+                            "participant"_a = item.participant, "seed"_a = item.seed, "answers"_a = x.answers_file(item).string()));
+  py::list methods;
+  for (const auto& m : x.external) methods.append(m.name);
+  return py::dict("name"_a = x.name, "methods"_a = methods, "items"_a = items);
 }
 
 // the test states of one of an experiment's items, the scenario as the experiment has it
@@ -478,7 +485,7 @@ PYBIND11_MODULE(_core, m) {
       .def("oracle_choice", &Env::oracle_choice)
       .def("mask", &Env::mask, "features"_a)
       .def("spec", &Env::spec);
-  m.def("external_items", &external_items, "experiment"_a, "seeds"_a);
+  m.def("external_items", &external_items, "experiment"_a, "seeds"_a, "shard"_a);
   m.def("item_env", &item_env, "experiment"_a, "seeds"_a, "id"_a);
   m.def("mask", &mask_of_obs, "obs"_a, "features"_a);
   m.def("thing_masks", &thing_masks, "obs"_a);

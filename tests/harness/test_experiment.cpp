@@ -120,7 +120,7 @@ TEST_CASE("the committed experiment files load, with the paper's shape") {
   // the same shape: every scenario and method of the paper's sweep (the bounds are bench/bounds.yaml's)
   std::set<std::string> a, b;
   for (const auto& i : paper.items())
-    if (!plga::abstraction::is_bound(*i.built_in)) a.insert(i.scenario + "/" + i.method);
+    if (i.built_in && !plga::abstraction::is_bound(*i.built_in)) a.insert(i.scenario + "/" + i.method);
   for (const auto& i : quick.items()) b.insert(i.scenario + "/" + i.method);
   REQUIRE(a == b);
 }

@@ -70,7 +70,7 @@ def test_malformed_actions_are_refused_with_the_allowed_values_and_leave_the_epi
         plga_bench.thing_masks({"segmentation": obs["segmentation"], "things": 5})
     with pytest.raises(plga_bench.Error, match="role 'onto' is missing"):
         env.step({"pick": 0})
-    with pytest.raises(plga_bench.Error, match="regress head's vector has 12 numbers"):
+    with pytest.raises(plga_bench.Error, match="regress head's vector must have 12 numbers for the pick family, got"):
         env.step([0.5, 0.1])
     with pytest.raises(plga_bench.Error, match="value 3 is not a finite number"):
         env.step([0.0] * 3 + [float("nan")] + [0.0] * 8)
@@ -286,9 +286,21 @@ def test_an_external_method_runs_beside_the_built_in_ones_in_the_summary_tests_r
     plga_bench.run(experiment, out=out, quiet=True,
                    policies={"my-oracle": oracle_of([0, 1]), "nearest": lambda obs: {"pick": 0, "onto": 1}})
     assert (out / "records.jsonl").read_bytes() == records
-    # another policy under the same name: refused, naming the answers file, not mixed into the old results
-    with pytest.raises(plga_bench.Error, match=r"made from other answers \(.*ripe.nearest.s0.json changed"):
+    # another policy under the same name: refused before anything is written, the old answers kept
+    answers = (tmp_path / "answers" / "nearest" / "ripe.nearest.s0.json").read_bytes()
+    with pytest.raises(plga_bench.Error, match=r"the answers of 2 items differ from those their records in .*out were made from \(first: ripe.nearest.s0\)"):
         plga_bench.run(experiment, out=out, quiet=True, policies={"nearest": lambda obs: {"pick": 1, "onto": 0}})
+    assert (tmp_path / "answers" / "nearest" / "ripe.nearest.s0.json").read_bytes() == answers
+    # and the same answers reformatted are the same answers (what runs decides, not the bytes)
+    path = tmp_path / "answers" / "nearest" / "ripe.nearest.s0.json"
+    path.write_text(json.dumps(json.loads(answers), indent=4))
+    assert plga_bench.run(experiment, out=out, quiet=True)["summary"] == first["summary"]
+    # a file changed by hand is refused by the run itself, naming it
+    changed = json.loads(answers)
+    changed["tests"][0]["answer"] = {"pick": 1, "onto": 0}
+    path.write_text(json.dumps(changed))
+    with pytest.raises(plga_bench.Error, match=r"made from other answers \(.*ripe.nearest.s0.json changed"):
+        plga_bench.run(experiment, out=out, quiet=True)
 
 
 def test_a_run_refuses_missing_or_foreign_answers_before_any_work(tmp_path):
@@ -304,9 +316,23 @@ def test_a_run_refuses_missing_or_foreign_answers_before_any_work(tmp_path):
     plga_bench.evaluate("stable", lambda obs: {"pick": 0, "onto": 1}, seed=0, name="cnn", out=tmp_path / "answers")
     with pytest.raises(plga_bench.Error, match=r"ripe.cnn.s0.json: field 'seed' is 3, but this item's is 0"):
         plga_bench.run(experiment, out=tmp_path / "out", quiet=True)
-    with pytest.raises(plga_bench.Error, match="policies: cnm names no external method of .*; allowed: cnn"):
+    with pytest.raises(plga_bench.Error, match="policies: 'cnm' names no external method of .*; allowed: cnn"):
         plga_bench.run(experiment, out=tmp_path / "out", policies={"cnm": lambda obs: {}})
     assert not (tmp_path / "out" / "items").exists() or not any((tmp_path / "out" / "items").iterdir())
+
+
+def test_a_policy_that_raises_any_text_is_a_recorded_failure_of_its_states_in_a_run(tmp_path):
+    experiment = tmp_path / "mine.yaml"
+    experiment.write_text("name: mine\nscenario_dir: %s\nseeds: 1\nexternal:\n  shaky: {answers: answers}\n"
+                          "runs:\n  - scenarios: [ripe]\n    methods: [shaky]\n" % os.path.join(SOURCE, "scenarios"))
+
+    def shaky(obs):  # long, multi-byte, with a lone surrogate: still one bounded, valid line
+        raise ValueError("\u4e2d" * 600 + "\udcff")
+    done = plga_bench.run(experiment, out=tmp_path / "out", quiet=True, policies={"shaky": shaky})
+    assert done["summary"]["cells"][0]["mean"] == 0.0 and done["summary"]["cells"][0]["errors"] == 0
+    record = json.loads((tmp_path / "out" / "items" / "ripe.shaky.s0.json").read_text())
+    outcome = record["tests"][0]["outcome"]
+    assert outcome.startswith("error: policy raised ValueError: \u4e2d") and len(outcome.encode()) <= 500
 
 
 def test_train_eval_from_python_writes_the_clis_record(tmp_path):
@@ -338,6 +364,12 @@ def test_a_sweep_takes_a_list_of_things_to_avoid_and_its_regress_vector():
         env.step([1e39] * 8)
     with pytest.raises(plga_bench.Error, match="action: a role is not valid Unicode"):
         env.step({"\ud800": 0})
+    with pytest.raises(plga_bench.Error, match="role 'avoid' lists thing 2 twice"):
+        env.step(dict(choice, avoid=[2, 2]))
+    with pytest.raises(plga_bench.Error, match=r"role 'avoid' lists 1000 things; the scene has \d+"):
+        env.step(dict(choice, avoid=list(range(1000))))
+    with pytest.raises(plga_bench.Error, match="vector must have 8 numbers for the sweep family, got 100000000"):
+        env.step(np.zeros(10 ** 8, dtype=np.float32))  # refused before it is copied
 
 
 def test_a_language_model_is_named_by_a_str_and_ctrl_c_stops_train_eval(tmp_path):

@@ -162,7 +162,7 @@ def _write_json(path, value):
     os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
     temporary = "%s.tmp%d" % (path, os.getpid())
     with open(temporary, "w", encoding="utf-8") as f:
-        json.dump(value, f, indent=1, sort_keys=True)
+        json.dump(value, f, indent=1, sort_keys=True, allow_nan=False)
     os.replace(temporary, path)
 
 
@@ -192,7 +192,8 @@ def run(experiment, *, policies=None, out=None, workers=None, seeds=None, shard=
     "summary": its summary.json (None for a shard)}; bad input raises Error with the CLI's line, a run
     that stops early RuntimeError with its last line."""
     if policies is not None:
-        _answer_items(os.fspath(experiment), policies, "" if seeds is None else str(seeds))
+        _answer_items(os.fspath(experiment), policies, "" if seeds is None else str(seeds), "" if shard is None else str(shard),
+                      None if out is None else os.fspath(out), retry_failed)
     args = [os.environ.get("PLGA_CLI", _build.CLI), "run", os.fspath(experiment)]
     for flag, value in (("--out", out), ("--workers", workers), ("--seeds", seeds), ("--shard", shard)):
         if value is not None:
@@ -222,22 +223,57 @@ def run(experiment, *, policies=None, out=None, workers=None, seeds=None, shard=
         return {"out": directory, "summary": json.load(f)}
 
 
-def _answer_items(experiment, policies, seeds):
+def _answer_items(experiment, policies, seeds, shard, out, retry_failed):
+    """Judge each policy on its method's items of this shard and write their answers files. An item the run
+    directory already holds a record of keeps its answers: if the policy now answers it otherwise, nothing
+    is written and Error says so (the record would no longer be the policy's)."""
     if not isinstance(policies, dict):
         raise Error("run: policies must be a dict {external method name: policy}")
-    items = _core.external_items(experiment, seeds)
-    named = {item["method"] for item in items}
+    found = _core.external_items(experiment, seeds, shard)
     for name, policy in policies.items():
-        _check_name(name, "run: policies")
-        if name not in named:
-            raise Error("run: policies: %s names no external method of %s; allowed: %s"
-                        % (name, experiment, ", ".join(sorted(named)) or "none (the file has no external: block)"))
+        if not isinstance(name, str) or name not in found["methods"]:
+            raise Error("run: policies: %r names no external method of %s; allowed: %s"
+                        % (name, experiment, ", ".join(found["methods"]) or "none (the file has no external: block)"))
         if not callable(policy):
             raise Error("run: policies: %s must be callable (obs -> action)" % name)
-    for item in items:
-        if item["method"] in policies:
-            env = Env._of(_core.item_env(experiment, seeds, item["id"]))
-            _write_json(item["answers"], _judge(env, policies[item["method"]], item["method"]))
+    directory = out if out is not None else os.path.join("results", "runs", found["name"])
+    writes, conflicts = [], []
+    for item in found["items"]:
+        if item["method"] not in policies:
+            continue
+        env = Env._of(_core.item_env(experiment, seeds, item["id"]))
+        judged = _judge(env, policies[item["method"]], item["method"])
+        before = _read_json(item["answers"])
+        if _executed(before) == _executed(judged):
+            continue
+        if not _needs_run(os.path.join(directory, "items", item["id"] + ".json"), retry_failed):
+            conflicts.append(item["id"])
+        writes.append((item["answers"], judged))
+    if conflicts:
+        raise Error("run: policies: the answers of %d items differ from those their records in %s were made from "
+                    "(first: %s); give another out=, or remove those records to judge the policy anew there"
+                    % (len(conflicts), directory, conflicts[0]))
+    for path, judged in writes:
+        _write_json(path, judged)
+
+
+def _executed(answers):  # what a run executes of an answers file (harness/external.cpp's digest)
+    if not isinstance(answers, dict) or not isinstance(answers.get("tests"), list):
+        return None
+    return [t.get("answer") if isinstance(t, dict) else t for t in answers["tests"]]
+
+
+def _read_json(path):
+    try:
+        with open(path, encoding="utf-8") as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return None
+
+
+def _needs_run(record, retry_failed):  # as the runner decides it
+    done = _read_json(record)
+    return not isinstance(done, dict) or (retry_failed and done.get("error") is not None)
 
 
 def _seed(seed):
@@ -247,7 +283,8 @@ def _seed(seed):
 
 
 def _failed(context, why):
-    return {"context": context, "answer": None, "action": [], "success": False, "outcome": why[:500]}
+    why = why.encode("utf-8", "replace")[:500].decode("utf-8", "ignore")  # lone surrogates replaced, cut whole
+    return {"context": context, "answer": None, "action": [], "success": False, "outcome": why}
 
 
 def _line(e):
