@@ -103,4 +103,15 @@ std::unique_ptr<Human> simulated_human(const Scenario& scenario, const Participa
 
 std::unique_ptr<Human> tty_human(std::istream& in, std::ostream& out) { return std::make_unique<Tty>(in, out); }
 
+const std::vector<std::string>& human_kinds() {
+  static const std::vector<std::string> kinds = {"simulated", "tty"};
+  return kinds;
+}
+
+std::unique_ptr<Human> make_human(const std::string& kind, const Scenario& scenario, std::istream& in, std::ostream& out) {
+  if (kind == "simulated") return simulated_human(scenario, Participants::standard());
+  if (kind == "tty") return tty_human(in, out);
+  throw UserError("human '" + kind + "' is not known; allowed: " + join_allowed(human_kinds()));
+}
+
 }  // namespace plga::abstraction

@@ -33,4 +33,10 @@ std::unique_ptr<Human> simulated_human(const Scenario& scenario, const Participa
 /// A person at the terminal: questions to `out`, answers read from `in`.
 std::unique_ptr<Human> tty_human(std::istream& in, std::ostream& out);
 
+/// The kinds an experiment's `human:` and `--human` name: simulated (the participants' files), tty.
+const std::vector<std::string>& human_kinds();
+/// The human of that kind for `scenario` (tty: asked on `out`, answering on `in`); UserError naming the
+/// kinds for any other.
+std::unique_ptr<Human> make_human(const std::string& kind, const Scenario& scenario, std::istream& in, std::ostream& out);
+
 }  // namespace plga::abstraction

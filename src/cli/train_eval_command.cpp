@@ -11,7 +11,6 @@
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "cli/lm_backends.hpp"
-#include "config/participants.hpp"
 #include "core/error.hpp"
 #include "core/io.hpp"
 #include "harness/train_eval.hpp"
@@ -59,14 +58,14 @@ int train_eval_command(const std::vector<std::string>& argv) {
   }
   const std::filesystem::path out = args.require("out");
   const std::string human_kind = args.get("human").value_or("simulated");
-  if (human_kind != "simulated" && human_kind != "tty")
-    throw UserError("--human '" + human_kind + "' is not known; allowed: simulated, tty");
+  const auto& kinds = abstraction::human_kinds();
+  if (std::find(kinds.begin(), kinds.end(), human_kind) == kinds.end())
+    throw UserError("--human '" + human_kind + "' is not known; allowed: " + join_allowed(kinds));
   ensure_output_dir(out);
   std::filesystem::remove(out / "config.json");  // written last again: a killed rerun must not look complete
 
   const auto model = make_backend(args, &scenario);
-  const auto human = human_kind == "tty" ? abstraction::tty_human(std::cin, std::cout)
-                                         : abstraction::simulated_human(scenario, Participants::standard());
+  const auto human = abstraction::make_human(human_kind, scenario, std::cin, std::cout);
   const harness::TrainEvalResult r = harness::train_eval(scenario, config, *model, human.get());
 
   write_json_atomic(out / "record.json", r.record);

@@ -194,7 +194,7 @@ Experiment load_experiment(const fs::path& file, const ExperimentOverrides& over
   x.name = root["name"].as_name();  // it names the results directory
   if (auto d = root.get("description")) x.description = d->as_string();
   if (auto v = root.get("lm")) x.lm = load_lm(*v);
-  if (auto v = root.get("human")) x.human = v->as_choice({"simulated", "tty"});
+  if (auto v = root.get("human")) x.human = v->as_choice(abstraction::human_kinds());
   if (auto v = root.get("workers")) {
     x.workers = v->as_int();
     if (x.workers < 0 || x.workers > 256) v->fail("must be in 0..256 (0: one per core)");

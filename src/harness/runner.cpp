@@ -22,7 +22,6 @@
 #include <opencv2/imgproc.hpp>
 
 #include "abstraction/human.hpp"
-#include "config/participants.hpp"
 #include "core/error.hpp"
 #include "core/hash.hpp"
 #include "core/io.hpp"
@@ -96,8 +95,7 @@ void write_images(const fs::path& out, const WorkItem& item, const Scenario& s, 
 TrainEvalResult execute_item(const Experiment& x, const WorkItem& item, const Scenario& s) {
   if (!item.built_in) return evaluate_external(s, item.method, item.seed, x.answers_file(item));
   const auto model = lm::make_model(x.lm, &s);
-  const auto human = x.human == "tty" ? abstraction::tty_human(std::cin, std::cerr)
-                                      : abstraction::simulated_human(s, Participants::standard());
+  const auto human = abstraction::make_human(x.human, s, std::cin, std::cerr);  // stdout is the progress
   TrainEvalConfig config;
   config.method = *item.built_in;
   config.seed = item.seed;
