@@ -116,13 +116,14 @@ std::string YamlView::as_string() const {
   return node_.as<std::string>();
 }
 
+bool YamlView::is_name(const std::string& name) {
+  return !name.empty() && name.size() <= kMaxNameLength && std::isalnum(static_cast<unsigned char>(name[0])) &&
+         std::all_of(name.begin(), name.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_'; });
+}
+
 std::string YamlView::as_name() const {
   const std::string name = as_string();
-  const bool safe = !name.empty() && name.size() <= kMaxNameLength && std::isalnum(static_cast<unsigned char>(name[0])) &&
-                    std::all_of(name.begin(), name.end(), [](char c) {
-                      return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
-                    });
-  if (!safe)
+  if (!is_name(name))
     fail("'" + (name.size() > kMaxNameLength ? name.substr(0, kMaxNameLength) + "..." : name) + "' is no name: it names files, "
          "so it must be 1 to " + std::to_string(kMaxNameLength) + " letters, digits, '-' or '_', starting with a letter or digit");
   return name;

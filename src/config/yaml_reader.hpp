@@ -59,6 +59,8 @@ class YamlView {
   /// starting with a letter or digit (no '.', which separates the parts of an item ID, no '/').
   std::string as_name() const;
   static constexpr std::size_t kMaxNameLength = 64;
+  /// The rule as_name checks, for names that are not a node's value (a map's keys).
+  static bool is_name(const std::string& text);
   /// A scalar string that must be one of `allowed`.
   std::string as_choice(const std::vector<std::string>& allowed) const;
 

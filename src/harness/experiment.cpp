@@ -131,10 +131,8 @@ std::vector<ExternalMethod> load_external(const YamlView& v) {
   std::vector<ExternalMethod> out;
   for (const auto& [name, block] : v.entries()) {
     const auto& built_in = abstraction::method_names();
-    const bool valid = !name.empty() && name.size() <= 64 && std::isalnum(static_cast<unsigned char>(name[0])) &&
-                       std::all_of(name.begin(), name.end(), [](char c) {
-                         return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '_';
-                       });
+    // a file name as every name here, in lower case as the built-in methods' (and plga_bench's rule)
+    const bool valid = YamlView::is_name(name) && std::none_of(name.begin(), name.end(), [](char c) { return c >= 'A' && c <= 'Z'; });
     if (!valid) block.fail("external method '" + name + "': a name is 1..64 of a-z, 0-9, '-' and '_', starting with a letter or digit");
     if (std::find(built_in.begin(), built_in.end(), name) != built_in.end())
       block.fail("external method '" + name + "' has a built-in method's name; allowed: any other name (built-in: " + join_allowed(built_in) + ")");

@@ -62,7 +62,7 @@ envs::Choice choice_of(const envs::Env& env, const Scene& scene, const json& ans
       throw UserError("action: role '" + r.name + "' lists " + std::to_string(v.size()) + " things; the scene has " + std::to_string(count));
     for (const json& item : v.is_array() ? v : json::array({v})) {
       if (!item.is_number_integer()) throw UserError("action: role '" + r.name + "' must be an int, got " + type_of(item));
-      const bool negative = item.is_number_integer() && !item.is_number_unsigned() && item.get<std::int64_t>() < 0;
+      const bool negative = !item.is_number_unsigned() && item.get<std::int64_t>() < 0;
       if (negative || item.get<std::uint64_t>() >= count)
         throw UserError("action: role '" + r.name + "': thing " + item.dump() + " is out of range; allowed: 0.." + std::to_string(count - 1));
       if (std::find(c.chosen.back().begin(), c.chosen.back().end(), item.get<int>()) != c.chosen.back().end())

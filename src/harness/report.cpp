@@ -378,19 +378,18 @@ void write_report(const fs::path& out, const Aggregate& a) {
   if (!externals.empty()) {
     heading("External methods");
     para("Methods that ran outside the suite: their answers files were executed in Bullet and judged by each scenario's "
-         "rule, like the built-in methods' choices. p: one-sided Welch, the method > the built-in one, with Holm's "
-         "correction over the scenarios of each pair.");
+         "rule, like the built-in methods' choices, between the floor and the ceiling where the run has them. p: one-sided "
+         "Welch, the method > the built-in one, with Holm's correction over the scenarios of each pair.");
     for (const auto& m : a.experiment["external"]) {
       const std::string x = m["name"];
       heading(x + (m.value("description", "").empty() ? "" : ": " + m["description"].get<std::string>()), 3);
-      std::vector<std::vector<std::string>> rows = {{"scenario", x}};
-      const char* built_ins[] = {"gcbc", "lga", "plga", "active-plga"};
-      for (const char* b : built_ins) rows[0].push_back("p > " + std::string(b) + " (Holm)");
+      std::vector<std::vector<std::string>> rows = {{"scenario", "floor", x, "ceiling"}};
+      for (const char* b : kExternalComparisons) rows[0].push_back("p > " + std::string(b) + " (Holm)");
       for (const auto& run : a.experiment["runs"]) {
         const std::string s = run["scenario"];
         if (!a.cell(s, x)) continue;
-        std::vector<std::string> row = {s, cell_text(a.cell(s, x))};
-        for (const char* b : built_ins) {
+        std::vector<std::string> row = {s, cell_text(a.cell(s, "floor")), cell_text(a.cell(s, x)), cell_text(a.cell(s, "ceiling"))};
+        for (const char* b : kExternalComparisons) {
           const TestRow* t = find_test(a, "external: " + x + " > " + b, s);
           row.push_back(!t ? "" : t->test.testable ? p_text(t->test.p) + " (" + p_text(t->p_holm) + ")" : t->test.note);
         }

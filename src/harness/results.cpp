@@ -257,7 +257,7 @@ Aggregate aggregate_unchecked(const fs::path& out) {
   }
   // each external method against the built-in ones beside it, one family per pair
   for (const auto& external : a.experiment.value("external", json::array()))
-    for (const char* built_in : {"gcbc", "lga", "plga", "active-plga"})
+    for (const char* built_in : kExternalComparisons)
       for (const auto& run : a.experiment["runs"]) {
         const std::string s = run["scenario"], x = external["name"];
         if (a.cell(s, x) && a.cell(s, built_in))

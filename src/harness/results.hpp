@@ -24,6 +24,9 @@ std::filesystem::path timing(const std::filesystem::path& out, const std::string
 std::filesystem::path image(const std::filesystem::path& out, const std::string& id, const std::string& what);
 }  // namespace results_layout
 
+/// The built-in methods each external method is tested against (stats.csv family "external: X > B").
+inline constexpr const char* kExternalComparisons[] = {"gcbc", "lga", "plga", "active-plga"};
+
 /// Whether a record says its item failed (its `error` is not null).
 bool has_error(const nlohmann::json& record);
 

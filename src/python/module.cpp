@@ -17,7 +17,6 @@
 #include "abstraction/relevance.hpp"
 #include "config/participants.hpp"
 #include "core/error.hpp"
-#include "core/hash.hpp"
 #include "core/io.hpp"
 #include "envs/demos.hpp"
 #include "envs/registry.hpp"
@@ -456,7 +455,7 @@ py::dict demos(const std::string& name, std::uint64_t seed, const std::string& p
                   "masks"_a = stack(masks, perception::kMaskRows, perception::kMaskCols, 1), "actions"_a = actions,
                   "choices"_a = choices, "success"_a = success, "contexts"_a = contexts, "scenes"_a = scenes,
                   "command"_a = scenario.command, "features"_a = to_python(abstraction::to_json(relevant)),
-                  "config"_a = to_python(to_json(scenario)), "config_sha256"_a = sha256_hex(to_json(scenario).dump()));
+                  "config"_a = to_python(to_json(scenario)), "config_sha256"_a = harness::scenario_sha256(scenario));
 }
 
 }  // namespace
