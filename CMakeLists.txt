@@ -33,46 +33,43 @@ if(PLGA_FUZZ)
   target_compile_options(plga_options INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 
-find_package(Bullet REQUIRED)          # CMake's FindBullet: Debian's CONFIG package has broken paths
-# OpenCV: Debian's per-module -dev packages (a fraction of libopencv-dev) ship no CMake config
-find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs)
-if(NOT OpenCV_FOUND)
-  find_path(OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
-  foreach(m core imgproc imgcodecs)
-    find_library(OPENCV_${m}_LIBRARY opencv_${m} REQUIRED)
-    add_library(opencv_${m} UNKNOWN IMPORTED)
-    set_target_properties(opencv_${m} PROPERTIES IMPORTED_LOCATION ${OPENCV_${m}_LIBRARY}
-                          INTERFACE_INCLUDE_DIRECTORIES ${OPENCV_INCLUDE_DIR})
-  endforeach()
-endif()
-find_package(Eigen3 REQUIRED NO_MODULE)
-find_package(yaml-cpp REQUIRED)
-find_package(nlohmann_json REQUIRED)
-find_package(Boost 1.74 REQUIRED)      # Boost.Math, header-only: the t distribution of the Welch tests
-find_package(OpenSSL REQUIRED)
-find_package(CURL REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-# plga-bench export --format hdf5: Debian's serial libhdf5-dev (pkg-config; FindHDF5 needs a C compiler)
-pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
-# libtorch-dev's config lives in /usr/lib/<arch>/cmake/Torch, on CMake's default search path; only
-# src/policy links it (privately), so no other target sees torch headers
-find_package(Torch REQUIRED)
+include(GNUInstallDirs)
+include(cmake/plga_dependencies.cmake)
 
 # the git revision is recorded with every output, read at every build (cmake/build_info.cmake)
-set(PLGA_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+set(PLGA_GENERATED_DIR ${PROJECT_BINARY_DIR}/generated)
 add_custom_target(plga_build_info
-  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${PLGA_GENERATED_DIR}/plga_build_info.hpp
-          -P ${CMAKE_SOURCE_DIR}/cmake/build_info.cmake
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${PLGA_GENERATED_DIR}/plga_build_info.hpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/build_info.cmake
   BYPRODUCTS ${PLGA_GENERATED_DIR}/plga_build_info.hpp)
 
-# plga_module(name SOURCES... DEPS...): one static library per module, aliased plga::name
+# The data the binaries read at run time, as installed under <prefix>/share/plga-bench: in the build tree,
+# links into the sources beside build/ (core/io.cpp finds share/plga-bench above the running binary)
+set(PLGA_SHARE_DIRS assets scenarios bench data)
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/plga-bench ${PROJECT_SOURCE_DIR}/data)
+foreach(dir ${PLGA_SHARE_DIRS})
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${dir} ${PROJECT_BINARY_DIR}/share/plga-bench/${dir} SYMBOLIC)
+endforeach()
+
+# plga_module(name [DIR dir] SOURCES... DEPS...): one static library per module, aliased plga::name. Its
+# include path is build/include/<name>, which holds only the link <name> -> its sources, and the paths of the
+# modules it links: a module that includes a header of one above it does not compile.
 function(plga_module name)
   cmake_parse_arguments(M "" "DIR" "SOURCES;DEPS" ${ARGN})
+  if(NOT M_DIR)
+    set(M_DIR ${CMAKE_CURRENT_SOURCE_DIR}/${name})
+  endif()
   add_library(plga_${name} STATIC ${M_SOURCES})
   add_library(plga::${name} ALIAS plga_${name})
-  target_include_directories(plga_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR})
+  set_target_properties(plga_${name} PROPERTIES EXPORT_NAME ${name})
+  set(view ${PROJECT_BINARY_DIR}/include/${name})
+  file(MAKE_DIRECTORY ${view})
+  file(CREATE_LINK ${M_DIR} ${view}/${name} SYMBOLIC)
+  target_include_directories(plga_${name} PUBLIC $<BUILD_INTERFACE:${view}>
+                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/plga-bench>)
   target_link_libraries(plga_${name} PUBLIC ${M_DEPS} PRIVATE plga_options)
+  install(DIRECTORY ${M_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/plga-bench/${name} FILES_MATCHING PATTERN "*.hpp")
+  set_property(GLOBAL APPEND PROPERTY PLGA_MODULES plga_${name})
 endfunction()
 
 if(PLGA_BUILD_PYTHON)
@@ -82,7 +79,7 @@ if(PLGA_BUILD_PYTHON)
   endif()
   set(PYBIND11_FINDPYTHON ON)
   find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
-  set(PLGA_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
+  set(PLGA_PYTHON_DIR ${PROJECT_BINARY_DIR}/python)
   # the module is a shared object that links every plga library
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 endif()
@@ -92,6 +89,8 @@ add_subdirectory(envs)
 if(PLGA_BUILD_PYTHON)
   add_subdirectory(src/python)
 endif()
+
+include(cmake/plga_install.cmake)
 
 if(PLGA_BUILD_TESTS)
   enable_testing()

@@ -1,1 +1,3 @@
-plga_module(envs SOURCES layout.cpp env.cpp registry.cpp common.cpp pick.cpp place.cpp sweep.cpp demos.cpp DEPS plga::sim plga::config)
+# the task families and scene sampling: every .cpp here (a new family is its files and a line in registry.cpp)
+file(GLOB PLGA_ENVS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+plga_module(envs DIR ${CMAKE_CURRENT_SOURCE_DIR} SOURCES ${PLGA_ENVS_SOURCES} DEPS plga::sim plga::config)

@@ -1,7 +1,7 @@
 #include "envs/common.hpp"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -34,8 +34,8 @@ std::vector<int> with_role(const Scene& scene, const std::string& role) {
 }
 
 bool inside_footprint(const Eigen::Vector2d& point, const TypeSpec& type, const Pose& pose, double margin) {
-  const Eigen::Vector3d local = pose.orientation.inverse() *
-                                Eigen::Vector3d(point.x() - pose.position.x(), point.y() - pose.position.y(), 0.0);
+  const Eigen::Vector3d local =
+      pose.orientation.inverse() * Eigen::Vector3d(point.x() - pose.position.x(), point.y() - pose.position.y(), 0.0);
   return std::abs(local.x()) <= type.extent.x() / 2 + margin && std::abs(local.y()) <= type.extent.y() / 2 + margin;
 }
 
@@ -94,7 +94,8 @@ void check_roles(const Scenario& scenario, const Catalog& catalog, const std::ve
   for (const auto* split : {&scenario.train, &scenario.test})
     for (const auto& context : *split) {
       for (const auto& object : context.objects) {
-        const auto rule = std::find_if(rules.begin(), rules.end(), [&](const RoleRule& r) { return r.role == object.role; });
+        const auto rule =
+            std::find_if(rules.begin(), rules.end(), [&](const RoleRule& r) { return r.role == object.role; });
         if (rule == rules.end())
           throw UserError(object.where + ": role '" + object.role + "' has no meaning in a " + scenario.family +
                           " scenario; allowed: " + join_allowed(allowed));
@@ -112,8 +113,8 @@ void check_roles(const Scenario& scenario, const Catalog& catalog, const std::ve
                                      [&](const ObjectRule& o) { return o.role == r.role; });
         if (n < r.min || n > r.max) {
           const std::string wanted = r.min == r.max ? "exactly " + std::to_string(r.min)
-                                     : n < r.min      ? "at least " + std::to_string(r.min)
-                                                      : "at most " + std::to_string(r.max);
+                                     : n < r.min    ? "at least " + std::to_string(r.min)
+                                                    : "at most " + std::to_string(r.max);
           throw UserError(context.where + ": " + scenario.family + " context '" + context.name + "' needs " + wanted +
                           " object(s) with role " + r.role + " (has " + std::to_string(n) + ")");
         }

@@ -34,7 +34,8 @@ std::vector<Scene> stratified(const Scenario& scenario, const std::vector<Contex
 }  // namespace
 
 std::vector<Scene> test_scenes(const Scenario& scenario, std::uint64_t seed) {
-  return stratified(scenario, scenario.test, Rng(seed).fork("test").fork(scenario.name).fork(scenario.participant), seed);
+  return stratified(scenario, scenario.test, Rng(seed).fork("test").fork(scenario.name).fork(scenario.participant),
+                    seed);
 }
 
 std::vector<Scene> training_like_scenes(const Scenario& scenario, std::uint64_t seed) {

@@ -10,6 +10,9 @@ constexpr double kGap = 0.01;         // m, kept between free objects and anythi
 
 }  // namespace
 
+// One pass over the context's rules in order, because a rule may stand on or between the ones before it
+// and every draw must come from the streams in the same order (determinism); split, the order would be
+// spread over several functions.
 Scene sample_scene(const Scenario& scenario, const ContextSpec& context, Rng& features, Rng& rng) {
   const auto& locations = scenario.settings.workspace.locations;
   const Workspace& w = scenario.settings.workspace;
@@ -62,7 +65,8 @@ Scene sample_scene(const Scenario& scenario, const ContextSpec& context, Rng& fe
     }
     if (!ok)
       throw UserError(rule.where + ": context '" + context.name + "': no place found for the " + rule.role + " in " +
-                      std::to_string(kPlacementTries) + " draws that keeps it on the table and clear of the others; "
+                      std::to_string(kPlacementTries) +
+                      " draws that keeps it on the table and clear of the others; "
                       "widen its area or its range");
     placed[i] = true;
   }
@@ -71,7 +75,8 @@ Scene sample_scene(const Scenario& scenario, const ContextSpec& context, Rng& fe
   scene.context = context.name;
   for (std::size_t i = 0; i < n; ++i) {
     const ObjectRule& rule = context.objects[i];
-    PLGA_CHECK(rule.personal.empty() || !rule.pairs.empty(), "personal rules are resolved by for_participant");
+    PLGA_CHECK(rule.personal == PersonalDraw::none || !rule.pairs.empty(),
+               "personal rules are resolved by for_participant");
     const std::vector<Feature> drawn = candidates(rule);
     const int support = rule.on_previous ? scene.objects.back().id : 0;
     // a cluster (dust) shares one feature; each body gets its own yaw

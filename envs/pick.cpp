@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "envs/common.hpp"
 #include "core/error.hpp"
+#include "envs/common.hpp"
 #include "sim/suction.hpp"
 #include "sim/world.hpp"
 
@@ -59,7 +59,8 @@ Action PickEnv::ground(const Scene& scene, const Choice& choice) const {
   PLGA_CHECK(choice.chosen.size() == 2 && choice.chosen[0].size() == 1 && choice.chosen[1].size() == 1,
              "a pick choice is one thing to pick and one to put it on");
   const auto all = things(scene);
-  const ObjectSpec& object = scene.objects[static_cast<std::size_t>(all[static_cast<std::size_t>(choice.chosen[0][0])].front())];
+  const ObjectSpec& object =
+      scene.objects[static_cast<std::size_t>(all[static_cast<std::size_t>(choice.chosen[0][0])].front())];
   return carry(catalog_, object, centre_of(scene, all[static_cast<std::size_t>(choice.chosen[1][0])]));
 }
 

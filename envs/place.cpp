@@ -25,7 +25,8 @@ const ObjectSpec* surface(const Scene& scene, Allowed allowed, bool far = false)
   const ObjectSpec* best = nullptr;
   for (const auto& t : scene.objects) {
     if (&t == held || !allowed(t)) continue;
-    const double d = (t.pose.position.head<2>() - from).norm(), b = best ? (best->pose.position.head<2>() - from).norm() : 0;
+    const double d = (t.pose.position.head<2>() - from).norm(),
+                 b = best ? (best->pose.position.head<2>() - from).norm() : 0;
     if (!best || (far ? d > b : d < b)) best = &t;
   }
   if (!best) best = scene.find_role("target");
@@ -64,7 +65,8 @@ Choice PlaceEnv::oracle_choice(const Scene& scene) const {
 Action PlaceEnv::ground(const Scene& scene, const Choice& choice) const {
   PLGA_CHECK(choice.chosen.size() == 1 && choice.chosen[0].size() == 1, "a place choice is one thing to put it on");
   const auto all = things(scene);
-  return carry(catalog_, *scene.find_role("held"), centre_of(scene, all[static_cast<std::size_t>(choice.chosen[0][0])]));
+  return carry(catalog_, *scene.find_role("held"),
+               centre_of(scene, all[static_cast<std::size_t>(choice.chosen[0][0])]));
 }
 
 Episode PlaceEnv::execute(const Scene& scene, const Action& action) const {

@@ -37,8 +37,8 @@ std::unique_ptr<Env> make_env(const Scenario& scenario, const Catalog& catalog) 
   const auto f = std::find_if(all.begin(), all.end(), [&](const Family& x) { return x.name == scenario.family; });
   if (f == all.end())
     throw UserError(scenario.family_where + ": field 'family': family '" + scenario.family + "' is not known" +
-                    did_you_mean(closest_match(scenario.family, family_names())) + "; allowed: " +
-                    join_allowed(family_names()));
+                    did_you_mean(closest_match(scenario.family, family_names())) +
+                    "; allowed: " + join_allowed(family_names()));
   for (const auto& [field, where] : scenario.success_set)
     if (std::find(f->success_fields.begin(), f->success_fields.end(), field) == f->success_fields.end())
       throw UserError(where + ": field 'success." + field + "' is no rule of the " + f->name + " family; it reads " +

@@ -37,18 +37,18 @@ bool clear(const std::vector<Eigen::Vector2d>& path, const std::vector<Obstacle>
   return true;
 }
 
-
 }  // namespace
 
 void SweepEnv::validate(const Scenario& scenario) const {
-  check_roles(scenario, catalog_,
-              {{"target", 1, 1, true, true}, {"goal", 1, 1}, {"avoid", 0, 1000}, {"other", 0, 1000},
-               {"distractor", 0, 1000}});
+  check_roles(
+      scenario, catalog_,
+      {{"target", 1, 1, true, true}, {"goal", 1, 1}, {"avoid", 0, 1000}, {"other", 0, 1000}, {"distractor", 0, 1000}});
   for (const auto* split : {&scenario.train, &scenario.test})
     for (const auto& context : *split)
       for (const auto& rule : context.objects)
         if (rule.on_previous)
-          throw UserError(rule.where + ": a sweep scene is flat scenery; nothing stands on anything ('on' is for pick and place)");
+          throw UserError(rule.where +
+                          ": a sweep scene is flat scenery; nothing stands on anything ('on' is for pick and place)");
 }
 
 Action SweepEnv::language_only(const Scene& scene) const {
@@ -76,7 +76,8 @@ std::vector<ChoiceRole> SweepEnv::choice_roles() const { return {{"sweep", true}
 
 Choice SweepEnv::oracle_choice(const Scene& scene) const {
   const auto all = things(scene);
-  Choice c{{{thing_of(all, with_role(scene, "target").front())}, {thing_of(all, with_role(scene, "goal").front())}, {}}};
+  Choice c{
+      {{thing_of(all, with_role(scene, "target").front())}, {thing_of(all, with_role(scene, "goal").front())}, {}}};
   for (int i : with_role(scene, "avoid"))
     if (const int k = thing_of(all, i); std::find(c.chosen[2].begin(), c.chosen[2].end(), k) == c.chosen[2].end())
       c.chosen[2].push_back(k);
@@ -236,8 +237,11 @@ Episode SweepEnv::execute(const Scene& scene, const Action& action) const {
 
 std::string SweepEnv::success_rule() const {
   return "every swept body ends inside the goal's footprint, nothing avoided is touched at any step, and the "
-         "path is at most " + fixed3(scenario_.path_ratio) + " x the shortest one that respects the preference and, "
-         "when nothing avoided is on the straight way, within " + fixed3(scenario_.straight_deviation) + " m of it";
+         "path is at most " +
+         fixed3(scenario_.path_ratio) +
+         " x the shortest one that respects the preference and, "
+         "when nothing avoided is on the straight way, within " +
+         fixed3(scenario_.straight_deviation) + " m of it";
 }
 
 }  // namespace plga::envs

@@ -1,7 +1,7 @@
 plga_module(core SOURCES core/rng.cpp core/error.cpp core/io.cpp core/types.cpp core/hash.cpp
             DEPS nlohmann_json::nlohmann_json Eigen3::Eigen OpenSSL::Crypto)
 target_compile_definitions(plga_core PRIVATE
-  PLGA_BUILD_TYPE="${CMAKE_BUILD_TYPE}" PLGA_SOURCE_DIR="${CMAKE_SOURCE_DIR}" PLGA_VERSION="${PROJECT_VERSION}")
+  PLGA_BUILD_TYPE="${CMAKE_BUILD_TYPE}" PLGA_INSTALL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}/plga-bench" PLGA_VERSION="${PROJECT_VERSION}")
 target_include_directories(plga_core PRIVATE ${PLGA_GENERATED_DIR})
 add_dependencies(plga_core plga_build_info)
 plga_module(config SOURCES config/yaml_reader.cpp config/catalog.cpp config/scenario.cpp config/settings.cpp config/participants.cpp
@@ -12,13 +12,14 @@ target_include_directories(plga_sim SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS})
 target_link_libraries(plga_sim PUBLIC ${BULLET_LIBRARIES})
 plga_module(render SOURCES render/gl_context.cpp render/mesh.cpp render/renderer.cpp render/textures.cpp render/image_io.cpp render/sheets.cpp
             DEPS plga::config opencv_core opencv_imgproc opencv_imgcodecs PkgConfig::OSMESA)
-plga_module(perception SOURCES perception/captioner.cpp perception/mask.cpp
+plga_module(perception SOURCES perception/captioner.cpp perception/mask.cpp perception/observe.cpp
             DEPS plga::render)
 # the language-model module: every .cpp in lm/ (backends, prompts, parsers, cache)
 file(GLOB PLGA_LM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lm/*.cpp)
 plga_module(lm SOURCES ${PLGA_LM_SOURCES} DEPS plga::config CURL::libcurl)
 # the policy CNNs: libtorch (oneDNN convolutions) is private to this module and stays in torch_conv.cpp
-plga_module(policy SOURCES policy/policy.cpp policy/policy_file.cpp policy/network.cpp policy/torch_conv.cpp
+plga_module(policy SOURCES policy/policy.cpp policy/policy_file.cpp policy/network.cpp policy/parameters.cpp
+            policy/torch_conv.cpp
             DEPS plga::core plga::lm)
 target_link_libraries(plga_policy PRIVATE ${TORCH_LIBRARIES})
 if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -30,8 +31,11 @@ endif()
 target_compile_options(plga_policy PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off)
 plga_module(abstraction SOURCES abstraction/relevance.cpp abstraction/preference.cpp abstraction/human.cpp
             abstraction/methods.cpp DEPS plga::lm plga::config)
-plga_module(harness SOURCES harness/observe.cpp harness/train_eval.cpp harness/external.cpp harness/experiment.cpp
-            harness/runner.cpp harness/results.cpp harness/report.cpp harness/stats.cpp harness/figures.cpp
-            DEPS plga::abstraction plga::perception plga::envs plga::policy)
-target_link_libraries(plga_harness PRIVATE Boost::headers)
+plga_module(harness SOURCES harness/train_eval.cpp harness/external.cpp harness/experiment.cpp harness/runner.cpp
+            harness/run_dir.cpp harness/record.cpp harness/pool.cpp DEPS plga::abstraction plga::perception plga::envs plga::policy)
+# a run directory read back: summaries, statistics, figures, the report, merge and check
+plga_module(results SOURCES results/results.cpp results/report.cpp results/document.cpp results/stats.cpp
+            results/figures.cpp
+            DEPS plga::harness plga::render)
+target_link_libraries(plga_results PRIVATE Boost::headers)
 add_subdirectory(cli)

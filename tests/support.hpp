@@ -1,5 +1,10 @@
 #pragma once
 // Shared test helpers: temporary directories, files, and paths of the source tree.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
@@ -7,11 +12,6 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace plga::test {
 

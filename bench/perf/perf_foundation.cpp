@@ -3,8 +3,8 @@
 #include <benchmark/benchmark.h>
 
 #include "config/scenario.hpp"
-#include "envs/registry.hpp"
 #include "envs/demos.hpp"
+#include "envs/registry.hpp"
 #include "perception/captioner.hpp"
 #include "perception/mask.hpp"
 #include "render/renderer.hpp"

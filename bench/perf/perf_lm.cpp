@@ -36,7 +36,9 @@ BENCHMARK(BM_OfflineAbstractionAnswer);
 
 void BM_OfflinePreferenceAnswer(benchmark::State& state) {
   const auto request = plga::lm::PromptTemplates::standard().preference_request(
-      {"bring me a tomato", {"blue square (middle centre)"}, {"red tomato (near centre)", "green tomato (far right)", "yellow star (near right)"},
+      {"bring me a tomato",
+       {"blue square (middle centre)"},
+       {"red tomato (near centre)", "green tomato (far right)", "yellow star (near right)"},
        {"red tomato (far right)", "green tomato (near centre)", "purple star (near left)"}});
   model();
   for (auto _ : state) benchmark::DoNotOptimize(model().complete(request));
@@ -48,7 +50,9 @@ BENCHMARK(BM_OfflinePreferenceAnswer);
 // asks its questions once each, so this is the cost it pays)
 void BM_OfflinePreferenceAnswerCold(benchmark::State& state) {
   const auto request = plga::lm::PromptTemplates::standard().preference_request(
-      {"sweep the food into the sink", {"metal sink (middle right)"}, {"metal knife (middle centre)", "pink letter G (far right)", "red pepper (near left)"},
+      {"sweep the food into the sink",
+       {"metal sink (middle right)"},
+       {"metal knife (middle centre)", "pink letter G (far right)", "red pepper (near left)"},
        {"blue block (middle centre)", "purple triangle (near centre)", "red pepper (middle left)"}});
   model();
   for (auto _ : state) {

@@ -16,7 +16,8 @@ class Simulated : public Human {
       : who_(std::move(who)), answer_(std::move(answer)), ticks_(std::move(ticks)) {}
   std::string name() const override { return who_; }
   std::string preference(const std::string&) override { return answer_; }
-  RelevantFeatures features(const std::string&, const std::vector<std::string>&, const std::vector<std::string>&) override {
+  RelevantFeatures features(const std::string&, const std::vector<std::string>&,
+                            const std::vector<std::string>&) override {
     return ticks_;
   }
 
@@ -59,8 +60,8 @@ class Tty : public Human {
   }
 
  private:
-  std::vector<std::string> pick(const std::string& what, const std::string& command, const std::vector<std::string>& options,
-                                bool all_allowed) {
+  std::vector<std::string> pick(const std::string& what, const std::string& command,
+                                const std::vector<std::string>& options, bool all_allowed) {
     for (;;) {
       out_ << "For \"" << command << "\", which " << what << " matter? Choose from: ";
       for (std::size_t i = 0; i < options.size(); ++i) out_ << (i ? ", " : "") << options[i];
@@ -95,7 +96,8 @@ int features_ticked(const RelevantFeatures& features) {
 }
 
 std::unique_ptr<Human> simulated_human(const Scenario& scenario, const Participants& participants) {
-  if (!scenario.personal) return std::make_unique<Simulated>("scenario:" + scenario.name, scenario.preference, scenario.relevant);
+  if (!scenario.personal)
+    return std::make_unique<Simulated>("scenario:" + scenario.name, scenario.preference, scenario.relevant);
   PLGA_CHECK(!scenario.participant.empty(), "personalised scenarios are resolved for a participant first");
   const ParticipantPreference& p = participants.preference(scenario.participant, scenario);
   return std::make_unique<Simulated>(scenario.participant, p.answer, p.features);
@@ -108,7 +110,8 @@ const std::vector<std::string>& human_kinds() {
   return kinds;
 }
 
-std::unique_ptr<Human> make_human(const std::string& kind, const Scenario& scenario, std::istream& in, std::ostream& out) {
+std::unique_ptr<Human> make_human(const std::string& kind, const Scenario& scenario, std::istream& in,
+                                  std::ostream& out) {
   if (kind == "simulated") return simulated_human(scenario, Participants::standard());
   if (kind == "tty") return tty_human(in, out);
   throw UserError("human '" + kind + "' is not known; allowed: " + join_allowed(human_kinds()));

@@ -37,6 +37,7 @@ std::unique_ptr<Human> tty_human(std::istream& in, std::ostream& out);
 const std::vector<std::string>& human_kinds();
 /// The human of that kind for `scenario` (tty: asked on `out`, answering on `in`); UserError naming the
 /// kinds for any other.
-std::unique_ptr<Human> make_human(const std::string& kind, const Scenario& scenario, std::istream& in, std::ostream& out);
+std::unique_ptr<Human> make_human(const std::string& kind, const Scenario& scenario, std::istream& in,
+                                  std::ostream& out);
 
 }  // namespace plga::abstraction

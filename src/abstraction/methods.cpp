@@ -8,8 +8,38 @@
 
 namespace plga::abstraction {
 
+const std::vector<MethodInfo>& methods() {
+  // colours: the Okabe-Ito palette (told apart with colour blindness), greys for GCBC and the floor. One aligned
+  // row per method:
+  // clang-format off
+  static const std::vector<MethodInfo> table = {
+      // id                 name           label          personal label    colour           mask   lm     bound  generic
+      {Method::gcbc,        "gcbc",        "GCBC",        "GCBC",           {160, 160, 160}, false, false, false, true},
+      {Method::lga,         "lga",         "LGA",         "LGA",            {86, 180, 233},  true,  true,  false, true},
+      {Method::plga,        "plga",        "PLGA",        "PLGA (passive)", {230, 159, 0},   true,  true,  false, true},
+      {Method::active_plga, "active-plga", "active PLGA", "active PLGA",    {213, 94, 0},    true,  true,  false, false},
+      {Method::active_lga,  "active-lga",  "active LGA",  "active LGA",     {0, 158, 115},   true,  false, false, false},
+      {Method::floor,       "floor",       "floor",       "floor",          {60, 60, 60},    false, false, true,  true},
+      {Method::ceiling,     "ceiling",     "ceiling",     "ceiling",        {204, 121, 167}, true,  false, true,  true},
+  };
+  // clang-format on
+  return table;
+}
+
+const MethodInfo& info(Method m) { return methods()[static_cast<std::size_t>(m)]; }
+
+const MethodInfo* find_method(const std::string& name) {
+  for (const MethodInfo& m : methods())
+    if (name == m.name) return &m;
+  return nullptr;
+}
+
 const std::vector<std::string>& method_names() {
-  static const std::vector<std::string> names = {"gcbc", "lga", "plga", "active-plga", "active-lga", "floor", "ceiling"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const MethodInfo& m : methods()) out.push_back(m.name);
+    return out;
+  }();
   return names;
 }
 
@@ -28,11 +58,13 @@ namespace {
 void require_answers(const Relevance& r, const char* what) {
   if (r.unanswered == 0) return;
   throw LmUnavailable(std::to_string(r.unanswered) + " of " + std::to_string(r.questions.size()) + " " + what +
-                      " questions got no reply (first: " + r.first_unanswered + "); rerun with --retry-failed once it answers");
+                      " questions got no reply (first: " + r.first_unanswered +
+                      "); rerun with --retry-failed once it answers");
 }
 }  // namespace
 
-std::vector<DeltaPair> ordered_delta_pairs(const std::vector<DemoView>& demos, const RelevantFeatures& lga, double kappa) {
+std::vector<DeltaPair> ordered_delta_pairs(const std::vector<DemoView>& demos, const RelevantFeatures& lga,
+                                           double kappa) {
   std::vector<Action> actions;
   std::vector<FeatureSet> abstractions;
   std::vector<std::optional<PlanarPose>> anchors;  // the centroid of the things the LGA abstraction keeps
@@ -89,7 +121,9 @@ AbstractionRecord abstract(Method method, const std::string& command, const std:
 
   r.pairs = ordered_delta_pairs(demos, r.lga->features, settings.kappa);
   if (r.pairs.empty()) {
-    r.note = "no Delta pair (no two demonstrations more than kappa apart with equal LGA abstractions): PLGA falls back to LGA";
+    r.note =
+        "no Delta pair (no two demonstrations more than kappa apart with equal LGA abstractions): PLGA falls back to "
+        "LGA";
     return r;
   }
   const DeltaPair& pair = r.pairs.front();

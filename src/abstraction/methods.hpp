@@ -25,22 +25,39 @@ namespace plga::abstraction {
 
 enum class Method { gcbc, lga, plga, active_plga, active_lga, floor, ceiling };
 
+/// Everything the CLI, the runner, the results and the report know of a built-in method, one entry each
+/// (methods.cpp): a new method is an entry, its enum value and its code in abstract().
+struct MethodInfo {
+  Method id;
+  const char* name;            ///< in experiment files, records and stats.csv: "active-plga"
+  const char* label;           ///< the report's column: "active PLGA"
+  const char* personal_label;  ///< the column in the personalised table, where it differs ("PLGA (passive)")
+  unsigned char colour[3];     ///< its bars in the figures (OpenCV's channel order)
+  bool mask;                   ///< its policy sees a mask (GCBC sees RGB and the command; the floor has no policy)
+  bool lm;                     ///< it asks the language model
+  bool bound;                  ///< the floor and the ceiling: references beside the methods, not methods of the paper
+  bool generic;                ///< a column of the report's generic table (all are in the personalised one)
+};
+
+/// In Method's order.
+const std::vector<MethodInfo>& methods();
+const MethodInfo& info(Method method);
+/// The entry named `name`, or null (an external method, or none).
+const MethodInfo* find_method(const std::string& name);
+
 const std::vector<std::string>& method_names();
 std::string name_of(Method method);
 /// UserError naming the methods there are.
 Method parse_method(const std::string& name);
-/// Whether the method's policy sees a mask (all but GCBC; the floor has no policy).
-inline bool uses_mask(Method m) { return m != Method::gcbc && m != Method::floor; }
-/// The floor and the ceiling: references beside the methods, not methods of the paper.
-inline bool is_bound(Method m) { return m == Method::floor || m == Method::ceiling; }
-/// Whether the method asks the language model (active LGA asks the human only).
-inline bool uses_lm(Method m) { return m == Method::lga || m == Method::plga || m == Method::active_plga; }
+inline bool uses_mask(Method m) { return info(m).mask; }
+inline bool is_bound(Method m) { return info(m).bound; }
+inline bool uses_lm(Method m) { return info(m).lm; }
 
 /// What a method may know of one demonstration: its action and what the captioner saw.
 struct DemoView {
   Action action;
-  FeatureSet features;               ///< caption features
-  std::vector<std::string> phrases;  ///< caption phrases for the preference query
+  FeatureSet features;                                 ///< caption features
+  std::vector<std::string> phrases;                    ///< caption phrases for the preference query
   std::vector<std::pair<Feature, PlanarPose>> things;  ///< where each thing lies (choosing the Delta pair)
 };
 
@@ -54,7 +71,7 @@ struct AbstractionRecord {
   std::vector<DeltaPair> pairs;
   std::optional<Inference> inference;
   bool asked = false;       ///< the human was asked
-  std::string answer;       ///< what they said (active PLGA) 
+  std::string answer;       ///< what they said (active PLGA)
   int words_typed = 0;      ///< effort of active PLGA
   int features_ticked = 0;  ///< effort of active LGA
   std::string preference;   ///< what the abstraction was conditioned on ("" = the command alone)
@@ -66,7 +83,8 @@ struct AbstractionRecord {
 /// Every Delta pair of the demonstrations under the LGA abstraction `lga`, the one PLGA queries first: the
 /// pair whose scenes differ most in the kinds of things they show, then in things, then in the part of the
 /// trajectory difference the language-relevant things do not explain (`order_by_unexplained`).
-std::vector<DeltaPair> ordered_delta_pairs(const std::vector<DemoView>& demos, const RelevantFeatures& lga, double kappa);
+std::vector<DeltaPair> ordered_delta_pairs(const std::vector<DemoView>& demos, const RelevantFeatures& lga,
+                                           double kappa);
 
 AbstractionRecord abstract(Method method, const std::string& command, const std::vector<DemoView>& demos,
                            const std::vector<std::string>& types, const std::vector<std::string>& textures,

@@ -12,8 +12,7 @@ std::vector<DeltaPair> delta_pairs(const std::vector<Action>& actions, const std
   for (std::size_t a = 0; a < actions.size(); ++a)
     for (std::size_t b = a + 1; b < actions.size(); ++b) {
       const double d = action_distance(actions[a], actions[b]);
-      if (d > kappa && abstractions[a] == abstractions[b])
-        out.push_back({static_cast<int>(a), static_cast<int>(b), d});
+      if (d > kappa && abstractions[a] == abstractions[b]) out.push_back({static_cast<int>(a), static_cast<int>(b), d});
     }
   return out;
 }
@@ -27,7 +26,8 @@ void order_by_unexplained(std::vector<DeltaPair>& pairs, const std::vector<Actio
     return a;
   };
   for (auto& p : pairs) p.unexplained = action_distance(relative(p.a), relative(p.b));
-  std::stable_sort(pairs.begin(), pairs.end(), [](const DeltaPair& l, const DeltaPair& r) { return l.unexplained > r.unexplained; });
+  std::stable_sort(pairs.begin(), pairs.end(),
+                   [](const DeltaPair& l, const DeltaPair& r) { return l.unexplained > r.unexplained; });
 }
 
 Inference infer_preference(lm::LanguageModel& model, const lm::PromptTemplates& prompts, const std::string& command,
@@ -36,9 +36,12 @@ Inference infer_preference(lm::LanguageModel& model, const lm::PromptTemplates& 
   out.query.rule = command;
   std::sort(scene1.begin(), scene1.end());
   std::sort(scene2.begin(), scene2.end());
-  std::set_intersection(scene1.begin(), scene1.end(), scene2.begin(), scene2.end(), std::back_inserter(out.query.intersection));
-  std::set_difference(scene1.begin(), scene1.end(), scene2.begin(), scene2.end(), std::back_inserter(out.query.scene1_only));
-  std::set_difference(scene2.begin(), scene2.end(), scene1.begin(), scene1.end(), std::back_inserter(out.query.scene2_only));
+  std::set_intersection(scene1.begin(), scene1.end(), scene2.begin(), scene2.end(),
+                        std::back_inserter(out.query.intersection));
+  std::set_difference(scene1.begin(), scene1.end(), scene2.begin(), scene2.end(),
+                      std::back_inserter(out.query.scene1_only));
+  std::set_difference(scene2.begin(), scene2.end(), scene1.begin(), scene1.end(),
+                      std::back_inserter(out.query.scene2_only));
   const lm::Preferences reply = lm::ask_preferences(model, prompts.preference_request(out.query));
   out.record = reply.record;
   if (!reply.list || reply.list->items.empty()) {

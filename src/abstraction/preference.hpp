@@ -15,8 +15,8 @@
 namespace plga::abstraction {
 
 struct DeltaPair {
-  int a = 0, b = 0;       ///< demonstration indices, a < b
-  double distance = 0.0;  ///< action distance, m
+  int a = 0, b = 0;          ///< demonstration indices, a < b
+  double distance = 0.0;     ///< action distance, m
   double unexplained = 0.0;  ///< action distance relative to where the language-relevant things lie, m
 };
 
@@ -38,10 +38,10 @@ struct Inference {
   lm::PreferenceQuery query;
   std::vector<std::pair<std::string, double>> hypotheses;  ///< as the model scored them (normalised)
   double entropy_bits = 0.0;
-  std::string top;       ///< the most likely preference (the first of equals)
+  std::string top;  ///< the most likely preference (the first of equals)
   double top_score = 0.0;
   bool normalised = false;  ///< the reply's scores did not sum to 1 and were rescaled
-  std::string failure;   ///< "" when the model gave a readable distribution
+  std::string failure;      ///< "" when the model gave a readable distribution
   lm::AskRecord record;
 };
 

@@ -16,7 +16,7 @@
 namespace plga::abstraction {
 
 struct Question {
-  std::string group;      ///< "object type" or "object color"
+  std::string group;  ///< "object type" or "object color"
   std::string candidate;
   std::optional<bool> answer;  ///< none: no readable reply after every re-ask (counts as not relevant)
   lm::AskRecord record;
@@ -25,8 +25,8 @@ struct Question {
 struct Relevance {
   RelevantFeatures features;
   std::vector<Question> questions;
-  int failures = 0;    ///< questions without a readable answer
-  int unanswered = 0;  ///< of those, questions the backend gave no reply to (not a measurement)
+  int failures = 0;              ///< questions without a readable answer
+  int unanswered = 0;            ///< of those, questions the backend gave no reply to (not a measurement)
   std::string first_unanswered;  ///< why the first of them got none
   lm::Usage usage;
 };

@@ -65,8 +65,8 @@ int catalog_command(const std::vector<std::string>& argv) {
                                           {"render", to_json(Settings{})["render"]},
                                           {"renderer", renderer.gl_description()},
                                           {"build", build_info()}});
-  std::cout << "catalog: " << catalog.types().size() << " types, " << catalog.textures().size()
-            << " textures -> " << out.string() << " (" << renderer.gl_description() << ")\n";
+  std::cout << "catalog: " << catalog.types().size() << " types, " << catalog.textures().size() << " textures -> "
+            << out.string() << " (" << renderer.gl_description() << ")\n";
   return 0;
 }
 

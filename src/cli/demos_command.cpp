@@ -5,8 +5,8 @@
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "core/io.hpp"
-#include "envs/registry.hpp"
 #include "envs/demos.hpp"
+#include "envs/registry.hpp"
 #include "render/image_io.hpp"
 #include "render/sheets.hpp"
 
@@ -40,7 +40,9 @@ int demos_command(const std::vector<std::string>& argv) {
     if (!d.success) std::cerr << "demo " << d.index << " failed: " << d.outcome << "\n";
   }
   write_file_atomic(out / "demos.jsonl", records);
-  render::write_png(out / "contact_sheet.png", render::contact_sheet(tiles, captions, scenario.demos_per_context > 5 ? 5 : scenario.demos_per_context));
+  render::write_png(
+      out / "contact_sheet.png",
+      render::contact_sheet(tiles, captions, scenario.demos_per_context > 5 ? 5 : scenario.demos_per_context));
   write_json_atomic(out / "config.json", output_context("demos", scenario, seed, renderer.gl_description()));
 
   std::cout << "demos of '" << scenario.name << "' seed " << seed << ": " << succeeded << "/" << demos.size()

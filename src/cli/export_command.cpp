@@ -4,8 +4,8 @@
 // SHA-256 as attributes. Object times are not tracked, so a seed gives the same bytes.
 #include <hdf5.h>
 
-#include <iostream>
 #include <unistd.h>
+#include <iostream>
 
 #include "abstraction/relevance.hpp"
 #include "cli/args.hpp"
@@ -14,8 +14,8 @@
 #include "core/hash.hpp"
 #include "envs/demos.hpp"
 #include "envs/registry.hpp"
-#include "harness/observe.hpp"
 #include "perception/mask.hpp"
+#include "perception/observe.hpp"
 
 namespace plga::cli {
 namespace {
@@ -70,7 +70,8 @@ Handle group(hid_t parent, const std::string& name) {
 void dataset(hid_t parent, const std::string& name, hid_t type, const std::vector<hsize_t>& shape, const void* data) {
   const Handle space(H5Screate_simple(static_cast<int>(shape.size()), shape.data(), nullptr), H5Sclose, "a dataspace");
   const Handle dcpl = untimed(H5P_DATASET_CREATE);
-  const Handle set(H5Dcreate2(parent, name.c_str(), type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose, "dataset " + name);
+  const Handle set(H5Dcreate2(parent, name.c_str(), type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose,
+                   "dataset " + name);
   check(H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "dataset " + name);
 }
 
@@ -80,14 +81,16 @@ void attribute(hid_t object, const std::string& name, const std::string& value) 
   check(H5Tset_size(type, H5T_VARIABLE), "attribute " + name);
   check(H5Tset_cset(type, H5T_CSET_UTF8), "attribute " + name);
   const Handle space(H5Screate(H5S_SCALAR), H5Sclose, "a dataspace");
-  const Handle a(H5Acreate2(object, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose, "attribute " + name);
+  const Handle a(H5Acreate2(object, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                 "attribute " + name);
   const char* text = value.c_str();
   check(H5Awrite(a, type, &text), "attribute " + name);
 }
 
 void attribute(hid_t object, const std::string& name, long long value) {
   const Handle space(H5Screate(H5S_SCALAR), H5Sclose, "a dataspace");
-  const Handle a(H5Acreate2(object, name.c_str(), H5T_NATIVE_LLONG, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose, "attribute " + name);
+  const Handle a(H5Acreate2(object, name.c_str(), H5T_NATIVE_LLONG, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                 "attribute " + name);
   check(H5Awrite(a, H5T_NATIVE_LLONG, &value), "attribute " + name);
 }
 
@@ -105,6 +108,8 @@ RelevantFeatures features_named(const std::string& name, const Scenario& scenari
 
 }  // namespace
 
+// Flags, the demonstrations and the HDF5 file's groups in the order the file is written; kept together so
+// the HDF5 handles' lifetimes are visible in one place.
 int export_command(const std::vector<std::string>& argv) {
   const Args args("export", argv, {"seed", "participant", "features", "format", "out"});
   const Catalog& catalog = Catalog::standard();
@@ -117,7 +122,8 @@ int export_command(const std::vector<std::string>& argv) {
   const std::filesystem::path out = args.require("out");
   if (out.has_parent_path() && !std::filesystem::is_directory(out.parent_path()))
     throw UserError("export: flag --out: directory '" + out.parent_path().string() + "' does not exist");
-  if (std::filesystem::is_directory(out)) throw UserError("export: flag --out: '" + out.string() + "' is a directory; give a file name");
+  if (std::filesystem::is_directory(out))
+    throw UserError("export: flag --out: '" + out.string() + "' is a directory; give a file name");
 
   const auto env = envs::make_env(scenario, catalog);
   const std::vector<Demo> demos = envs::make_demos(scenario, *env, seed);
@@ -136,8 +142,11 @@ int export_command(const std::vector<std::string>& argv) {
     {  // every group and dataset closed before the file, whose close is checked
       const Handle data = group(file, "data");
       attribute(data, "total", static_cast<long long>(demos.size()));
-      attribute(data, "env_args", nlohmann::json{{"env_name", scenario.name}, {"type", "plga-bench"},
-                                                 {"env_kwargs", {{"seed", seed}, {"participant", scenario.participant}}}}.dump());
+      attribute(data, "env_args",
+                nlohmann::json{{"env_name", scenario.name},
+                               {"type", "plga-bench"},
+                               {"env_kwargs", {{"seed", seed}, {"participant", scenario.participant}}}}
+                    .dump());
       attribute(data, "config", scenario_json.dump());
       attribute(data, "config_sha256", sha256_hex(scenario_json.dump()));
       attribute(data, "command", scenario.command);
@@ -145,7 +154,7 @@ int export_command(const std::vector<std::string>& argv) {
       attribute(data, "build", config["build"].dump());
       for (std::size_t i = 0; i < demos.size(); ++i) {
         const Demo& d = demos[i];
-        const harness::Observation o = harness::observe(renderer, d.scene, scenario.settings.workspace);
+        const perception::Observation o = perception::observe(renderer, d.scene, scenario.settings.workspace);
         const Handle demo = group(data, "demo_" + std::to_string(i));
         attribute(demo, "num_samples", 1);
         attribute(demo, "context", d.scene.context);
@@ -154,8 +163,10 @@ int export_command(const std::vector<std::string>& argv) {
         const Handle obs = group(demo, "obs");
         dataset(obs, "rgb", H5T_NATIVE_UINT8, {1, rows, cols, 3}, bytes_of(o.rgb).data());
         dataset(obs, "segmentation", H5T_NATIVE_UINT8, {1, rows, cols}, bytes_of(o.segmentation).data());
-        const cv::Mat mask = perception::instantiate(o.segmentation, d.scene, abstraction::keep(o.caption.features(), relevant)).small;
-        dataset(obs, "mask", H5T_NATIVE_UINT8, {1, hsize_t(perception::kMaskRows), hsize_t(perception::kMaskCols)}, bytes_of(mask).data());
+        const cv::Mat mask =
+            perception::instantiate(o.segmentation, d.scene, abstraction::keep(o.caption.features(), relevant)).small;
+        dataset(obs, "mask", H5T_NATIVE_UINT8, {1, hsize_t(perception::kMaskRows), hsize_t(perception::kMaskCols)},
+                bytes_of(mask).data());
         const std::vector<float> action = env->encode(d.action);
         dataset(demo, "actions", H5T_NATIVE_FLOAT, {1, action.size()}, action.data());
         const double reward = d.success ? 1.0 : 0.0;
@@ -179,8 +190,8 @@ int export_command(const std::vector<std::string>& argv) {
     std::filesystem::remove(temporary);
     throw UserError("export: cannot write '" + out.string() + "': " + renamed.message());
   }
-  std::cout << "export of '" << scenario.name << "' seed " << seed << ": " << demos.size() << " demonstrations (" << succeeded << " succeeded), "
-            << features_name << " masks -> " << out.string() << "\n";
+  std::cout << "export of '" << scenario.name << "' seed " << seed << ": " << demos.size() << " demonstrations ("
+            << succeeded << " succeeded), " << features_name << " masks -> " << out.string() << "\n";
   return 0;
 }
 

@@ -6,7 +6,8 @@
 namespace plga::cli {
 
 std::vector<std::string> backend_flags(std::vector<std::string> own) {
-  for (const char* f : {"backend", "lm", "model", "base-url", "api-key-env", "timeout", "retries", "cache", "cache-mode"})
+  for (const char* f :
+       {"backend", "lm", "model", "base-url", "api-key-env", "timeout", "retries", "cache", "cache-mode"})
     own.push_back(f);
   return own;
 }
@@ -21,7 +22,8 @@ double positive_number(const Args& args, const std::string& flag, double fallbac
     if (used == v->size() && x > 0 && x <= lm::kMaxTimeoutS) return x;
   } catch (const std::exception&) {
   }
-  throw UserError("--" + flag + " must be a number of seconds in (0, " + std::to_string(int(lm::kMaxTimeoutS)) + "], got '" + *v + "'");
+  throw UserError("--" + flag + " must be a number of seconds in (0, " + std::to_string(int(lm::kMaxTimeoutS)) +
+                  "], got '" + *v + "'");
 }
 }  // namespace
 

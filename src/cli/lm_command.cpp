@@ -4,17 +4,18 @@
 #include <map>
 #include <sstream>
 
+#include "abstraction/methods.hpp"
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "cli/lm_backends.hpp"
 #include "core/error.hpp"
 #include "core/io.hpp"
-#include "abstraction/methods.hpp"
 #include "envs/demos.hpp"
 #include "envs/registry.hpp"
-#include "harness/observe.hpp"
+#include "harness/train_eval.hpp"
 #include "lm/ask.hpp"
 #include "lm/prompts.hpp"
+#include "perception/observe.hpp"
 #include "render/renderer.hpp"
 
 namespace plga::cli {
@@ -33,8 +34,11 @@ struct Counts {
   bool exact() const { return asked() && fp == 0 && fn == 0; }
   /// null when nothing was asked: a failed preference query must not look like a perfect score
   nlohmann::json json() const {
-    if (!asked()) return {{"tp", 0}, {"fp", 0}, {"fn", 0}, {"tn", 0}, {"precision", nullptr}, {"recall", nullptr}, {"f1", nullptr}, {"exact", false}};
-    return {{"tp", tp}, {"fp", fp}, {"fn", fn}, {"tn", tn}, {"precision", precision()}, {"recall", recall()}, {"f1", f1()}, {"exact", exact()}};
+    if (!asked())
+      return {{"tp", 0},           {"fp", 0},       {"fn", 0},       {"tn", 0}, {"precision", nullptr},
+              {"recall", nullptr}, {"f1", nullptr}, {"exact", false}};
+    return {{"tp", tp},           {"fp", fp},   {"fn", fn},        {"tn", tn}, {"precision", precision()},
+            {"recall", recall()}, {"f1", f1()}, {"exact", exact()}};
   }
 };
 
@@ -57,30 +61,34 @@ struct Tally {
 // Poses what a sweep's passive PLGA item of this seed poses: the demonstrations (physics, rendering), the
 // preference query on the Delta pair PLGA queries, and the abstraction questions on the candidates the
 // item's scenes show, without (LGA) and with (PLGA) the preference found; scored against the ground truth.
-nlohmann::json evaluate(const Scenario& scenario, std::uint64_t seed, lm::LanguageModel& model, render::Renderer& renderer,
-                        Counts& plga, Counts& lga, Tally& tally) {
+nlohmann::json evaluate(const Scenario& scenario, std::uint64_t seed, lm::LanguageModel& model,
+                        render::Renderer& renderer, Counts& plga, Counts& lga, Tally& tally) {
   const Catalog& catalog = Catalog::standard();
-  nlohmann::json out = {{"scenario", scenario.name}, {"seed", seed}, {"backend", model.backend()}, {"model", model.model()}};
+  nlohmann::json out = {
+      {"scenario", scenario.name}, {"seed", seed}, {"backend", model.backend()}, {"model", model.model()}};
   const auto env = envs::make_env(scenario, catalog);
-  std::vector<harness::Observation> seen;
+  std::vector<perception::Observation> seen;
   std::vector<abstraction::DemoView> views;
   for (const auto& d : envs::make_demos(scenario, *env, seed)) {
-    seen.push_back(harness::observe(renderer, d.scene, scenario.settings.workspace));
-    views.push_back({d.action, seen.back().caption.features(), seen.back().phrases, harness::things_of(d.scene)});
+    seen.push_back(perception::observe(renderer, d.scene, scenario.settings.workspace));
+    views.push_back({d.action, seen.back().caption.features(), seen.back().phrases, perception::things_of(d.scene)});
   }
-  for (const Scene& s : envs::test_scenes(scenario, seed)) seen.push_back(harness::observe(renderer, s, scenario.settings.workspace));
+  for (const Scene& s : envs::test_scenes(scenario, seed))
+    seen.push_back(perception::observe(renderer, s, scenario.settings.workspace));
   const auto [types, textures] = harness::seen_candidates(seen);
   // PLGA's steps (abstraction::abstract), each answer kept even when the backend gives none: a measurement
   const auto& prompts = lm::PromptTemplates::standard();
   const abstraction::Relevance lga_answers =
       abstraction::ask_relevance(model, prompts, catalog, scenario.command, std::nullopt, types, textures);
   std::optional<abstraction::Relevance> plga_answers;
-  const auto pairs = abstraction::ordered_delta_pairs(views, lga_answers.features, abstraction::AbstractionSettings{}.kappa);
+  const auto pairs =
+      abstraction::ordered_delta_pairs(views, lga_answers.features, abstraction::AbstractionSettings{}.kappa);
   if (pairs.empty()) {
     out["note"] = "no Delta pair: PLGA falls back to LGA";
   } else {
-    const auto inference = abstraction::infer_preference(model, prompts, scenario.command, views[std::size_t(pairs.front().a)].phrases,
-                                                         views[std::size_t(pairs.front().b)].phrases);
+    const auto inference =
+        abstraction::infer_preference(model, prompts, scenario.command, views[std::size_t(pairs.front().a)].phrases,
+                                      views[std::size_t(pairs.front().b)].phrases);
     tally.add(inference.record);
     nlohmann::json hypotheses = nlohmann::json::array();
     for (const auto& [text, score] : inference.hypotheses) hypotheses.push_back({text, score});
@@ -89,7 +97,8 @@ nlohmann::json evaluate(const Scenario& scenario, std::uint64_t seed, lm::Langua
       out["top_score"] = inference.top_score;
       out["entropy_bits"] = inference.entropy_bits;
       out["normalised"] = inference.normalised;
-      plga_answers = abstraction::ask_relevance(model, prompts, catalog, scenario.command, inference.top, types, textures);
+      plga_answers =
+          abstraction::ask_relevance(model, prompts, catalog, scenario.command, inference.top, types, textures);
     } else {
       ++tally.failures;
       out["preference_failure"] = inference.record.failure;
@@ -103,8 +112,9 @@ nlohmann::json evaluate(const Scenario& scenario, std::uint64_t seed, lm::Langua
   // each question, scored: LGA's against language_relevant, PLGA's against relevant; and the floor, the
   // command-only answers against relevant (what a model that ignores the preference scores there)
   auto in_truth = [](const RelevantFeatures& truth, const abstraction::Question& q) {
-    return q.group == "object type" ? std::count(truth.types.begin(), truth.types.end(), q.candidate) > 0
-                                    : truth.all_textures || std::count(truth.textures.begin(), truth.textures.end(), q.candidate) > 0;
+    return q.group == "object type"
+               ? std::count(truth.types.begin(), truth.types.end(), q.candidate) > 0
+               : truth.all_textures || std::count(truth.textures.begin(), truth.textures.end(), q.candidate) > 0;
   };
   Counts floor;
   std::map<std::pair<std::string, std::string>, nlohmann::json> rows;
@@ -117,7 +127,9 @@ nlohmann::json evaluate(const Scenario& scenario, std::uint64_t seed, lm::Langua
       const bool relevant = in_truth(truth, q);
       const bool yes = q.answer.value_or(false);  // no answer counts as "not relevant"
       (yes ? (relevant ? c.tp : c.fp) : (relevant ? c.fn : c.tn))++;
-      if (!with_preference) (yes ? (in_truth(scenario.relevant, q) ? floor.tp : floor.fp) : (in_truth(scenario.relevant, q) ? floor.fn : floor.tn))++;
+      if (!with_preference)
+        (yes ? (in_truth(scenario.relevant, q) ? floor.tp : floor.fp)
+             : (in_truth(scenario.relevant, q) ? floor.fn : floor.tn))++;
       nlohmann::json& row = rows[{q.group, q.candidate}];
       row["group"] = q.group;
       row["candidate"] = q.candidate;
@@ -152,7 +164,8 @@ int lm_eval(const std::vector<std::string>& argv) {
   std::cout << std::left << std::setw(16) << "scenario" << std::setw(44) << "top preference" << std::right
             << std::setw(6) << "p" << std::setw(8) << "H bits" << std::setw(8) << "PLGA P" << std::setw(7) << "R"
             << std::setw(7) << "F1" << std::setw(7) << "floor" << std::setw(7) << "exact" << std::setw(8) << "LGA F1"
-            << std::setw(7) << "fails" << std::setw(7) << "asks" << "\n";
+            << std::setw(7) << "fails" << std::setw(7) << "asks"
+            << "\n";
   double f1_sum = 0.0, lga_sum = 0.0, floor_sum = 0.0;
   int exact = 0, scored = 0, confident = 0, with_entropy = 0;
   for (const auto& scenario : scenarios) {
@@ -173,19 +186,22 @@ int lm_eval(const std::vector<std::string>& argv) {
               << (plga.asked() ? fixed(plga.recall()) : "-") << std::setw(7) << (plga.asked() ? fixed(plga.f1()) : "-")
               << std::setw(7) << (r["floor"]["f1"].is_number() ? fixed(r["floor"]["f1"].get<double>()) : "-")
               << std::setw(7) << (plga.asked() ? (plga.exact() ? "yes" : "no") : "-") << std::setw(8)
-              << (lga.asked() ? fixed(lga.f1()) : "-") << std::setw(7) << tally.failures << std::setw(7) << tally.asks << "\n";
+              << (lga.asked() ? fixed(lga.f1()) : "-") << std::setw(7) << tally.failures << std::setw(7) << tally.asks
+              << "\n";
     if (plga.asked())
-      ++scored, f1_sum += plga.f1(), lga_sum += lga.f1(), floor_sum += r["floor"]["f1"].get<double>(), exact += plga.exact();
+      ++scored, f1_sum += plga.f1(), lga_sum += lga.f1(), floor_sum += r["floor"]["f1"].get<double>(),
+          exact += plga.exact();
     if (r.contains("entropy_bits")) ++with_entropy, confident += r["entropy_bits"].get<double>() < 1.0;
     total_failures += tally.failures;
     results.push_back(r);
   }
   if (scored > 1)
-    std::cout << "lm eval: " << scored << " scenarios: mean PLGA F1 " << fixed(f1_sum / scored) << " (floor, the command-only answers: "
-              << fixed(floor_sum / scored) << "; LGA against its own truth " << fixed(lga_sum / scored) << "), exact relevant set on "
-              << exact << ", entropy below 1 bit on " << confident << " of " << with_entropy << "\n";
-  const nlohmann::json report = {{"results", results}, {"prompts", lm::PromptTemplates::standard().version()},
-                                 {"build", build_info()}};
+    std::cout << "lm eval: " << scored << " scenarios: mean PLGA F1 " << fixed(f1_sum / scored)
+              << " (floor, the command-only answers: " << fixed(floor_sum / scored) << "; LGA against its own truth "
+              << fixed(lga_sum / scored) << "), exact relevant set on " << exact << ", entropy below 1 bit on "
+              << confident << " of " << with_entropy << "\n";
+  const nlohmann::json report = {
+      {"results", results}, {"prompts", lm::PromptTemplates::standard().version()}, {"build", build_info()}};
   if (auto path = args.get("json")) {
     write_json_atomic(*path, report);
     std::cout << "lm eval: JSON -> " << *path << "\n";
@@ -214,10 +230,11 @@ int lm_ask(const std::vector<std::string>& argv) {
     return 1;
   }
   std::cout << outcome.reply->text << "\n---\n" << lm::to_json(*outcome.reply).dump() << "\n";
-  if (auto yes = lm::parse_final_answer(outcome.reply->text)) std::cout << "parsed yes/no: " << (*yes ? "yes" : "no") << "\n";
+  if (auto yes = lm::parse_final_answer(outcome.reply->text))
+    std::cout << "parsed yes/no: " << (*yes ? "yes" : "no") << "\n";
   if (auto list = lm::parse_preferences(outcome.reply->text))
-    std::cout << "parsed preferences: " << list->items.size() << ", entropy " << fixed(lm::entropy_bits(list->scores()), 3)
-              << " bits\n";
+    std::cout << "parsed preferences: " << list->items.size() << ", entropy "
+              << fixed(lm::entropy_bits(list->scores()), 3) << " bits\n";
   return 0;
 }
 

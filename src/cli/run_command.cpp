@@ -10,23 +10,25 @@
 #include "cli/commands.hpp"
 #include "core/error.hpp"
 #include "core/io.hpp"
-#include "harness/results.hpp"
+#include "harness/run_dir.hpp"
 #include "harness/runner.hpp"
+#include "results/results.hpp"
 
 namespace plga::cli {
 namespace fs = std::filesystem;
 
 namespace {
 
-void print_summary(const harness::Aggregate& a, const fs::path& out) {
+void print_summary(const results::Aggregate& a, const fs::path& out) {
   std::cout << "success (mean +- SE over items):\n";
-  for (const harness::Cell& c : a.cells)
-    std::cout << "  " << std::left << std::setw(18) << c.scenario << std::setw(13) << c.method << std::right << std::fixed
-              << std::setprecision(2) << c.mean << " +- " << c.se << "  (n " << c.rates.size()
+  for (const results::Cell& c : a.cells)
+    std::cout << "  " << std::left << std::setw(18) << c.scenario << std::setw(13) << c.method << std::right
+              << std::fixed << std::setprecision(2) << c.mean << " +- " << c.se << "  (n " << c.rates.size()
               << (c.errors ? ", " + std::to_string(c.errors) + " errors" : "") << ")\n";
   int failed = 0;
-  for (const auto& r : a.records) failed += harness::has_error(r);
-  if (failed) std::cout << "warning: " << failed << " items failed with an error; they count as 0 success (see the report)\n";
+  for (const auto& r : a.records) failed += r.error.has_value();
+  if (failed)
+    std::cout << "warning: " << failed << " items failed with an error; they count as 0 success (see the report)\n";
   std::cout << "report: " << (out / "report.html").string() << " (and report.md, summary.csv, stats.csv, figures/)\n";
 }
 
@@ -62,8 +64,8 @@ int run_command(const std::vector<std::string>& argv) {
               << "; when every shard has finished: plga-bench merge DIR... --out DIR\n";
     return 0;
   }
-  const harness::Aggregate a = harness::aggregate(options.out);
-  harness::write_results(options.out, a);
+  const results::Aggregate a = results::aggregate(options.out);
+  results::write_results(options.out, a);
   print_summary(a, options.out);
   return 0;
 }
@@ -72,9 +74,9 @@ int merge_command(const std::vector<std::string>& argv) {
   const Args args("merge", argv, {"out"});
   std::vector<fs::path> inputs(args.positional().begin(), args.positional().end());
   const fs::path out = args.require("out");
-  const std::size_t have = harness::merge_results(inputs, out);
-  const harness::Aggregate a = harness::aggregate(out);  // UserError naming what is missing
-  harness::write_results(out, a);
+  const std::size_t have = results::merge_results(inputs, out);
+  const results::Aggregate a = results::aggregate(out);  // UserError naming what is missing
+  results::write_results(out, a);
   std::cout << "merged " << inputs.size() << " directories: " << have << " items in " << out.string() << "\n";
   print_summary(a, out);
   return 0;
@@ -97,13 +99,14 @@ int check_command(const std::vector<std::string>& argv) {
       if (used != t->size() || !(tolerance >= 0.0 && tolerance <= 1.0))
         throw UserError("--tolerance must be a number in [0, 1], got '" + *t + "'");
     }
-    write_json_atomic(*file, harness::make_reference(run, tolerance));
+    write_json_atomic(*file, results::make_reference(run, tolerance));
     std::cout << "reference written to " << *file << " (tolerance " << tolerance << ")\n";
     return 0;
   }
-  if (args.get("tolerance")) throw UserError("check: --tolerance goes with --write-reference (a reference states its own)");
+  if (args.get("tolerance"))
+    throw UserError("check: --tolerance goes with --write-reference (a reference states its own)");
   const fs::path reference = args.require("against");
-  const std::vector<std::string> problems = harness::check_against(run, reference);
+  const std::vector<std::string> problems = results::check_against(run, reference);
   if (problems.empty()) {
     std::cout << "check passed: " << run.string() << " matches " << reference.string() << "\n";
     return 0;

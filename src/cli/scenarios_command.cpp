@@ -10,8 +10,8 @@
 #include "config/participants.hpp"
 #include "core/error.hpp"
 #include "core/io.hpp"
-#include "envs/registry.hpp"
 #include "envs/demos.hpp"
+#include "envs/registry.hpp"
 #include "render/image_io.hpp"
 #include "render/sheets.hpp"
 
@@ -91,10 +91,12 @@ int scenarios_command(const std::vector<std::string>& argv) {
     const std::vector<Scene> demos = envs::demo_scenes(scenario, seed);
     for (std::size_t c = 0; c < scenario.train.size(); ++c)
       for (int i = 0; i < 5; ++i) {
-        const Scene& scene = demos[c * scenario.demos_per_context + static_cast<std::size_t>(i % scenario.demos_per_context)];
+        const Scene& scene =
+            demos[c * scenario.demos_per_context + static_cast<std::size_t>(i % scenario.demos_per_context)];
         add(scene, env->oracle(scene), "train: " + scene.context);
       }
-    for (const Scene& scene : envs::test_scenes(scenario, seed)) add(scene, env->oracle(scene), "test: " + scene.context);
+    for (const Scene& scene : envs::test_scenes(scenario, seed))
+      add(scene, env->oracle(scene), "test: " + scene.context);
     const std::string image = "images/scenarios/" + scenario.name + ".png";
     render::write_png(out / image, render::contact_sheet(tiles, captions, 5));
 
@@ -105,11 +107,13 @@ int scenarios_command(const std::vector<std::string>& argv) {
         const auto constants = env->constants(scene);
         if (solved.empty())
           for (const auto& c : constants) solved.emplace_back(c.name, 0);
-        for (std::size_t k = 0; k < constants.size(); ++k) solved[k].second += env->execute(scene, constants[k].action).success;
+        for (std::size_t k = 0; k < constants.size(); ++k)
+          solved[k].second += env->execute(scene, constants[k].action).success;
         ++states;
       }
     std::string floors;
-    for (const auto& [name, k] : solved) floors += (floors.empty() ? "" : ", ") + name + " " + percent(double(k) / states);
+    for (const auto& [name, k] : solved)
+      floors += (floors.empty() ? "" : ", ") + name + " " + percent(double(k) / states);
     md << "| [" << scenario.name << "](" << image << ")" << (scenario.personal ? " (" + scenario.participant + ")" : "")
        << " | " << scenario.family << " | " << scenario.command << " | " << scenario.preference << " | "
        << context_names(scenario.train) << " | " << test_shift(scenario) << " | " << scenario.shift << " | "

@@ -1,4 +1,5 @@
-// plga-bench train-eval SCENARIO --method M [--head choose|regress] [--lm offline|oracle|openai] [--seed N] [--participant P]
+// plga-bench train-eval SCENARIO --method M [--head choose|regress] [--lm offline|oracle|openai] [--seed N]
+// [--participant P]
 //   [--human simulated|tty] [--epochs N] --out DIR
 #include <algorithm>
 #include <iomanip>
@@ -39,7 +40,8 @@ std::string features_text(const RelevantFeatures& f) {
 }  // namespace
 
 int train_eval_command(const std::vector<std::string>& argv) {
-  const Args args("train-eval", argv, backend_flags({"method", "head", "seed", "participant", "human", "epochs", "out"}));
+  const Args args("train-eval", argv,
+                  backend_flags({"method", "head", "seed", "participant", "human", "epochs", "out"}));
   const Scenario scenario = load_scenario(args.one_positional("scenario file"), args);
   harness::TrainEvalConfig config;
   config.method = abstraction::parse_method(args.require("method"));
@@ -53,7 +55,8 @@ int train_eval_command(const std::vector<std::string>& argv) {
   }
   if (args.get("epochs")) {
     const std::uint64_t epochs = args.get_u64("epochs", 0);
-    if (epochs > 1000000) throw UserError("--epochs " + std::to_string(epochs) + " is out of range; allowed: 0..1000000");
+    if (epochs > 1000000)
+      throw UserError("--epochs " + std::to_string(epochs) + " is out of range; allowed: 0..1000000");
     config.train.epochs = static_cast<int>(epochs);
   }
   const std::filesystem::path out = args.require("out");
@@ -81,22 +84,28 @@ int train_eval_command(const std::vector<std::string>& argv) {
   std::vector<std::string> captions;
   for (std::size_t i = 0; i < r.tests.size(); ++i) {
     tiles.push_back(trial_tile(r.tests[i], renderer.camera()));
-    captions.push_back("test " + std::to_string(i) + " " + r.tests[i].scene.context + (r.tests[i].success ? "  ok" : "  FAILED"));
+    captions.push_back("test " + std::to_string(i) + " " + r.tests[i].scene.context +
+                       (r.tests[i].success ? "  ok" : "  FAILED"));
     render::write_png(out / ("input_test" + std::to_string(i) + ".png"), r.tests[i].input);
   }
   render::write_png(out / "rollouts.png", render::contact_sheet(tiles, captions, 1));
-  write_json_atomic(out / "config.json", output_context("train-eval", scenario, config.seed, renderer.gl_description()));
+  write_json_atomic(out / "config.json",
+                    output_context("train-eval", scenario, config.seed, renderer.gl_description()));
 
   const auto& a = r.abstraction;
   std::cout << "train-eval " << scenario.name << (scenario.participant.empty() ? "" : " (" + scenario.participant + ")")
-            << " method " << a.method << " seed " << config.seed << " lm " << model->backend() << "/" << model->model() << "\n";
-  std::cout << "  demonstrations: " << r.demos_ok << "/" << r.demos << " oracle successes; Delta pairs: " << a.pairs.size() << "\n";
+            << " method " << a.method << " seed " << config.seed << " lm " << model->backend() << "/" << model->model()
+            << "\n";
+  std::cout << "  demonstrations: " << r.demos_ok << "/" << r.demos
+            << " oracle successes; Delta pairs: " << a.pairs.size() << "\n";
   if (a.inference)
     std::cout << "  preference found: \"" << a.inference->top << "\" (p " << std::fixed << std::setprecision(2)
               << a.inference->top_score << ", entropy " << a.inference->entropy_bits << " bits)\n";
   if (a.asked)
     std::cout << "  asked the human (" << (human ? human->name() : "") << "): "
-              << (a.answer.empty() ? std::to_string(a.features_ticked) + " features ticked" : "\"" + a.answer + "\" (" + std::to_string(a.words_typed) + " words)") << "\n";
+              << (a.answer.empty() ? std::to_string(a.features_ticked) + " features ticked"
+                                   : "\"" + a.answer + "\" (" + std::to_string(a.words_typed) + " words)")
+              << "\n";
   else if (config.method == abstraction::Method::active_plga)
     std::cout << "  did not ask the human (entropy at most epsilon)\n";
   if (!a.note.empty()) std::cout << "  note: " << a.note << "\n";
@@ -104,7 +113,8 @@ int train_eval_command(const std::vector<std::string>& argv) {
   std::cout << "  policy: " << r.train.steps << " steps, final loss " << std::setprecision(3) << r.train.final_loss
             << ", weights " << r.weights_sha256.substr(0, 16) << "\n";
   for (std::size_t i = 0; i < r.tests.size(); ++i)
-    std::cout << "  test " << i << " (" << r.tests[i].scene.context << "): " << (r.tests[i].success ? "success" : "failure")
+    std::cout << "  test " << i << " (" << r.tests[i].scene.context
+              << "): " << (r.tests[i].success ? "success" : "failure")
               << (r.tests[i].success ? "" : " - " + r.tests[i].outcome) << "\n";
   std::cout << "  success " << std::setprecision(2) << r.success_rate << " -> " << out.string() << "\n";
   return 0;

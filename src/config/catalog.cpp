@@ -1,6 +1,5 @@
 #include "config/catalog.hpp"
 
-
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -56,6 +55,8 @@ PartSpec prism_part(std::vector<Eigen::Vector2d> points, double height, const Ya
 }
 
 // one entry of `parts:` may expand to several primitives (ring, tray, star)
+// A strict loader: each key read and checked where it appears, in the file's order, so every message names
+// its key; one block per part shape.
 std::vector<PartSpec> load_part(const YamlView& v) {
   static const std::vector<std::string> kinds = {"box", "cylinder", "sphere", "prism", "ring", "tray", "star"};
   std::vector<std::string> allowed = kinds;
@@ -271,8 +272,8 @@ Pose resting_pose(const Catalog& catalog, const Scene& scene, std::size_t i) {
 }
 
 const std::vector<std::string>& texture_patterns() {
-  static const std::vector<std::string> patterns = {"solid",  "wooden",    "granite", "tiles", "brick", "carpet",
-                                                    "tiger",  "rainbow",   "styrofoam", "plastic", "glass", "metal"};
+  static const std::vector<std::string> patterns = {"solid", "wooden",  "granite",   "tiles",   "brick", "carpet",
+                                                    "tiger", "rainbow", "styrofoam", "plastic", "glass", "metal"};
   return patterns;
 }
 
@@ -334,12 +335,14 @@ int lookup(const Map& index, const std::string& name, const char* what, const st
   const auto it = index.find(name);
   if (it != index.end()) return it->second;
   const std::string hint = closest_match(name, names);
-  throw UserError(std::string(what) + " '" + name + "' is not in the catalog" +
-                  did_you_mean(hint) + "; allowed: " + join_allowed(names));
+  throw UserError(std::string(what) + " '" + name + "' is not in the catalog" + did_you_mean(hint) +
+                  "; allowed: " + join_allowed(names));
 }
 }  // namespace
 
-int Catalog::type_index(const std::string& name) const { return lookup(type_index_, name, "object type", type_names()); }
+int Catalog::type_index(const std::string& name) const {
+  return lookup(type_index_, name, "object type", type_names());
+}
 int Catalog::texture_index(const std::string& name) const {
   return lookup(texture_index_, name, "texture", texture_names());
 }

@@ -17,16 +17,17 @@ namespace plga {
 struct PartSpec {
   enum class Kind { box, cylinder, sphere, prism };
   Kind kind = Kind::box;
-  Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< box: full extents; cylinder: (2r, 2r, h); sphere: (2r, 2r, 2r); m
-  std::vector<Eigen::Vector2d> polygon;            ///< prism: convex outline in the part frame, m
+  Eigen::Vector3d size =
+      Eigen::Vector3d::Zero();           ///< box: full extents; cylinder: (2r, 2r, h); sphere: (2r, 2r, 2r); m
+  std::vector<Eigen::Vector2d> polygon;  ///< prism: convex outline in the part frame, m
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();  ///< centre of the part in the body frame, m
-  double yaw = 0.0;                                ///< rotation of the part about z, rad
+  double yaw = 0.0;                                  ///< rotation of the part about z, rad
 };
 
 struct TypeSpec {
   std::string name;
-  double mass = 0.1;             ///< kg; 0 makes a fixture that never moves (sink, stove, bins)
-  double friction = 0.8;         ///< Coulomb coefficient, dimensionless
+  double mass = 0.1;      ///< kg; 0 makes a fixture that never moves (sink, stove, bins)
+  double friction = 0.8;  ///< Coulomb coefficient, dimensionless
   std::vector<PartSpec> parts;
   Eigen::Vector3d extent = Eigen::Vector3d::Zero();  ///< axis-aligned size of all parts at yaw 0, m
   bool is_fixture() const { return mass == 0.0; }
@@ -34,7 +35,7 @@ struct TypeSpec {
 
 struct TextureSpec {
   std::string name;
-  std::string pattern = "solid";  ///< solid, or a procedural pattern (wooden, granite, tiles, ...)
+  std::string pattern = "solid";                     ///< solid, or a procedural pattern (wooden, granite, tiles, ...)
   Eigen::Vector3d color = Eigen::Vector3d::Zero();   ///< base colour, linear 0..1 RGB
   Eigen::Vector3d color2 = Eigen::Vector3d::Zero();  ///< second colour of a pattern
 };

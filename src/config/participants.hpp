@@ -15,7 +15,7 @@ namespace plga {
 struct Participant {
   std::string name;
   std::filesystem::path file;
-  std::string about;  ///< who they are, one line, for people reading the files
+  std::string about;                                       ///< who they are, one line, for people reading the files
   std::map<std::string, ParticipantPreference> scenarios;  ///< by scenario name
 };
 

@@ -1,15 +1,24 @@
 #include "config/scenario.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <functional>
-#include <tuple>
 #include <numbers>
+#include <tuple>
 
 #include "config/yaml_reader.hpp"
 
 namespace plga {
+
+const char* name_of(PersonalDraw draw) {
+  switch (draw) {
+    case PersonalDraw::preferred: return "preferred";
+    case PersonalDraw::unpreferred: return "unpreferred";
+    case PersonalDraw::none: break;
+  }
+  return "";
+}
 
 const std::vector<std::string>& known_roles() {
   static const std::vector<std::string> roles = {"target", "goal", "other", "distractor", "held", "avoid"};
@@ -21,7 +30,6 @@ bool RelevantFeatures::matches(const std::string& type, const std::string& textu
   const bool texture_ok = all_textures || std::find(textures.begin(), textures.end(), texture) != textures.end();
   return type_ok && texture_ok;
 }
-
 
 std::vector<Feature> candidates(const ObjectRule& rule) {
   if (!rule.pairs.empty()) return rule.pairs;
@@ -130,6 +138,8 @@ FeatureSet load_pool(const YamlView& v, const Catalog& catalog) {
   return out;
 }
 
+// A strict loader: each key of a context read and checked where it appears (the object rules, the shift,
+// the placements), so every message names its key; split, the checks would drift from their keys.
 ContextSpec load_context(const YamlView& v, const Catalog& catalog, const Scenario& s, const FeatureSet& pool) {
   v.expect_keys({"context", "objects"});
   ContextSpec c;
@@ -143,12 +153,15 @@ ContextSpec load_context(const YamlView& v, const Catalog& catalog, const Scenar
     r.role = item["role"].as_choice(known_roles());
     const YamlView type = item["type"];
     if (type.is_scalar() && (type.as_string() == "preferred" || type.as_string() == "unpreferred")) {
-      if (!s.personal) type.fail("'" + type.as_string() + "' needs a personalised scenario (personal: true and a pool)");
-      if (item.get("texture")) item["texture"].fail("a " + type.as_string() + " object draws its texture from the pool; remove 'texture'");
-      r.personal = type.as_string();
+      if (!s.personal)
+        type.fail("'" + type.as_string() + "' needs a personalised scenario (personal: true and a pool)");
+      if (item.get("texture"))
+        item["texture"].fail("a " + type.as_string() + " object draws its texture from the pool; remove 'texture'");
+      r.personal = type.as_string() == "preferred" ? PersonalDraw::preferred : PersonalDraw::unpreferred;
       for (const auto& f : pool) {  // for the overlap check; the pairs come with the participant
         if (std::find(r.types.begin(), r.types.end(), f.type) == r.types.end()) r.types.push_back(f.type);
-        if (std::find(r.textures.begin(), r.textures.end(), f.texture) == r.textures.end()) r.textures.push_back(f.texture);
+        if (std::find(r.textures.begin(), r.textures.end(), f.texture) == r.textures.end())
+          r.textures.push_back(f.texture);
       }
     } else {
       r.types = names_in(type, catalog, true);
@@ -195,7 +208,8 @@ ContextSpec load_context(const YamlView& v, const Catalog& catalog, const Scenar
         const int here = static_cast<int>(c.objects.size()) + 1;
         if (ab.size() != 2 || ab[0] != std::floor(ab[0]) || ab[1] != std::floor(ab[1]) || ab[0] < 1 || ab[1] < 1 ||
             ab[0] >= here || ab[1] >= here || ab[0] == ab[1])
-          ends.fail("expected two different numbers of objects listed before this one (1.." + std::to_string(here - 1) + ")");
+          ends.fail("expected two different numbers of objects listed before this one (1.." + std::to_string(here - 1) +
+                    ")");
         ObjectRule::Between between;
         between.from = static_cast<int>(ab[0]);
         between.to = static_cast<int>(ab[1]);
@@ -243,18 +257,18 @@ ContextSpec load_context(const YamlView& v, const Catalog& catalog, const Scenar
   for (std::size_t a = 0; a < c.objects.size(); ++a)
     for (std::size_t b = a + 1; b < c.objects.size(); ++b)
       if (!c.objects[a].free() && !c.objects[b].free())
-      for (int sa : c.objects[a].slots)
-        if (!(b == a + 1 && c.objects[b].on_previous))  // an object and what it stands on share a slot
-        for (int sb : c.objects[b].slots) {
-          if (sa == sb) continue;
-          const double gap = (loc[sa - 1] - loc[sb - 1]).norm();
-          const double need = max_radius(c.objects[a]) + max_radius(c.objects[b]) +
-                              2.0 * std::sqrt(2.0) * s.position_jitter;
-          if (gap < need)
-            v.fail("context '" + c.name + "': the " + c.objects[a].role + " and the " + c.objects[b].role +
-                   " may overlap at slots " + std::to_string(sa) + " and " + std::to_string(sb) + " (" +
-                   std::to_string(gap) + " m apart, " + std::to_string(need) + " m needed)");
-        }
+        for (int sa : c.objects[a].slots)
+          if (!(b == a + 1 && c.objects[b].on_previous))  // an object and what it stands on share a slot
+            for (int sb : c.objects[b].slots) {
+              if (sa == sb) continue;
+              const double gap = (loc[sa - 1] - loc[sb - 1]).norm();
+              const double need =
+                  max_radius(c.objects[a]) + max_radius(c.objects[b]) + 2.0 * std::sqrt(2.0) * s.position_jitter;
+              if (gap < need)
+                v.fail("context '" + c.name + "': the " + c.objects[a].role + " and the " + c.objects[b].role +
+                       " may overlap at slots " + std::to_string(sa) + " and " + std::to_string(sb) + " (" +
+                       std::to_string(gap) + " m apart, " + std::to_string(need) + " m needed)");
+            }
   return c;
 }
 
@@ -340,7 +354,6 @@ void apply_tunables(Scenario& s, const YamlView& root) {
       s.success_set["straight_deviation"] = r->where();
     }
   }
-
 }
 
 }  // namespace
@@ -366,13 +379,15 @@ Scenario Scenario::load(const std::filesystem::path& file, const Catalog& catalo
   if (auto personal = root.get("personal")) s.personal = personal->as_bool();
   if (s.personal) {
     // the ground truth is each participant's own (assets/participants/)
-    if (root.get("relevant")) root["relevant"].fail("a personalised scenario takes 'relevant' from each participant; remove it");
+    if (root.get("relevant"))
+      root["relevant"].fail("a personalised scenario takes 'relevant' from each participant; remove it");
     s.pool = load_pool(root["pool"], catalog);
     s.test_pool = root.get("test_pool") ? load_pool(root["test_pool"], catalog) : s.pool;
     s.language_relevant = load_relevant(root["language_relevant"], catalog);
   } else {
     for (const char* key : {"pool", "test_pool"})
-      if (root.get(key)) root[key].fail(std::string("'") + key + "' belongs to personalised scenarios (personal: true)");
+      if (root.get(key))
+        root[key].fail(std::string("'") + key + "' belongs to personalised scenarios (personal: true)");
     s.relevant = load_relevant(root["relevant"], catalog);
     if (auto lang = root.get("language_relevant")) {
       s.language_relevant = load_relevant(*lang, catalog);
@@ -398,8 +413,9 @@ Scenario Scenario::load(const std::filesystem::path& file, const Catalog& catalo
     return std::any_of(s.train.begin(), s.train.end(), [&](const ContextSpec& c) { return same_objects(t, c); });
   });
   if (shown)
-    root["test"].fail("the test distribution equals the training distribution: every test context repeats a "
-                      "training context; give the test features or places training never showed");
+    root["test"].fail(
+        "the test distribution equals the training distribution: every test context repeats a "
+        "training context; give the test features or places training never showed");
   return s;
 }
 
@@ -412,15 +428,17 @@ Scenario Scenario::for_participant(const std::string& who, const ParticipantPref
   for (auto* split : {&s.train, &s.test}) {
     const bool is_test = split == &s.test;
     std::vector<Feature> preferred, unpreferred;
-    for (const auto& f : is_test ? test_pool : pool) (theirs.choice.matches(f.type, f.texture) ? preferred : unpreferred).push_back(f);
+    for (const auto& f : is_test ? test_pool : pool)
+      (theirs.choice.matches(f.type, f.texture) ? preferred : unpreferred).push_back(f);
     for (auto& context : *split)
       for (auto& rule : context.objects) {
-        if (rule.personal.empty()) continue;
-        rule.pairs = rule.personal == "preferred" ? preferred : unpreferred;
+        if (rule.personal == PersonalDraw::none) continue;
+        rule.pairs = rule.personal == PersonalDraw::preferred ? preferred : unpreferred;
         if (rule.pairs.empty())
-          throw UserError(theirs.where + ": participant '" + who + "' leaves no " + rule.personal + " object in the " +
-                          (is_test ? "test_pool" : "pool") + " of " + file.string() + " (context '" + context.name + "', " +
-                          rule.where + "); their choice must match some of the pool and not all of it");
+          throw UserError(theirs.where + ": participant '" + who + "' leaves no " + name_of(rule.personal) +
+                          " object in the " + (is_test ? "test_pool" : "pool") + " of " + file.string() +
+                          " (context '" + context.name + "', " + rule.where +
+                          "); their choice must match some of the pool and not all of it");
       }
   }
   return s;
@@ -434,8 +452,8 @@ const ContextSpec& Scenario::context(const std::string& wanted) const {
       names.push_back(c.name);
     }
   const std::string hint = closest_match(wanted, names);
-  throw UserError("scenario '" + file.string() + "' has no context '" + wanted + "'" +
-                  did_you_mean(hint) + "; contexts: " + join_allowed(names));
+  throw UserError("scenario '" + file.string() + "' has no context '" + wanted + "'" + did_you_mean(hint) +
+                  "; contexts: " + join_allowed(names));
 }
 
 nlohmann::json to_json(const Scenario& s) {
@@ -451,11 +469,11 @@ nlohmann::json to_json(const Scenario& s) {
                              {"along", {o.between->along_min, o.between->along_max}},
                              {"across", {o.between->across_min, o.between->across_max}}};
         if (o.on_previous) rule["on"] = "previous";
-        if (o.personal.empty()) {
+        if (o.personal == PersonalDraw::none) {
           rule["type"] = o.types;
           rule["texture"] = o.textures;
         } else {
-          rule["type"] = o.personal;
+          rule["type"] = name_of(o.personal);
           for (const auto& f : o.pairs) rule["pairs"].push_back({f.type, f.texture});
         }
         objects.push_back(rule);
@@ -480,7 +498,8 @@ nlohmann::json to_json(const Scenario& s) {
       {"test", contexts(s.test)},
       {"counts", {{"demos_per_context", s.demos_per_context}, {"test_states", s.test_states}}},
       {"jitter", {{"position", s.position_jitter}, {"yaw_deg", s.yaw_jitter * 180.0 / std::numbers::pi}}},
-      {"success", {{"radius", s.success_radius}, {"path_ratio", s.path_ratio}, {"straight_deviation", s.straight_deviation}}},
+      {"success",
+       {{"radius", s.success_radius}, {"path_ratio", s.path_ratio}, {"straight_deviation", s.straight_deviation}}},
       {"settings", to_json(s.settings)}};
   if (s.personal) {
     out["personal"] = true;

@@ -18,19 +18,25 @@ namespace plga {
 
 class YamlView;
 
+/// A personalised rule's draw: from the pool's pairs that match the participant's choice (`type: preferred`:
+/// the thing they want, or for a role `avoid` the thing they avoid) or from the others (`type: unpreferred`).
+enum class PersonalDraw { none, preferred, unpreferred };
+/// "", "preferred", "unpreferred": the words of the scenario files.
+const char* name_of(PersonalDraw draw);
+
 /// How one object of a context is drawn: a type, a texture and a slot, each uniformly from its list.
 /// In a personalised scenario a rule may instead say `type: preferred` or `type: unpreferred`: the
-/// (type, texture) pair is then drawn from the scenario's pool, split by the participant's preference.
+/// (type, texture) pair is then drawn from the scenario's pool, split by the participant's choice.
 struct ObjectRule {
-  std::string role;                   ///< see known_roles(); what each means is the family's business
-  std::vector<std::string> types;     ///< at least one, all in the catalog
-  std::vector<std::string> textures;  ///< at least one, all in the catalog
-  std::string personal;               ///< "", "preferred" or "unpreferred" (resolved by for_participant)
-  std::vector<Feature> pairs;         ///< when not empty, drawn instead of types x textures
-  std::vector<int> slots;             ///< allowed discrete locations, 1-based
-  int count = 1;                      ///< bodies drawn around the slot (a few grains of dust)
-  bool on_previous = false;           ///< stands on the object of the rule before it (no slot of its own)
-  double body_radius = 0.0;           ///< m, footprint radius of the largest type: the cluster spacing
+  std::string role;                            ///< see known_roles(); what each means is the family's business
+  std::vector<std::string> types;              ///< at least one, all in the catalog
+  std::vector<std::string> textures;           ///< at least one, all in the catalog
+  PersonalDraw personal = PersonalDraw::none;  ///< resolved into `pairs` by for_participant
+  std::vector<Feature> pairs;                  ///< when not empty, drawn instead of types x textures
+  std::vector<int> slots;                      ///< allowed discrete locations, 1-based
+  int count = 1;                               ///< bodies drawn around the slot (a few grains of dust)
+  bool on_previous = false;                    ///< stands on the object of the rule before it (no slot of its own)
+  double body_radius = 0.0;                    ///< m, footprint radius of the largest type: the cluster spacing
   /// Free placement instead of a slot (slots stays empty): uniformly in a rectangle of the table, m.
   struct Area {
     double x_min = 0, x_max = 0, y_min = 0, y_max = 0;
@@ -44,7 +50,7 @@ struct ObjectRule {
   };
   std::optional<Between> between;
   bool free() const { return area.has_value() || between.has_value(); }
-  std::string where;                  ///< file:line:col of the rule, for later messages
+  std::string where;  ///< file:line:col of the rule, for later messages
 };
 
 struct ContextSpec {
@@ -80,23 +86,24 @@ struct ParticipantPreference {
 struct Scenario {
   std::filesystem::path file;
   std::string name;
-  std::string family;      ///< a family of envs/registry (checked there, at family_where)
+  std::string family;  ///< a family of envs/registry (checked there, at family_where)
   std::string family_where;
-  std::string command;     ///< what the user says
-  std::string preference;  ///< the hidden preference, in words (ground truth, never shown to methods)
-  std::string shift;       ///< what the test shifts and why pixels cannot bridge it (docs/scenarios.md)
+  std::string command;                 ///< what the user says
+  std::string preference;              ///< the hidden preference, in words (ground truth, never shown to methods)
+  std::string shift;                   ///< what the test shifts and why pixels cannot bridge it (docs/scenarios.md)
   RelevantFeatures relevant;           ///< ground truth given the hidden preference (PLGA's target)
   RelevantFeatures language_relevant;  ///< ground truth from the command alone (LGA's target); default:
                                        ///< the relevant types in every texture
-  std::vector<ContextSpec> train;  ///< demonstration contexts
-  std::vector<ContextSpec> test;   ///< the test distribution
+  std::vector<ContextSpec> train;      ///< demonstration contexts
+  std::vector<ContextSpec> test;       ///< the test distribution
   int demos_per_context = 10;
   int test_states = 5;
-  double position_jitter = 0.015;  ///< m, uniform in [-j, j] on x and y around a slot
+  double position_jitter = 0.015;          ///< m, uniform in [-j, j] on x and y around a slot
   double yaw_jitter = 0.5235987755982988;  ///< rad (30 degrees), uniform in [-j, j]
-  double success_radius = 0.10;    ///< m, VIMA-Bench's pick/place tolerance
-  double path_ratio = 1.25;        ///< sweep: longest allowed path over the shortest one that respects the preference
-  double straight_deviation = 0.05;  ///< sweep, m: how far a path may stray from the straight way when nothing avoided is on it
+  double success_radius = 0.10;            ///< m, VIMA-Bench's pick/place tolerance
+  double path_ratio = 1.25;  ///< sweep: longest allowed path over the shortest one that respects the preference
+  double straight_deviation =
+      0.05;  ///< sweep, m: how far a path may stray from the straight way when nothing avoided is on it
   /// success fields the file or an override set, with where: a family refuses the ones it has no use for
   std::map<std::string, std::string> success_set;
   Settings settings;

@@ -77,8 +77,8 @@ struct Loader {
     auto v = block.get(key);
     if (!v) return;
     auto check = [&](double x, const YamlView& at) {
-      if (x < lo || x > hi) at.fail("value " + std::to_string(x) + " is outside [" + std::to_string(lo) + ", " +
-                                    std::to_string(hi) + "]");
+      if (x < lo || x > hi)
+        at.fail("value " + std::to_string(x) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
     };
     if constexpr (std::is_same_v<T, Eigen::Vector3d>) {
       const auto xs = v->as_doubles(3);

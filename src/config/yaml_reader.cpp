@@ -18,7 +18,8 @@ YamlView YamlView::load_string(const std::string& text, const std::string& name)
   if (const std::size_t bad = first_invalid_utf8(text); bad != std::string::npos) {
     char byte[8];
     std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[bad]));
-    throw UserError(name + ":" + line_column(text, bad) + ": byte " + byte + " is not UTF-8; YAML files must be UTF-8 text");
+    throw UserError(name + ":" + line_column(text, bad) + ": byte " + byte +
+                    " is not UTF-8; YAML files must be UTF-8 text");
   }
   try {
     YAML::Node root = YAML::Load(text);
@@ -107,7 +108,8 @@ std::vector<YamlView> YamlView::items() const {
 
 std::vector<std::pair<std::string, YamlView>> YamlView::entries() const {
   std::vector<std::pair<std::string, YamlView>> out;
-  for (const auto& [key, key_node] : unique_entries()) out.emplace_back(key, YamlView(node_[key], file_, child_path(key)));
+  for (const auto& [key, key_node] : unique_entries())
+    out.emplace_back(key, YamlView(node_[key], file_, child_path(key)));
   return out;
 }
 
@@ -118,14 +120,17 @@ std::string YamlView::as_string() const {
 
 bool YamlView::is_name(const std::string& name) {
   return !name.empty() && name.size() <= kMaxNameLength && std::isalnum(static_cast<unsigned char>(name[0])) &&
-         std::all_of(name.begin(), name.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_'; });
+         std::all_of(name.begin(), name.end(),
+                     [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_'; });
 }
 
 std::string YamlView::as_name() const {
   const std::string name = as_string();
   if (!is_name(name))
-    fail("'" + (name.size() > kMaxNameLength ? name.substr(0, kMaxNameLength) + "..." : name) + "' is no name: it names files, "
-         "so it must be 1 to " + std::to_string(kMaxNameLength) + " letters, digits, '-' or '_', starting with a letter or digit");
+    fail("'" + (name.size() > kMaxNameLength ? name.substr(0, kMaxNameLength) + "..." : name) +
+         "' is no name: it names files, "
+         "so it must be 1 to " +
+         std::to_string(kMaxNameLength) + " letters, digits, '-' or '_', starting with a letter or digit");
   return name;
 }
 
@@ -178,8 +183,7 @@ std::string YamlView::as_choice(const std::vector<std::string>& allowed) const {
   const std::string value = as_string();
   if (std::find(allowed.begin(), allowed.end(), value) != allowed.end()) return value;
   const std::string hint = closest_match(value, allowed);
-  fail("'" + value + "' is not allowed" + did_you_mean(hint) +
-       "; allowed: " + join_allowed(allowed));
+  fail("'" + value + "' is not allowed" + did_you_mean(hint) + "; allowed: " + join_allowed(allowed));
 }
 
 }  // namespace plga

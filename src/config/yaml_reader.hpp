@@ -31,7 +31,6 @@ class YamlView {
   /// A UserError "file:line:col: field 'path': message".
   [[noreturn]] void fail(const std::string& message) const;
 
-  bool is_map() const { return node_.IsMap(); }
   bool is_sequence() const { return node_.IsSequence(); }
   bool is_scalar() const { return node_.IsScalar(); }
   bool has(const std::string& key) const;
@@ -45,7 +44,7 @@ class YamlView {
 
   YamlView operator[](const std::string& key) const;  ///< required key
   std::optional<YamlView> get(const std::string& key) const;
-  std::vector<YamlView> items() const;  ///< elements of a sequence
+  std::vector<YamlView> items() const;                            ///< elements of a sequence
   std::vector<std::pair<std::string, YamlView>> entries() const;  ///< key/value pairs of a map, in file order
 
   std::string as_string() const;

@@ -43,7 +43,7 @@ std::string join_allowed(const std::vector<std::string>& allowed, std::size_t ma
 
 }  // namespace plga
 
-#define PLGA_CHECK(cond, message)                                        \
-  do {                                                                   \
+#define PLGA_CHECK(cond, message)                                          \
+  do {                                                                     \
     if (!(cond)) ::plga::fail_check(#cond, (message), __FILE__, __LINE__); \
   } while (false)

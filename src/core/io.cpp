@@ -1,12 +1,13 @@
 #include "core/io.hpp"
 
+#include <dlfcn.h>
+#include <signal.h>
+#include <unistd.h>
 #include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <signal.h>
-#include <unistd.h>
 
 #include "core/error.hpp"
 #include "core/hash.hpp"
@@ -18,7 +19,8 @@ namespace fs = std::filesystem;
 std::size_t remove_stale_temporaries(const fs::path& dir) {
   std::size_t removed = 0;
   std::error_code ec;
-  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec)) {
     if (!it->is_regular_file(ec)) continue;
     const std::string name = it->path().filename().string();
     const auto at = name.rfind(".tmp");
@@ -70,15 +72,18 @@ std::string read_text_file(const fs::path& path, std::string_view what, std::uin
   const fs::file_status status = fs::status(path, ec);
   if (ec || !fs::exists(status)) throw UserError(name + " cannot be read: " + (ec ? ec.message() : "no such file"));
   if (fs::is_directory(status)) throw UserError(name + " is a directory; give a file");
-  if (!fs::is_regular_file(status)) throw UserError(name + " is not a regular file (a device, FIFO or socket); give a file");
+  if (!fs::is_regular_file(status))
+    throw UserError(name + " is not a regular file (a device, FIFO or socket); give a file");
   const std::uintmax_t size = fs::file_size(path, ec);
   if (!ec && size > max_bytes)
-    throw UserError(name + " is " + std::to_string(size) + " bytes; at most " + std::to_string(max_bytes) + " are allowed");
+    throw UserError(name + " is " + std::to_string(size) + " bytes; at most " + std::to_string(max_bytes) +
+                    " are allowed");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw UserError(name + " cannot be read: " + std::strerror(errno));
   std::string bytes(static_cast<std::size_t>(ec ? 0 : size), '\0');
   in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (in.bad() || static_cast<std::uintmax_t>(in.gcount()) != bytes.size()) throw UserError(name + " could not be read whole");
+  if (in.bad() || static_cast<std::uintmax_t>(in.gcount()) != bytes.size())
+    throw UserError(name + " could not be read whole");
   if (in.peek() != std::char_traits<char>::eof()) throw UserError(name + " changed while it was read");
   return bytes;
 }
@@ -132,9 +137,54 @@ nlohmann::json build_info() {
 
 std::string file_sha256(const fs::path& path) { return sha256_hex(read_text_file(path, "file")); }
 
-fs::path assets_dir() {
-  if (const char* env = std::getenv("PLGA_ASSETS"); env && *env) return env;
-  return fs::path(PLGA_SOURCE_DIR) / "assets";
+namespace {
+// The directory of the binary or shared object this code was linked into (the CLI, a test, the Python module).
+fs::path code_dir() {
+  Dl_info info{};
+  if (::dladdr(reinterpret_cast<const void*>(&code_dir), &info) == 0 || !info.dli_fname) return {};
+  // a shared object's path is absolute; for the executable itself glibc gives argv[0], which may be a bare
+  // name found on PATH or relative to a directory left since: the kernel's link is the truth there
+  const fs::path named = info.dli_fname;
+  std::error_code ec;
+  const fs::path file = fs::canonical(named.is_absolute() ? named : fs::path("/proc/self/exe"), ec);
+  return ec ? fs::path() : file.parent_path();
 }
+
+bool holds_share(const fs::path& dir) {
+  std::error_code ec;
+  return fs::is_regular_file(dir / "assets" / "catalog.yaml", ec);
+}
+}  // namespace
+
+fs::path share_dir() {
+  static const fs::path found = [] {
+    // <prefix>/bin/plga-bench, <prefix>/lib/python3/dist-packages/plga_bench/_core.so and the build tree's
+    // binaries (beside build/share) are at most five levels below <prefix>/share
+    fs::path dir = code_dir();
+    for (int up = 0; up <= 5 && !dir.empty(); ++up, dir = dir.parent_path()) {
+      if (holds_share(dir / "share" / "plga-bench")) return dir / "share" / "plga-bench";
+      if (dir == dir.parent_path()) break;
+    }
+    // a program that links the installed libraries lives anywhere: the installed share directory
+    if (holds_share(PLGA_INSTALL_DATADIR)) return fs::path(PLGA_INSTALL_DATADIR);
+    return fs::path();
+  }();
+  if (found.empty())
+    throw UserError("plga-bench's data files (share/plga-bench/assets/catalog.yaml) are neither beside this binary (" +
+                    code_dir().string() + " or a directory above it) nor in " + PLGA_INSTALL_DATADIR +
+                    ": set PLGA_ASSETS, PLGA_SCENARIOS and PLGA_DATA");
+  return found;
+}
+
+namespace {
+fs::path from_env_or_share(const char* variable, const char* name) {
+  if (const char* env = std::getenv(variable); env && *env) return env;
+  return share_dir() / name;
+}
+}  // namespace
+
+fs::path assets_dir() { return from_env_or_share("PLGA_ASSETS", "assets"); }
+fs::path scenarios_dir() { return from_env_or_share("PLGA_SCENARIOS", "scenarios"); }
+fs::path data_dir() { return from_env_or_share("PLGA_DATA", "data"); }
 
 }  // namespace plga

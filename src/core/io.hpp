@@ -40,13 +40,20 @@ std::size_t first_invalid_utf8(std::string_view text);
 /// 1-based line and column of byte `offset` in `text`, as "L:C".
 std::string line_column(std::string_view text, std::size_t offset);
 
-/// Build facts recorded with every output: git revision, build type, source directory.
+/// Build facts recorded with every output: git revision, build type, version.
 nlohmann::json build_info();
 
 /// SHA-256 of a file's bytes: identifies the exact assets an output was made with.
 std::string file_sha256(const std::filesystem::path& path);
 
-/// Where assets/ lives: $PLGA_ASSETS if set, else the source tree's assets/.
+/// The directory that holds assets/, scenarios/, bench/ and data/: share/plga-bench beside the running binary
+/// (installed: <prefix>/share/plga-bench; the build tree: build/share/plga-bench, links into the sources), else
+/// the installed one. Throws a UserError naming where it looked.
+std::filesystem::path share_dir();
+
+/// $PLGA_ASSETS, $PLGA_SCENARIOS, $PLGA_DATA when set, else that directory under share_dir().
 std::filesystem::path assets_dir();
+std::filesystem::path scenarios_dir();
+std::filesystem::path data_dir();
 
 }  // namespace plga

@@ -9,7 +9,7 @@ namespace plga {
 
 /// A position and an orientation in the world frame.
 struct Pose {
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();        ///< m
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< m
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
 };
 

@@ -11,8 +11,8 @@
 #include "envs/registry.hpp"
 #include "harness/external.hpp"
 #include "lm/embeddings.hpp"
-#include "lm/wordnet.hpp"
 #include "lm/openai.hpp"
+#include "lm/wordnet.hpp"
 
 namespace plga::harness {
 namespace fs = std::filesystem;
@@ -36,7 +36,8 @@ std::uint64_t parse_u64(const std::string& text, const std::string& what) {
 }
 
 std::vector<std::uint64_t> checked_seeds(std::vector<std::uint64_t> seeds, const std::string& what) {
-  if (seeds.empty()) throw UserError(what + ": the seed list is empty; give at least one seed (e.g. 3 for seeds 0, 1, 2)");
+  if (seeds.empty())
+    throw UserError(what + ": the seed list is empty; give at least one seed (e.g. 3 for seeds 0, 1, 2)");
   std::set<std::uint64_t> seen;
   for (auto s : seeds)
     if (!seen.insert(s).second) throw UserError(what + ": seed " + std::to_string(s) + " is listed twice");
@@ -64,7 +65,8 @@ lm::BackendSpec load_lm(const YamlView& v) {
   v.expect_keys({"backend", "model", "base_url", "api_key_env", "timeout", "retries", "cache", "cache_mode"});
   lm::BackendSpec spec;
   spec.backend = v["backend"].as_choice(lm::known_backends());
-  for (auto [key, field] : {std::pair{"model", &spec.model}, {"base_url", &spec.base_url}, {"api_key_env", &spec.api_key_env}})
+  for (auto [key, field] :
+       {std::pair{"model", &spec.model}, {"base_url", &spec.base_url}, {"api_key_env", &spec.api_key_env}})
     if (auto x = v.get(key)) {
       if (spec.backend != "openai") x->fail("belongs to the openai backend, not '" + spec.backend + "'");
       *field = x->as_string();
@@ -76,9 +78,11 @@ lm::BackendSpec load_lm(const YamlView& v) {
   }
   if (auto x = v.get("retries")) {
     spec.retries = x->as_int();
-    if (*spec.retries < 0 || *spec.retries > lm::kMaxRetries) x->fail("must be in 0.." + std::to_string(lm::kMaxRetries));
+    if (*spec.retries < 0 || *spec.retries > lm::kMaxRetries)
+      x->fail("must be in 0.." + std::to_string(lm::kMaxRetries));
   }
-  if (auto x = v.get("cache")) spec.cache = (fs::path(v.file()).parent_path() / x->as_string()).lexically_normal().string();
+  if (auto x = v.get("cache"))
+    spec.cache = (fs::path(v.file()).parent_path() / x->as_string()).lexically_normal().string();
   if (auto x = v.get("cache_mode")) {
     if (spec.cache.empty()) x->fail("needs 'cache' (a response cache file or directory)");
     spec.cache_mode = lm::parse_cache_mode(x->as_choice({"read_write", "replay", "off"}));
@@ -121,9 +125,11 @@ fs::path scenario_path(const YamlView& v, const fs::path& base, const fs::path& 
     for (const auto& e : fs::directory_iterator(scenario_dir))
       if (e.path().extension() == ".yaml") known.push_back(e.path().stem().string());
   std::sort(known.begin(), known.end());
-  v.fail("scenario '" + text + "' is not known (no file " + path.string() + ")" + did_you_mean(closest_match(text, known)) +
-         "; allowed: " + (known.empty() ? "none (scenario_dir " + scenario_dir.string() + " holds no .yaml file)" : join_allowed(known)) +
-         ", or a path ending in .yaml");
+  v.fail(
+      "scenario '" + text + "' is not known (no file " + path.string() + ")" +
+      did_you_mean(closest_match(text, known)) + "; allowed: " +
+      (known.empty() ? "none (scenario_dir " + scenario_dir.string() + " holds no .yaml file)" : join_allowed(known)) +
+      ", or a path ending in .yaml");
 }
 
 // `external: {NAME: {answers: DIR, description: TEXT}}`; DIR relative to the experiment file
@@ -132,15 +138,20 @@ std::vector<ExternalMethod> load_external(const YamlView& v) {
   for (const auto& [name, block] : v.entries()) {
     const auto& built_in = abstraction::method_names();
     // a file name as every name here, in lower case as the built-in methods' (and plga_bench's rule)
-    const bool valid = YamlView::is_name(name) && std::none_of(name.begin(), name.end(), [](char c) { return c >= 'A' && c <= 'Z'; });
-    if (!valid) block.fail("external method '" + name + "': a name is 1..64 of a-z, 0-9, '-' and '_', starting with a letter or digit");
+    const bool valid =
+        YamlView::is_name(name) && std::none_of(name.begin(), name.end(), [](char c) { return c >= 'A' && c <= 'Z'; });
+    if (!valid)
+      block.fail("external method '" + name +
+                 "': a name is 1..64 of a-z, 0-9, '-' and '_', starting with a letter or digit");
     if (std::find(built_in.begin(), built_in.end(), name) != built_in.end())
-      block.fail("external method '" + name + "' has a built-in method's name; allowed: any other name (built-in: " + join_allowed(built_in) + ")");
+      block.fail("external method '" + name +
+                 "' has a built-in method's name; allowed: any other name (built-in: " + join_allowed(built_in) + ")");
     block.expect_keys({"answers", "description"});
     ExternalMethod m;
     m.name = name;
     m.given = block["answers"].as_string();
-    if (m.given.empty()) block["answers"].fail("expected a directory of answers files, relative to the experiment file");
+    if (m.given.empty())
+      block["answers"].fail("expected a directory of answers files, relative to the experiment file");
     m.answers = (fs::path(v.file()).parent_path() / m.given).lexically_normal();
     if (auto d = block.get("description")) {
       m.description = d->as_string();
@@ -164,7 +175,8 @@ std::vector<std::uint64_t> parse_seeds(const std::string& text, const std::strin
   std::vector<std::uint64_t> seeds;
   if (const auto dash = text.find('-'); dash != std::string::npos) {
     const auto lo = parse_u64(text.substr(0, dash), what), hi = parse_u64(text.substr(dash + 1), what);
-    if (hi < lo || hi - lo >= 10000) throw UserError(what + ": range '" + text + "' must be LOW-HIGH with at most 10000 seeds");
+    if (hi < lo || hi - lo >= 10000)
+      throw UserError(what + ": range '" + text + "' must be LOW-HIGH with at most 10000 seeds");
     for (std::uint64_t k = 0; k <= hi - lo; ++k) seeds.push_back(lo + k);
   } else if (text.find(',') != std::string::npos) {
     std::size_t start = 0;
@@ -181,6 +193,9 @@ std::vector<std::uint64_t> parse_seeds(const std::string& text, const std::strin
   return checked_seeds(seeds, what);
 }
 
+// A strict loader: every key of the experiment file in order, then the runs expanded and cross-checked
+// (scenarios, methods, participants, overrides) before any work; one function so the order of the
+// checks, which decides which message a bad file gets, is in one place.
 Experiment load_experiment(const fs::path& file, const ExperimentOverrides& overrides) {
   const YamlView root = YamlView::load_file(file);
   root.expect_keys({"name", "description", "scenario_dir", "lm", "human", "workers", "item_timeout", "seeds", "train",
@@ -215,7 +230,17 @@ Experiment load_experiment(const fs::path& file, const ExperimentOverrides& over
   if (x.human == "tty" && x.workers != 1)
     root["human"].fail("a person at the terminal answers one item at a time: set workers: 1 (or --workers 1)");
 
-  const fs::path scenario_dir = root.get("scenario_dir") ? base / root["scenario_dir"].as_string() : base / ".." / "scenarios";
+  // without scenario_dir: the scenarios beside bench/ (the source tree, share/plga-bench), else the installed ones
+  // (an experiment file of one's own, anywhere)
+  fs::path scenario_dir = base / ".." / "scenarios";
+  if (auto v = root.get("scenario_dir"))
+    scenario_dir = base / v->as_string();
+  else if (std::error_code ec; !fs::is_directory(scenario_dir, ec)) {
+    try {
+      scenario_dir = scenarios_dir();
+    } catch (const UserError&) {  // no installed ones either: a scenario named by its path still loads
+    }
+  }
   std::map<std::string, YamlView> scenario_overrides;
   if (auto v = root.get("overrides"))
     for (const auto& [name, block] : v->entries()) scenario_overrides.emplace(name, block);
@@ -237,7 +262,8 @@ Experiment load_experiment(const fs::path& file, const ExperimentOverrides& over
     }
     if (methods.empty()) method_list.fail("expected at least one method; allowed: " + join_allowed(method_names));
     const YamlView scenario_list = run["scenarios"];
-    const auto scenario_items = scenario_list.is_sequence() ? scenario_list.items() : std::vector<YamlView>{scenario_list};
+    const auto scenario_items =
+        scenario_list.is_sequence() ? scenario_list.items() : std::vector<YamlView>{scenario_list};
     if (scenario_items.empty()) scenario_list.fail("expected at least one scenario");
     for (const YamlView& entry : scenario_items) {
       const fs::path path = scenario_path(entry, base, scenario_dir);
@@ -256,7 +282,8 @@ Experiment load_experiment(const fs::path& file, const ExperimentOverrides& over
           if (methods[i] == methods[j]) method_list.fail("method '" + methods[i] + "' is listed twice");
       if (auto p = run.get("participants")) {
         if (!r.scenario.personal)
-          p->fail("scenario '" + r.scenario.name + "' is generic; participants belong to personalised scenarios (give them a run of their own)");
+          p->fail("scenario '" + r.scenario.name +
+                  "' is generic; participants belong to personalised scenarios (give them a run of their own)");
         const auto names = participant_names();
         if (p->is_scalar() && p->as_string() == "all") {
           r.participants = names;
@@ -284,11 +311,13 @@ Experiment load_experiment(const fs::path& file, const ExperimentOverrides& over
   for (const auto& [name, block] : scenario_overrides)
     if (!used_overrides.count(name)) block.fail("overrides scenario '" + name + "', which no run uses");
   for (const auto& m : x.external)
-    if (!used_external.count(m.name)) root["external"][m.name].fail("external method '" + m.name + "' is in no run's methods");
+    if (!used_external.count(m.name))
+      root["external"][m.name].fail("external method '" + m.name + "' is in no run's methods");
   if (x.items().empty()) root.fail("the experiment has no work items");
   // names hold no '.', and scenarios, participants, methods and seeds are each unique: so are the IDs
   std::set<std::string> ids;
-  for (const auto& item : x.items()) PLGA_CHECK(ids.insert(item.id()).second, "item ID " + item.id() + " is made twice");
+  for (const auto& item : x.items())
+    PLGA_CHECK(ids.insert(item.id()).second, "item ID " + item.id() + " is made twice");
   return x;
 }
 
@@ -302,6 +331,7 @@ std::vector<WorkItem> Experiment::items() const {
           WorkItem w;
           w.index = out.size();
           w.scenario = r.scenario.name;
+          w.family = r.scenario.family;
           w.participant = p;
           w.method = m;
           w.built_in = external_method(m) ? std::nullopt : std::optional(abstraction::parse_method(m));
@@ -327,7 +357,8 @@ fs::path Experiment::answers_file(const WorkItem& item) const {
 Scenario Experiment::scenario_for(const WorkItem& item) const {
   for (const ScenarioRun& r : runs)
     if (r.scenario.name == item.scenario)
-      return item.participant.empty() ? r.scenario : for_participant(r.scenario, Participants::standard(), item.participant);
+      return item.participant.empty() ? r.scenario
+                                      : for_participant(r.scenario, Participants::standard(), item.participant);
   throw InternalError("work item " + item.id() + " names a scenario the experiment does not have");
 }
 
@@ -350,12 +381,15 @@ nlohmann::json Experiment::item_config(const WorkItem& item) const {
   // the files answers come from; the cache, timeouts and retries change how, never what
   nlohmann::json assets = {{"catalog", file_sha256(Catalog::standard().file())},
                            {"prompts", file_sha256(assets_dir() / "prompts" / "plga.yaml")}};
-  if (!item.participant.empty()) assets["participant"] = file_sha256(Participants::standard().get(item.participant).file);
-  nlohmann::json model = {{"backend", lm.backend}, {"model", lm.model}, {"base_url", lm::url_without_credentials(lm.base_url)}};
+  if (!item.participant.empty())
+    assets["participant"] = file_sha256(Participants::standard().get(item.participant).file);
+  nlohmann::json model = {
+      {"backend", lm.backend}, {"model", lm.model}, {"base_url", lm::url_without_credentials(lm.base_url)}};
   if (lm.backend == "offline") {
     // the offline model's knowledge: answers from another lexicon are other answers
     if (fs::exists(lm::Embeddings::standard_path().string() + ".sha256"))
-      model["vectors_sha256"] = read_text_file(lm::Embeddings::standard_path().string() + ".sha256", "vector checksum", 4096);
+      model["vectors_sha256"] =
+          read_text_file(lm::Embeddings::standard_path().string() + ".sha256", "vector checksum", 4096);
     model["wordnet_sha256"] = lm::WordNet::standard().sha256();
   }
   return {{"scenario", plga::to_json(s)},
@@ -382,22 +416,26 @@ nlohmann::json Experiment::to_json() const {
                         {"effective", plga::to_json(r.scenario)}});
   }
   for (const WorkItem& w : items())
-    item_list.push_back({{"id", w.id()}, {"scenario", w.scenario}, {"participant", w.participant},
-                         {"method", w.method}, {"seed", w.seed}});
+    item_list.push_back({{"id", w.id()},
+                         {"scenario", w.scenario},
+                         {"participant", w.participant},
+                         {"method", w.method},
+                         {"seed", w.seed}});
   nlohmann::json out = {{"name", name},
-          {"description", description},
-          {"file", file.filename().string()},
-          {"lm", lm::to_json(lm)},
-          {"human", human},
-          {"item_timeout_s", item_timeout_s},
-          {"seeds", seeds},
-          {"train", train_json(train)},
-          {"policy", {{"head", head_names()[static_cast<std::size_t>(head)]}}},
-          {"abstraction", {{"kappa", abstraction.kappa}, {"epsilon", abstraction.epsilon}}},
-          {"runs", run_list},
-          {"items", item_list}};
+                        {"description", description},
+                        {"file", file.filename().string()},
+                        {"lm", lm::to_json(lm)},
+                        {"human", human},
+                        {"item_timeout_s", item_timeout_s},
+                        {"seeds", seeds},
+                        {"train", train_json(train)},
+                        {"policy", {{"head", head_names()[static_cast<std::size_t>(head)]}}},
+                        {"abstraction", {{"kappa", abstraction.kappa}, {"epsilon", abstraction.epsilon}}},
+                        {"runs", run_list},
+                        {"items", item_list}};
   // only when there are any: experiment.json stays as it was for the experiments before external methods
-  for (const auto& m : external) out["external"].push_back({{"name", m.name}, {"answers", m.given}, {"description", m.description}});
+  for (const auto& m : external)
+    out["external"].push_back({{"name", m.name}, {"answers", m.given}, {"description", m.description}});
   return out;
 }
 

@@ -20,9 +20,10 @@ namespace plga::harness {
 
 /// One scenario x method x seed (x participant): the unit that runs, is recorded and resumes.
 struct WorkItem {
-  std::size_t index = 0;    ///< position in the experiment's order (scenario, participant, method, seed)
-  std::string scenario;     ///< scenario name
-  std::string participant;  ///< "" for a generic scenario
+  std::size_t index = 0;        ///< position in the experiment's order (scenario, participant, method, seed)
+  std::string scenario;         ///< scenario name
+  std::string participant;      ///< "" for a generic scenario
+  std::string family;           ///< the scenario's task family
   std::string method = "plga";  ///< as files name it: a built-in method's name or an external method's
   std::optional<abstraction::Method> built_in = abstraction::Method::plga;  ///< empty for an external method
   std::uint64_t seed = 0;
@@ -43,7 +44,7 @@ struct ExternalMethod {
 /// One `runs:` entry after loading: a scenario (experiment overrides applied) and what to run on it.
 struct ScenarioRun {
   Scenario scenario;
-  std::vector<std::string> methods;  ///< built-in and external, in the file's order
+  std::vector<std::string> methods;       ///< built-in and external, in the file's order
   std::vector<std::string> participants;  ///< personalised scenarios only; never empty for them
   std::string given;                      ///< as the experiment file names it ("ripe" or a path)
 };

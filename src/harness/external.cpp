@@ -9,7 +9,8 @@
 #include "core/io.hpp"
 #include "envs/demos.hpp"
 #include "envs/registry.hpp"
-#include "harness/observe.hpp"
+#include "harness/record.hpp"
+#include "perception/observe.hpp"
 #include "render/renderer.hpp"
 
 namespace plga::harness {
@@ -18,7 +19,7 @@ using json = nlohmann::json;
 
 namespace {
 
-constexpr double kMaxActionValue = 10.0;  // the table is 1 m across: anything beyond is not an action
+constexpr double kMaxActionValue = 10.0;   // the table is 1 m across: anything beyond is not an action
 constexpr std::size_t kMaxOutcome = 1000;  // a failure's text from the file, kept in the record
 
 std::string type_of(const json& v) { return v.is_number_integer() ? "int" : v.is_number() ? "float" : v.type_name(); }
@@ -48,23 +49,29 @@ envs::Choice choice_of(const envs::Env& env, const Scene& scene, const json& ans
   for (const auto& r : roles) names.push_back(r.name);
   for (const auto& [key, value] : answer.items())
     if (std::find(names.begin(), names.end(), key) == names.end())
-      throw UserError("action: role '" + key + "' is not one of the " + family + " family's; allowed: " + join_allowed(names));
+      throw UserError("action: role '" + key + "' is not one of the " + family +
+                      " family's; allowed: " + join_allowed(names));
   envs::Choice c;
   for (const auto& r : roles) {
     c.chosen.emplace_back();
     if (!answer.contains(r.name)) {
-      if (r.one) throw UserError("action: role '" + r.name + "' is missing (one thing index, 0.." + std::to_string(count - 1) + ")");
+      if (r.one)
+        throw UserError("action: role '" + r.name + "' is missing (one thing index, 0.." + std::to_string(count - 1) +
+                        ")");
       continue;
     }
     const json& v = answer[r.name];
     if (v.is_array() && r.one) throw UserError("action: role '" + r.name + "' takes one thing index, not a list");
     if (v.is_array() && v.size() > count)
-      throw UserError("action: role '" + r.name + "' lists " + std::to_string(v.size()) + " things; the scene has " + std::to_string(count));
+      throw UserError("action: role '" + r.name + "' lists " + std::to_string(v.size()) + " things; the scene has " +
+                      std::to_string(count));
     for (const json& item : v.is_array() ? v : json::array({v})) {
-      if (!item.is_number_integer()) throw UserError("action: role '" + r.name + "' must be an int, got " + type_of(item));
+      if (!item.is_number_integer())
+        throw UserError("action: role '" + r.name + "' must be an int, got " + type_of(item));
       const bool negative = !item.is_number_unsigned() && item.get<std::int64_t>() < 0;
       if (negative || item.get<std::uint64_t>() >= count)
-        throw UserError("action: role '" + r.name + "': thing " + item.dump() + " is out of range; allowed: 0.." + std::to_string(count - 1));
+        throw UserError("action: role '" + r.name + "': thing " + item.dump() + " is out of range; allowed: 0.." +
+                        std::to_string(count - 1));
       if (std::find(c.chosen.back().begin(), c.chosen.back().end(), item.get<int>()) != c.chosen.back().end())
         throw UserError("action: role '" + r.name + "' lists thing " + item.dump() + " twice");
       c.chosen.back().push_back(item.get<int>());
@@ -84,7 +91,8 @@ std::vector<float> vector_of(const envs::Env& env, const json& answer, const std
     const double x = v.get<double>();
     if (!std::isfinite(x)) throw UserError("action: value " + std::to_string(i) + " is not a finite number");
     if (std::abs(x) > kMaxActionValue)
-      throw UserError("action: value " + std::to_string(i) + " is out of range; allowed: -10..10 (m, or a quaternion part)");
+      throw UserError("action: value " + std::to_string(i) +
+                      " is out of range; allowed: -10..10 (m, or a quaternion part)");
     out.push_back(static_cast<float>(x));
   }
   return out;
@@ -96,8 +104,8 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 }  // namespace
 
 std::string regress_length_message(int dim, std::size_t got, const std::string& family) {
-  return "action: the regress head's vector must have " + std::to_string(dim) + " numbers for the " + family + " family, got " +
-         std::to_string(got);
+  return "action: the regress head's vector must have " + std::to_string(dim) + " numbers for the " + family +
+         " family, got " + std::to_string(got);
 }
 
 Action ground_answer(const envs::Env& env, const Scene& scene, const json& answer, const std::string& family) {
@@ -119,29 +127,37 @@ Answers read_answers(const fs::path& file, const Scenario& scenario, const std::
   try {
     j = json::parse(read_text_file(file, "answers file", kMaxAnswersBytes));
   } catch (const json::parse_error& e) {
-    throw UserError(where + ": not valid JSON (at byte " + std::to_string(e.byte) + "); an answers file is a JSON object as plga_bench.evaluate writes it");
+    throw UserError(where + ": not valid JSON (at byte " + std::to_string(e.byte) +
+                    "); an answers file is a JSON object as plga_bench.evaluate writes it");
   }
-  if (!j.is_object()) throw UserError(where + ": not a JSON object (an answers file, as plga_bench.evaluate writes it)");
+  if (!j.is_object())
+    throw UserError(where + ": not a JSON object (an answers file, as plga_bench.evaluate writes it)");
   auto field = [&](const char* key, bool (json::*is)() const noexcept, const char* what) -> const json& {
     if (!j.contains(key) || !(j[key].*is)()) throw UserError(where + ": field '" + key + "' must be " + what);
     return j[key];
   };
   auto expect = [&](const char* key, const json& got, const std::string& wanted) {
-    if (got != wanted) throw UserError(where + ": field '" + key + "' is " + shown(got) + ", but this item's is '" + wanted + "'");
+    if (got != wanted)
+      throw UserError(where + ": field '" + key + "' is " + shown(got) + ", but this item's is '" + wanted + "'");
   };
   expect("method", field("method", &json::is_string, "the method's name"), method);
   expect("scenario", field("scenario", &json::is_string, "the scenario's name"), scenario.name);
-  expect("participant", field("participant", &json::is_string, "the participant's name (\"\" for a generic scenario)"), scenario.participant);
+  expect("participant", field("participant", &json::is_string, "the participant's name (\"\" for a generic scenario)"),
+         scenario.participant);
   if (field("seed", &json::is_number_unsigned, "a non-negative integer").get<std::uint64_t>() != seed)
     throw UserError(where + ": field 'seed' is " + j["seed"].dump() + ", but this item's is " + std::to_string(seed));
   if (j.contains("split") && j["split"] != "test")
-    throw UserError(where + ": field 'split' is " + shown(j["split"]) + "; a run judges the test states (split 'test')");
-  if (field("config_sha256", &json::is_string, "the SHA-256 of the scenario's configuration") != scenario_sha256(scenario))
-    throw UserError(where + ": field 'config_sha256' is not this item's scenario configuration (" + scenario_sha256(scenario).substr(0, 12) +
+    throw UserError(where + ": field 'split' is " + shown(j["split"]) +
+                    "; a run judges the test states (split 'test')");
+  if (field("config_sha256", &json::is_string, "the SHA-256 of the scenario's configuration") !=
+      scenario_sha256(scenario))
+    throw UserError(where + ": field 'config_sha256' is not this item's scenario configuration (" +
+                    scenario_sha256(scenario).substr(0, 12) +
                     "...): the answers are for other states; evaluate the policy on the experiment's scenario again");
   const json& tests = field("tests", &json::is_array, "a list with one entry per test state");
   if (tests.size() != states)
-    throw UserError(where + ": field 'tests' has " + std::to_string(tests.size()) + " entries; this item has " + std::to_string(states) + " test states");
+    throw UserError(where + ": field 'tests' has " + std::to_string(tests.size()) + " entries; this item has " +
+                    std::to_string(states) + " test states");
   Answers out;
   // what the run executes, and only that, decides the digest: not a missing answer's text (which may hold
   // an address that differs per process), nor the file's other fields or formatting
@@ -153,16 +169,23 @@ Answers read_answers(const fs::path& file, const Scenario& scenario, const std::
       throw UserError(at + " must be an object with 'answer' (the policy's action, or null where it gave none)");
     if (t.contains("outcome") && !t["outcome"].is_string()) throw UserError(at + ": field 'outcome' must be a text");
     Answer a{t["answer"], ""};
-    if (a.action.is_null()) a.why_none = cut_utf8(t.value("outcome", std::string("error: the policy gave no answer")), kMaxOutcome);
+    if (a.action.is_null())
+      a.why_none = cut_utf8(t.value("outcome", std::string("error: the policy gave no answer")), kMaxOutcome);
     canonical.push_back(a.action);
     out.answers.push_back(std::move(a));
   }
-  out.sha256 = sha256_hex(json{{"method", method}, {"scenario", scenario.name}, {"participant", scenario.participant},
-                               {"seed", seed}, {"config_sha256", scenario_sha256(scenario)}, {"answers", canonical}}.dump());
+  out.sha256 = sha256_hex(json{
+      {"method", method},
+      {"scenario", scenario.name},
+      {"participant", scenario.participant},
+      {"seed", seed},
+      {"config_sha256", scenario_sha256(scenario)},
+      {"answers", canonical}}.dump());
   return out;
 }
 
-std::string answers_digest(const fs::path& file, const Scenario& scenario, const std::string& method, std::uint64_t seed) {
+std::string answers_digest(const fs::path& file, const Scenario& scenario, const std::string& method,
+                           std::uint64_t seed) {
   if (!fs::exists(file)) return "missing";
   try {
     return read_answers(file, scenario, method, seed, envs::test_scenes(scenario, seed).size()).sha256;
@@ -174,9 +197,8 @@ std::string answers_digest(const fs::path& file, const Scenario& scenario, const
 TrainEvalResult evaluate_external(const Scenario& scenario, const std::string& method, std::uint64_t seed,
                                   const fs::path& answers) {
   TrainEvalResult r;
-  r.record = {{"scenario", scenario.name}, {"participant", scenario.participant}, {"family", scenario.family},
-              {"method", method}, {"head", "external"}, {"seed", seed},
-              {"answers", {{"file", answers.filename().string()}, {"sha256", "missing"}}}};
+  r.record = RecordHead{scenario.name, scenario.participant, scenario.family, method, "external", seed, {}}.to_json();
+  r.record["answers"] = {{"file", answers.filename().string()}, {"sha256", "missing"}};
   try {
     const Catalog& catalog = Catalog::standard();
     const auto env = envs::make_env(scenario, catalog);
@@ -194,7 +216,7 @@ TrainEvalResult evaluate_external(const Scenario& scenario, const std::string& m
       t = Clock::now();
       Trial trial;
       trial.scene = tests[i];
-      trial.rgb = observe(renderer, tests[i], scenario.settings.workspace).rgb;
+      trial.rgb = perception::observe(renderer, tests[i], scenario.settings.workspace).rgb;
       trial.input = trial.rgb;  // what the policy saw is its own; the report shows the observation
       r.seconds.render += since(t);
       t = Clock::now();
@@ -224,7 +246,8 @@ TrainEvalResult evaluate_external(const Scenario& scenario, const std::string& m
     r.error = e.what();
     r.record.update({{"success_rate", 0.0}, {"error", r.error}});
   }
-  r.timing = {{"demos", r.seconds.demos}, {"render", r.seconds.render}, {"lm", 0.0}, {"train", 0.0}, {"eval", r.seconds.eval}};
+  r.timing = {
+      {"demos", r.seconds.demos}, {"render", r.seconds.render}, {"lm", 0.0}, {"train", 0.0}, {"eval", r.seconds.eval}};
   return r;
 }
 

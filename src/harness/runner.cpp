@@ -13,10 +13,7 @@
 #include <optional>
 #include <sstream>
 
-#include <poll.h>
 #include <sched.h>
-#include <sys/prctl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <opencv2/imgproc.hpp>
@@ -27,7 +24,8 @@
 #include "core/io.hpp"
 #include "envs/demos.hpp"
 #include "harness/external.hpp"
-#include "harness/results.hpp"
+#include "harness/pool.hpp"
+#include "harness/run_dir.hpp"
 #include "harness/train_eval.hpp"
 #include "render/image_io.hpp"
 #include "render/sheets.hpp"
@@ -61,6 +59,28 @@ constexpr int kLmProbeItems = 3;
 volatile std::sig_atomic_t g_signals = 0;
 extern "C" void on_stop_signal(int) { g_signals = g_signals + 1; }
 
+// SIGINT and SIGTERM count into g_signals while a run lasts (the loop decides what they mean); the handlers
+// before it come back however the run ends
+struct StopSignals {
+  struct sigaction old_int {
+  }, old_term{};
+  StopSignals() {
+    g_signals = 0;
+    struct sigaction stop {};
+    stop.sa_handler = on_stop_signal;
+    stop.sa_flags = SA_RESTART;  // poll() still returns EINTR; writes and waitpid resume
+    ::sigaction(SIGINT, &stop, &old_int);
+    ::sigaction(SIGTERM, &stop, &old_term);
+    std::signal(SIGPIPE, SIG_IGN);
+  }
+  ~StopSignals() {
+    ::sigaction(SIGINT, &old_int, nullptr);
+    ::sigaction(SIGTERM, &old_term, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+};
+
 std::string host_name() {
   char name[256] = {};
   return ::gethostname(name, sizeof name - 1) == 0 ? std::string(name) : std::string("unknown");
@@ -69,16 +89,16 @@ std::string host_name() {
 std::string clock_text(double seconds) {
   const long s = static_cast<long>(seconds + 0.5);
   std::ostringstream out;
-  if (s >= 3600) out << s / 3600 << ":" << std::setw(2) << std::setfill('0') << (s / 60) % 60;
-  else out << s / 60;
+  if (s >= 3600)
+    out << s / 3600 << ":" << std::setw(2) << std::setfill('0') << (s / 60) % 60;
+  else
+    out << s / 60;
   out << ":" << std::setw(2) << std::setfill('0') << s % 60;
   return out.str();
 }
 
 nlohmann::json item_header(const Experiment& x, const WorkItem& item) {
-  return {{"schema_version", kRecordSchemaVersion},
-          {"item", item.id()},
-          {"config_sha256", config_sha256(x, item)}};
+  return {{"schema_version", kRecordSchemaVersion}, {"item", item.id()}, {"config_sha256", config_sha256(x, item)}};
 }
 
 void write_images(const fs::path& out, const WorkItem& item, const Scenario& s, const Trial& t) {
@@ -88,7 +108,8 @@ void write_images(const fs::path& out, const WorkItem& item, const Scenario& s, 
   cv::resize(input, big, t.rgb.size(), 0, 0, cv::INTER_NEAREST);
   render::write_png(results_layout::image(out, item.id(), "obs"), t.rgb);
   render::write_png(results_layout::image(out, item.id(), "input"), big);
-  render::write_png(results_layout::image(out, item.id(), "action"), render::draw_action(t.rgb, camera, t.action, &t.executed, 1));
+  render::write_png(results_layout::image(out, item.id(), "action"),
+                    render::draw_action(t.rgb, camera, t.action, &t.executed, 1));
 }
 
 // a built-in method's item trains and tests its policy; an external one's executes its answers
@@ -129,53 +150,12 @@ void run_item(const Experiment& x, const WorkItem& item, const fs::path& out) {
   }
   record.update(header);
   seconds["total"] = std::chrono::duration<double>(Clock::now() - start).count();
-  write_json_atomic(results_layout::timing(out, item.id()),
-                    {{"item", item.id()}, {"seconds", seconds}, {"renderer", renderer}, {"host", host_name()},
-                     {"build", build_info()}});
+  write_json_atomic(results_layout::timing(out, item.id()), {{"item", item.id()},
+                                                             {"seconds", seconds},
+                                                             {"renderer", renderer},
+                                                             {"host", host_name()},
+                                                             {"build", build_info()}});
   write_json_atomic(results_layout::record(out, item.id()), record);
-}
-
-struct Worker {
-  pid_t pid = -1;
-  int to = -1, from = -1;
-  std::optional<std::size_t> item;  ///< index into the plan
-  std::string buffer;
-  bool timed_out = false;  ///< killed by the parent for running over item_timeout
-};
-
-[[noreturn]] void worker_main(const Experiment& x, const std::vector<WorkItem>& all, const fs::path& out, int in, int reply,
-                              pid_t parent) {
-  // the parent decides when to stop; a terminal's Ctrl-C reaches the whole group
-  std::signal(SIGINT, SIG_IGN);
-  std::signal(SIGTERM, SIG_IGN);
-  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-  if (::getppid() != parent) ::_exit(0);  // the parent died before prctl took effect
-  std::string line;
-  char c = 0;
-  for (;;) {
-    const ssize_t n = ::read(in, &c, 1);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    if (c != '\n') {
-      line += c;
-      continue;
-    }
-    const std::size_t index = std::stoul(line);
-    line.clear();
-    try {
-      run_item(x, all.at(index), out);
-    } catch (const std::exception& e) {  // e.g. the disk is full: say why, then let the parent record it
-      std::cerr << "\nplga-bench worker: " << all.at(index).id() << ": " << e.what() << std::endl;
-      ::_exit(3);
-    } catch (...) {
-      ::_exit(3);
-    }
-    const std::string done = std::to_string(index) + "\n";
-    if (::write(reply, done.data(), done.size()) != static_cast<ssize_t>(done.size())) break;
-  }
-  std::cout.flush();
-  std::cerr.flush();
-  ::_exit(0);  // no static destructors: OpenGL and libtorch state belongs to this process only
 }
 
 nlohmann::json read_json_or_null(const fs::path& file) {
@@ -194,10 +174,13 @@ void check_shard_count(const fs::path& out, const Shard& shard) {
     if (!run.is_object() || !run.contains("shard") || !run["shard"].is_string()) continue;
     const std::string before = run["shard"];
     const auto slash = before.find('/');
-    if (slash == std::string::npos || before.substr(slash + 1) == "1" || before.substr(slash + 1) == std::to_string(shard.count)) continue;
-    throw UserError("--shard " + shard.text() + ": " + out.string() + " was run as shard " + before + ", a slicing into " +
-                    before.substr(slash + 1) + " parts; give the same N as before (e.g. --shard " +
-                    std::to_string(shard.index) + "/" + before.substr(slash + 1) + "), or another --out");
+    if (slash == std::string::npos || before.substr(slash + 1) == "1" ||
+        before.substr(slash + 1) == std::to_string(shard.count))
+      continue;
+    throw UserError("--shard " + shard.text() + ": " + out.string() + " was run as shard " + before +
+                    ", a slicing into " + before.substr(slash + 1) +
+                    " parts; give the same N as before (e.g. --shard " + std::to_string(shard.index) + "/" +
+                    before.substr(slash + 1) + "), or another --out");
   }
 }
 
@@ -226,14 +209,16 @@ void check_out_dir(const Experiment& x, const fs::path& out, const std::vector<W
         if (old["scenario"] == run["scenario"] && old.value("scenario_sha256", "") != run.value("scenario_sha256", ""))
           fields += (fields.empty() ? "scenario " : ", scenario ") + run["scenario"].get<std::string>();
     if (!item.built_in && !fs::exists(x.answers_file(item)))
-      throw UserError(out.string() + " holds a record of " + item.id() + " made from the answers file " + x.answers_file(item).string() +
-                      ", which is missing now; restore it, or give another --out");
+      throw UserError(out.string() + " holds a record of " + item.id() + " made from the answers file " +
+                      x.answers_file(item).string() + ", which is missing now; restore it, or give another --out");
     if (!item.built_in)
-      throw UserError(out.string() + " holds a record of " + item.id() + " made from other answers (" + x.answers_file(item).string() +
-                      " changed, or the scenario did); give another --out, or remove " + results_layout::record(out, item.id()).string() +
-                      " to judge the new answers there");
+      throw UserError(out.string() + " holds a record of " + item.id() + " made from other answers (" +
+                      x.answers_file(item).string() + " changed, or the scenario did); give another --out, or remove " +
+                      results_layout::record(out, item.id()).string() + " to judge the new answers there");
     throw UserError(out.string() + " holds a record of " + item.id() + " made with different settings" +
-                    (fields.empty() ? std::string(" (the scenario, catalog, prompt, participant or vector files changed)") : " (" + fields + " differ)") +
+                    (fields.empty()
+                         ? std::string(" (the scenario, catalog, prompt, participant or vector files changed)")
+                         : " (" + fields + " differ)") +
                     "; give another --out to keep both, or remove " + out.string());
   }
 }
@@ -262,8 +247,8 @@ class Progress {
       return;
     }
     log_ << "[" << done_ << "/" << total_ << "] " << item.id() << " "
-         << (failed ? "FAILED: " + record["error"].get<std::string>() : "success " + rate(record)) << " ("
-         << std::fixed << std::setprecision(1) << seconds << " s)" << std::endl;
+         << (failed ? "FAILED: " + record["error"].get<std::string>() : "success " + rate(record)) << " (" << std::fixed
+         << std::setprecision(1) << seconds << " s)" << std::endl;
   }
 
   void draw(const std::vector<std::string>& running) {
@@ -275,8 +260,9 @@ class Progress {
     constexpr int width = 24;
     const int filled = total_ ? static_cast<int>(width * done_ / total_) : width;
     std::ostringstream text;
-    text << "[" << std::string(static_cast<std::size_t>(filled), '#') << std::string(static_cast<std::size_t>(width - filled), '-')
-         << "] " << done_ << "/" << total_ << "  elapsed " << clock_text(elapsed) << "  ETA " << eta;
+    text << "[" << std::string(static_cast<std::size_t>(filled), '#')
+         << std::string(static_cast<std::size_t>(width - filled), '-') << "] " << done_ << "/" << total_ << "  elapsed "
+         << clock_text(elapsed) << "  ETA " << eta;
     for (std::size_t i = 0; i < running.size(); ++i) text << (i ? ", " : "  running ") << running[i];
     std::string line = text.str();
     if (line.size() > 150) line = line.substr(0, 147) + "...";
@@ -311,12 +297,6 @@ int core_count() {
   return n > 0 ? static_cast<int>(n) : 1;
 }
 
-void reap(pid_t pid) {
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-}
-
 // refuse, before any work, external items whose answers files are missing or do not fit them (a file that
 // changes after this check fails its item instead)
 void check_answers(const Experiment& x, const std::vector<WorkItem>& all, const std::deque<std::size_t>& queue) {
@@ -335,13 +315,17 @@ void check_answers(const Experiment& x, const std::vector<WorkItem>& all, const 
     (void)read_answers(file, s, item.method, item.seed, envs::test_scenes(s, item.seed).size());
   }
   if (missing)
-    throw UserError(std::to_string(missing) + " of the " + std::to_string(external) + " external items to run have no answers file (first: " +
-                    first_missing + "); write them with plga_bench.evaluate(..., out=DIR) for each item, or let plga_bench.run(..., " +
+    throw UserError(std::to_string(missing) + " of the " + std::to_string(external) +
+                    " external items to run have no answers file (first: " + first_missing +
+                    "); write them with plga_bench.evaluate(..., out=DIR) for each item, or let plga_bench.run(..., " +
                     "policies={NAME: policy}) write them");
 }
 
 }  // namespace
 
+// The life of a sweep in order: plan and refuse before any work, start the workers (pool.cpp), hand out
+// items until done or stopped, record deaths, log the invocation. Long because the stop rules (signals, an
+// unavailable language model, item timeouts) share its state.
 RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::ostream& log) {
   const auto start = Clock::now();
   const fs::path out = options.out;
@@ -353,8 +337,10 @@ RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::o
   for (const WorkItem& item : all) {
     if (!options.shard.has(item)) continue;
     ++result.planned;
-    if (needs_run(out, item, options.retry_failed)) queue.push_back(item.index);
-    else ++result.reused;
+    if (needs_run(out, item, options.retry_failed))
+      queue.push_back(item.index);
+    else
+      ++result.reused;
   }
   check_answers(x, all, queue);
   ensure_output_dir(out);
@@ -377,60 +363,35 @@ RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::o
       << result.planned << " items, " << result.reused << " already complete in " << out.string() << ", "
       << queue.size() << " to run on " << result.workers << " worker" << (result.workers == 1 ? "" : "s") << std::endl;
 
-  g_signals = 0;
-  struct sigaction stop {};
-  stop.sa_handler = on_stop_signal;
-  stop.sa_flags = SA_RESTART;  // poll() still returns EINTR; writes and waitpid resume
-  struct sigaction old_int {}, old_term {};
-  ::sigaction(SIGINT, &stop, &old_int);
-  ::sigaction(SIGTERM, &stop, &old_term);
-  std::signal(SIGPIPE, SIG_IGN);
+  const StopSignals signals;
 
-  std::vector<Worker> workers;
-  const pid_t parent = ::getpid();
-  auto spawn = [&]() {
-    int down[2], up[2];
-    if (::pipe(down) != 0 || ::pipe(up) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
-    std::cout.flush();
-    std::cerr.flush();
-    log.flush();
-    const pid_t pid = ::fork();
-    if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
-    if (pid == 0) {
-      for (const Worker& w : workers)
-        if (w.pid > 0) {
-          ::close(w.to);
-          ::close(w.from);
+  // each worker runs its items; a failure to write a record ends the worker, whose death records the item
+  WorkerPool pool(
+      [&](std::size_t index) {
+        try {
+          run_item(x, all.at(index), out);
+        } catch (const std::exception& e) {  // e.g. the disk is full: say why, then let the parent record it
+          std::cerr << "\nplga-bench worker: " << all.at(index).id() << ": " << e.what() << std::endl;
+          throw;
         }
-      ::close(down[1]);
-      ::close(up[0]);
-      worker_main(x, all, out, down[0], up[1], parent);
-    }
-    ::close(down[0]);
-    ::close(up[1]);
-    Worker w;
-    w.pid = pid;
-    w.to = down[1];
-    w.from = up[0];
-    return w;
-  };
-  for (int i = 0; i < result.workers && !queue.empty(); ++i) workers.push_back(spawn());
+      },
+      log);
+  if (!queue.empty())
+    for (int i = 0; i < result.workers; ++i) pool.spawn();
 
   Progress progress(log, options.progress_bar, result.planned, result.reused);
-  std::map<std::size_t, Clock::time_point> started;
   bool stopping = false, abandoned = false;
   // a language model that answers none of the first items that need it would only fill the sweep with
   // recorded failures: stop early and say why
   int lm_answered = 0, lm_unavailable = 0;
   std::string lm_why;
-  auto finish = [&](Worker& w) {
-    const WorkItem& item = all[*w.item];
-    const double seconds = std::chrono::duration<double>(Clock::now() - started[*w.item]).count();
-    const nlohmann::json record = nlohmann::json::parse(read_text_file(results_layout::record(out, item.id()), "record"));
+  auto finish = [&](std::size_t index, double seconds) {
+    const WorkItem& item = all[index];
+    const nlohmann::json record =
+        nlohmann::json::parse(read_text_file(results_layout::record(out, item.id()), "record"));
     ++result.ran;
     if (has_error(record)) ++result.failed;
     progress.finished(item, record, seconds);
-    w.item.reset();
     if (!item.built_in || !abstraction::uses_lm(*item.built_in)) return;
     const std::string error = has_error(record) ? record["error"].get<std::string>() : "";
     if (error.rfind(kLmUnavailable, 0) != 0) {
@@ -447,6 +408,21 @@ RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::o
       log << "stopping: " << result.lm_unavailable << std::endl;
     }
   };
+  // a worker that died: its item becomes a recorded failure (unless we are stopping)
+  auto died = [&](const WorkerPool::Event& e) {
+    const WorkItem& item = all[e.index];
+    if (!needs_run(out, item, false)) return finish(e.index, e.seconds);  // it wrote its record, then died
+    if (stopping) return;
+    std::ostringstream limit;
+    limit << x.item_timeout_s;
+    nlohmann::json record = failed_record(
+        item, (e.timed_out ? "the item ran longer than item_timeout (" + limit.str() + " s) and its worker was stopped"
+                           : "the worker process died (" + e.why + ") while running this item") +
+                  "; rerun with --retry-failed to try it again");
+    record.update(item_header(x, item));
+    write_json_atomic(results_layout::record(out, item.id()), record);
+    finish(e.index, e.seconds);
+  };
 
   for (;;) {
     if (g_signals >= 1 && !stopping) {
@@ -456,104 +432,37 @@ RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::o
     }
     if (g_signals >= 2) {
       abandoned = true;
-      for (Worker& w : workers)
-        if (w.pid > 0) ::kill(w.pid, SIGKILL);
+      pool.kill_all();
       break;
     }
-    for (Worker& w : workers) {
-      if (w.item || stopping || queue.empty() || w.pid < 0) continue;
-      const std::size_t index = queue.front();
-      queue.pop_front();
-      const std::string line = std::to_string(index) + "\n";
-      if (::write(w.to, line.data(), line.size()) == static_cast<ssize_t>(line.size())) {
-        w.item = index;
-        started[index] = Clock::now();
-      } else {
-        queue.push_front(index);  // the worker is gone; poll() reports it below
-      }
-    }
+    if (!stopping && !queue.empty()) pool.replace_dead();
+    if (!stopping) pool.feed(queue);
     std::vector<std::string> running;
-    std::vector<pollfd> fds;
-    for (Worker& w : workers)
-      if (w.pid >= 0) {
-        fds.push_back({w.from, POLLIN, 0});
-        if (w.item) running.push_back(all[*w.item].id());
-      }
+    for (std::size_t index : pool.running()) running.push_back(all[index].id());
     if (running.empty() && (queue.empty() || stopping)) break;
-    // an item over its time limit: kill its worker; the death below records why
-    if (x.item_timeout_s > 0)
-      for (Worker& w : workers)
-        if (w.pid > 0 && w.item && !w.timed_out &&
-            std::chrono::duration<double>(Clock::now() - started[*w.item]).count() > x.item_timeout_s) {
-          w.timed_out = true;
-          ::kill(w.pid, SIGKILL);
-        }
+    pool.kill_overdue(x.item_timeout_s);  // its death below records why
     progress.draw(running);
-    const int ready = ::poll(fds.data(), fds.size(), 500);
-    if (ready < 0 && errno == EINTR) continue;
-    for (std::size_t k = 0, i = 0; i < workers.size(); ++i) {
-      Worker& w = workers[i];
-      if (w.pid < 0) continue;
-      const pollfd& p = fds[k++];
-      if (!(p.revents & (POLLIN | POLLHUP | POLLERR | POLLNVAL))) continue;
-      char buf[256];
-      const ssize_t n = ::read(w.from, buf, sizeof buf);
-      if (n > 0) {
-        w.buffer.append(buf, static_cast<std::size_t>(n));
-        for (std::size_t nl; (nl = w.buffer.find('\n')) != std::string::npos;) {
-          w.buffer.erase(0, nl + 1);
-          if (w.item) finish(w);
-        }
-        continue;
-      }
-      // the worker died: its item becomes a recorded failure (unless we are stopping), and it is replaced
-      ::close(w.to);
-      ::close(w.from);
-      int status = 0;
-      while (::waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
-      }
-      w.pid = -1;
-      w.to = w.from = -1;
-      if (w.item && !needs_run(out, all[*w.item], true)) {  // it wrote its record, then died before replying
-        finish(w);
-      } else if (w.item && !stopping) {
-        const WorkItem& item = all[*w.item];
-        const std::string why = WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")"
-                                                    : "exit status " + std::to_string(WEXITSTATUS(status));
-        std::ostringstream limit;
-        limit << x.item_timeout_s;
-        nlohmann::json record = failed_record(
-            item, (w.timed_out ? "the item ran longer than item_timeout (" + limit.str() + " s) and its worker was stopped"
-                               : "the worker process died (" + why + ") while running this item") +
-                      "; rerun with --retry-failed to try it again");
-        record.update(item_header(x, item));
-        write_json_atomic(results_layout::record(out, item.id()), record);
-        finish(w);
-      }
-      w.item.reset();
-      if (!stopping && !queue.empty()) w = spawn();
-    }
+    for (const WorkerPool::Event& e : pool.wait(500)) e.died ? died(e) : finish(e.index, e.seconds);
   }
   progress.clear();
-  for (Worker& w : workers)
-    if (w.pid > 0) {
-      ::close(w.to);  // end of input: an idle worker exits
-      ::close(w.from);
-      reap(w.pid);
-    }
-  ::sigaction(SIGINT, &old_int, nullptr);
-  ::sigaction(SIGTERM, &old_term, nullptr);
+  pool.close_all();
 
   result.interrupted = (stopping || abandoned) && result.lm_unavailable.empty();
   result.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  result.complete = std::none_of(all.begin(), all.end(), [&](const WorkItem& item) { return needs_run(out, item, false); });
-  std::ofstream(out / "runs.jsonl", std::ios::app)
-      << nlohmann::json{{"experiment", x.name}, {"shard", options.shard.text()}, {"workers", result.workers},
-                        {"ran", result.ran}, {"reused", result.reused}, {"failed", result.failed},
-                        {"interrupted", result.interrupted}, {"wall_seconds", result.wall_seconds},
-                        {"host", host_name()}, {"build", build_info()}}
-             .dump()
-      << "\n";
+  result.complete =
+      std::none_of(all.begin(), all.end(), [&](const WorkItem& item) { return needs_run(out, item, false); });
+  std::ofstream(out / "runs.jsonl", std::ios::app) << nlohmann::json{{"experiment", x.name},
+                                                                     {"shard", options.shard.text()},
+                                                                     {"workers", result.workers},
+                                                                     {"ran", result.ran},
+                                                                     {"reused", result.reused},
+                                                                     {"failed", result.failed},
+                                                                     {"interrupted", result.interrupted},
+                                                                     {"wall_seconds", result.wall_seconds},
+                                                                     {"host", host_name()},
+                                                                     {"build", build_info()}}
+                                                          .dump()
+                                                   << "\n";
   return result;
 }
 

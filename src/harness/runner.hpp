@@ -20,7 +20,9 @@ namespace plga::harness {
 struct Shard {
   int index = 1, count = 1;
   bool whole() const { return count == 1; }
-  bool has(const WorkItem& item) const { return item.index % static_cast<std::size_t>(count) == static_cast<std::size_t>(index - 1); }
+  bool has(const WorkItem& item) const {
+    return item.index % static_cast<std::size_t>(count) == static_cast<std::size_t>(index - 1);
+  }
   std::string text() const { return std::to_string(index) + "/" + std::to_string(count); }
 };
 /// "K/N" with 1 <= K <= N; UserError otherwise.
@@ -34,15 +36,15 @@ struct RunOptions {
 };
 
 struct RunOutcome {
-  std::size_t planned = 0;  ///< items of this shard
-  std::size_t reused = 0;   ///< already complete in OUT
-  std::size_t ran = 0;      ///< finished by this invocation
-  std::size_t failed = 0;   ///< of those, records with an error
+  std::size_t planned = 0;   ///< items of this shard
+  std::size_t reused = 0;    ///< already complete in OUT
+  std::size_t ran = 0;       ///< finished by this invocation
+  std::size_t failed = 0;    ///< of those, records with an error
   bool interrupted = false;  ///< stopped by SIGINT or SIGTERM before the end
   /// why the run stopped early: the language model answered none of the first items that need it
   std::string lm_unavailable;
-  bool complete = false;     ///< every item of the experiment (all shards) has a record in OUT
-  int workers = 0;  ///< the experiment's `workers`, or one per usable core when it is 0
+  bool complete = false;  ///< every item of the experiment (all shards) has a record in OUT
+  int workers = 0;        ///< the experiment's `workers`, or one per usable core when it is 0
   double wall_seconds = 0;
 };
 

@@ -10,17 +10,20 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/rng.hpp"
-#include "envs/registry.hpp"
 #include "envs/demos.hpp"
-#include "harness/observe.hpp"
+#include "envs/registry.hpp"
+#include "harness/record.hpp"
 #include "perception/mask.hpp"
 
 namespace plga::harness {
+using perception::Observation;
+using perception::observe;
 
 nlohmann::json trial_json(const Trial& t) {
   nlohmann::json waypoints = nlohmann::json::array();
   for (const auto& w : t.action.waypoints) waypoints.push_back(to_json(w));
-  nlohmann::json out = {{"context", t.scene.context}, {"action", waypoints}, {"success", t.success}, {"outcome", t.outcome}};
+  nlohmann::json out = {
+      {"context", t.scene.context}, {"action", waypoints}, {"success", t.success}, {"outcome", t.outcome}};
   if (!t.choice.is_null()) out["choice"] = t.choice;
   return out;
 }
@@ -30,6 +33,13 @@ const std::vector<std::string>& head_names() {
   return names;
 }
 
+std::pair<std::vector<std::string>, std::vector<std::string>> seen_candidates(
+    const std::vector<perception::Observation>& seen) {
+  std::vector<FeatureSet> sets;
+  for (const auto& o : seen) sets.push_back(o.caption.features());
+  return abstraction::candidates(sets);
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -37,7 +47,8 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 
 // the policy's 36 x 72 input: the mask of the relevant features, or the RGB image for GCBC
 cv::Mat policy_input(const Observation& o, const Scene& scene, bool mask, const RelevantFeatures& relevant) {
-  if (mask) return perception::instantiate(o.segmentation, scene, abstraction::keep(o.caption.features(), relevant)).small;
+  if (mask)
+    return perception::instantiate(o.segmentation, scene, abstraction::keep(o.caption.features(), relevant)).small;
   cv::Mat small;
   cv::resize(o.rgb, small, cv::Size(72, 36), 0, 0, cv::INTER_AREA);
   return small;
@@ -59,19 +70,21 @@ std::vector<float> chw(const cv::Mat& image) {
   for (int y = 0; y < image.rows; ++y)
     for (int x = 0; x < image.cols; ++x)
       for (int k = 0; k < c; ++k)
-        out[(static_cast<std::size_t>(k) * image.rows + y) * image.cols + x] = image.ptr<std::uint8_t>(y)[x * c + k] / 255.0f;
+        out[(static_cast<std::size_t>(k) * image.rows + y) * image.cols + x] =
+            image.ptr<std::uint8_t>(y)[x * c + k] / 255.0f;
   return out;
 }
 
 // what the work item is, first in every record
 nlohmann::json item_json(const Scenario& scenario, const TrainEvalConfig& config, lm::LanguageModel& model) {
-  return {{"scenario", scenario.name},
-          {"participant", scenario.participant},
-          {"family", scenario.family},
-          {"method", abstraction::name_of(config.method)},
-          {"head", head_names()[static_cast<std::size_t>(config.head)]},
-          {"seed", config.seed},
-          {"lm", {{"backend", model.backend()}, {"model", model.model()}}}};
+  return RecordHead{scenario.name,
+                    scenario.participant,
+                    scenario.family,
+                    abstraction::name_of(config.method),
+                    head_names()[static_cast<std::size_t>(config.head)],
+                    config.seed,
+                    std::pair{model.backend(), model.model()}}
+      .to_json();
 }
 
 // `image` moved so that the thing's silhouette is at its centre (zeros come in at the border)
@@ -129,7 +142,8 @@ envs::Choice decide(const std::vector<envs::ChoiceRole>& roles, const std::vecto
     if (!roles[r].one) continue;
     int best = -1;
     for (std::size_t k = 0; k < things; ++k)
-      if (!taken[k] && (best < 0 || scores[k * roles.size() + r] > scores[std::size_t(best) * roles.size() + r])) best = int(k);
+      if (!taken[k] && (best < 0 || scores[k * roles.size() + r] > scores[std::size_t(best) * roles.size() + r]))
+        best = int(k);
     if (best < 0) best = 0;  // a scene with fewer things than roles: the rule will judge it
     c.chosen[r].push_back(best);
     taken[static_cast<std::size_t>(best)] = true;
@@ -145,7 +159,8 @@ envs::Choice decide(const std::vector<envs::ChoiceRole>& roles, const std::vecto
 nlohmann::json thresholds_json(const std::vector<envs::ChoiceRole>& roles, const std::vector<float>& thresholds) {
   nlohmann::json out = nlohmann::json::object();
   for (std::size_t k = 0; k < roles.size(); ++k)
-    if (!roles[k].one) out[roles[k].name] = thresholds[k] == kTakeAll ? nlohmann::json("all") : nlohmann::json(thresholds[k]);
+    if (!roles[k].one)
+      out[roles[k].name] = thresholds[k] == kTakeAll ? nlohmann::json("all") : nlohmann::json(thresholds[k]);
   return out;
 }
 
@@ -170,8 +185,8 @@ namespace {
 // the floor: each of the family's constant policies on the test states; the first (the command alone)
 // is the item's success rate, every one is in the record
 TrainEvalResult run_floor(const Scenario& scenario, const envs::Env& env, const std::vector<Scene>& tests,
-                          const std::vector<Observation>& seen, const TrainEvalConfig& config,
-                          lm::LanguageModel& model, abstraction::Human* human) {
+                          const std::vector<Observation>& seen, const TrainEvalConfig& config, lm::LanguageModel& model,
+                          abstraction::Human* human) {
   TrainEvalResult r;
   auto t = Clock::now();
   nlohmann::json constants = nlohmann::json::object();
@@ -197,7 +212,8 @@ TrainEvalResult run_floor(const Scenario& scenario, const envs::Env& env, const 
     }
   }
   for (const auto& name : order)
-    constants[name]["success_rate"] = tests.empty() ? 0.0 : constants[name]["successes"].get<double>() / double(tests.size());
+    constants[name]["success_rate"] =
+        tests.empty() ? 0.0 : constants[name]["successes"].get<double>() / double(tests.size());
   int ok = 0;
   nlohmann::json test_json = nlohmann::json::array();
   for (const auto& trial : r.tests) {
@@ -241,7 +257,7 @@ TrainEvalResult run(const Scenario& scenario, const TrainEvalConfig& config, lm:
   std::vector<abstraction::DemoView> views;
   for (const Demo& d : demos) {
     seen.push_back(observe(renderer, d.scene, scenario.settings.workspace));
-    views.push_back({d.action, seen.back().caption.features(), seen.back().phrases, harness::things_of(d.scene)});
+    views.push_back({d.action, seen.back().caption.features(), seen.back().phrases, perception::things_of(d.scene)});
     r.demos_ok += d.success;
   }
   r.demos = static_cast<int>(demos.size());
@@ -256,7 +272,9 @@ TrainEvalResult run(const Scenario& scenario, const TrainEvalConfig& config, lm:
                                         config.abstraction);
   if (ceiling) {
     r.abstraction.relevant = scenario.relevant;
-    r.abstraction.note = "the ceiling: the oracle mask (the scenario's ground-truth relevant features) on states of the training contexts";
+    r.abstraction.note =
+        "the ceiling: the oracle mask (the scenario's ground-truth relevant features) on states of the training "
+        "contexts";
   }
   r.seconds.lm = since(t);
 
@@ -291,7 +309,8 @@ TrainEvalResult run(const Scenario& scenario, const TrainEvalConfig& config, lm:
   }
   if (choose) data.epoch_size = demos.size();
   // one initialisation per seed, whatever the method, so that methods differ only in what they see
-  const policy::Policy policy = policy::Policy::train(data, config.train, Rng(config.seed).fork("policy").next(), &r.train);
+  const policy::Policy policy =
+      policy::Policy::train(data, config.train, Rng(config.seed).fork("policy").next(), &r.train);
   r.weights_sha256 = policy.weights_sha256();
   // a many-things role is rare among the things (one obstacle in some scenes): its threshold is calibrated
   // on the training samples it could take, halfway between the mean scores of its positives and negatives;
@@ -361,21 +380,22 @@ TrainEvalResult run(const Scenario& scenario, const TrainEvalConfig& config, lm:
   for (const auto& trial : r.demo_rollouts) demo_json.push_back(trial_json(trial));
   r.record = item_json(scenario, config, model);
   r.record.update({{"human", human ? nlohmann::json(human->name()) : nlohmann::json(nullptr)},
-              {"demos", {{"count", r.demos}, {"oracle_succeeded", r.demos_ok}}},
-              {"abstraction", abstraction::to_json(r.abstraction)},
-              {"policy", {{"input", mask ? "mask" : "rgb+text"},
-                          {"head", head_names()[static_cast<std::size_t>(config.head)]},
-                          {"thresholds", choose ? thresholds_json(roles, thresholds) : nlohmann::json(nullptr)},
-                          {"weights_sha256", r.weights_sha256},
-                          {"epochs", config.train.epochs},
-                          {"batch", config.train.batch},
-                          {"learning_rate", config.train.learning_rate},
-                          {"threads", config.train.threads},
-                          {"steps", r.train.steps},
-                          {"final_loss", r.train.final_loss}}},
-              {"tests", test_json},
-              {"success_rate", r.success_rate},
-              {"error", nullptr}});
+                   {"demos", {{"count", r.demos}, {"oracle_succeeded", r.demos_ok}}},
+                   {"abstraction", abstraction::to_json(r.abstraction)},
+                   {"policy",
+                    {{"input", mask ? "mask" : "rgb+text"},
+                     {"head", head_names()[static_cast<std::size_t>(config.head)]},
+                     {"thresholds", choose ? thresholds_json(roles, thresholds) : nlohmann::json(nullptr)},
+                     {"weights_sha256", r.weights_sha256},
+                     {"epochs", config.train.epochs},
+                     {"batch", config.train.batch},
+                     {"learning_rate", config.train.learning_rate},
+                     {"threads", config.train.threads},
+                     {"steps", r.train.steps},
+                     {"final_loss", r.train.final_loss}}},
+                   {"tests", test_json},
+                   {"success_rate", r.success_rate},
+                   {"error", nullptr}});
   if (config.rollout_demos) r.record["demo_rollouts"] = demo_json;
   return r;
 }
@@ -393,8 +413,11 @@ TrainEvalResult train_eval(const Scenario& scenario, const TrainEvalConfig& conf
     r.record.update({{"success_rate", 0.0}, {"error", e.what()}});
     r.error = e.what();
   }
-  r.timing = {{"demos", r.seconds.demos}, {"render", r.seconds.render}, {"lm", r.seconds.lm},
-              {"train", r.seconds.train}, {"eval", r.seconds.eval}};
+  r.timing = {{"demos", r.seconds.demos},
+              {"render", r.seconds.render},
+              {"lm", r.seconds.lm},
+              {"train", r.seconds.train},
+              {"eval", r.seconds.eval}};
   return r;
 }
 

@@ -12,6 +12,7 @@
 
 #include "abstraction/methods.hpp"
 #include "config/scenario.hpp"
+#include "perception/observe.hpp"
 #include "policy/policy.hpp"
 
 namespace plga::harness {
@@ -20,6 +21,11 @@ namespace plga::harness {
 /// routine executes the choice; regress is the paper's action vector.
 enum class Head { choose, regress };
 const std::vector<std::string>& head_names();
+
+/// The candidates a method asks about: the types and textures seen in any of the observations (the
+/// demonstrations, and the test states at test time).
+std::pair<std::vector<std::string>, std::vector<std::string>> seen_candidates(
+    const std::vector<perception::Observation>& seen);
 
 struct TrainEvalConfig {
   abstraction::Method method = abstraction::Method::plga;
@@ -52,7 +58,7 @@ struct TrainEvalResult {
   int demos_ok = 0, demos = 0;       ///< oracle demonstrations that succeeded
   double success_rate = 0.0;         ///< over the test states
   std::string weights_sha256;
-  std::string error;  ///< "" unless a stage threw
+  std::string error;     ///< "" unless a stage threw
   std::string renderer;  ///< the OpenGL renderer string (machine-dependent, so not in the record)
   policy::TrainReport train;
   StageSeconds seconds;

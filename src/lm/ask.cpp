@@ -38,7 +38,8 @@ auto ask_until(LanguageModel& model, const Request& request, int max_asks, AskRe
 
 YesNo ask_yes_no(LanguageModel& model, const Request& request, int max_asks) {
   YesNo out;
-  out.answer = ask_until(model, request, max_asks, out.record, [](const std::string& t) { return parse_final_answer(t); });
+  out.answer =
+      ask_until(model, request, max_asks, out.record, [](const std::string& t) { return parse_final_answer(t); });
   return out;
 }
 

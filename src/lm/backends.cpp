@@ -9,41 +9,68 @@
 
 namespace plga::lm {
 
+namespace {
+// Every backend: its name and how it is made. A new backend is its own files and one line here.
+struct Backend {
+  const char* name;
+  std::unique_ptr<LanguageModel> (*make)(const BackendSpec& spec, const Scenario* scenario);
+};
+
+std::unique_ptr<LanguageModel> make_openai(const BackendSpec& spec, const Scenario*) {
+  OpenAiConfig config;
+  if (!spec.model.empty()) config.model = spec.model;
+  if (!spec.base_url.empty()) config.base_url = spec.base_url;
+  if (!spec.api_key_env.empty()) config.api_key_env = spec.api_key_env;
+  if (spec.timeout_s) config.request_timeout_s = *spec.timeout_s;
+  if (spec.retries) config.max_retries = *spec.retries;
+  return std::make_unique<OpenAiModel>(config);
+}
+
+const std::vector<Backend>& backends() {
+  static const std::vector<Backend> table = {
+      {"offline",
+       [](const BackendSpec&, const Scenario*) -> std::unique_ptr<LanguageModel> {
+         return std::make_unique<OfflineModel>();
+       }},
+      {"oracle",
+       [](const BackendSpec&, const Scenario* scenario) -> std::unique_ptr<LanguageModel> {
+         if (!scenario) throw UserError("the oracle backend answers from a scenario's ground truth: give a scenario");
+         return std::make_unique<OracleModel>(*scenario);
+       }},
+      {"openai", make_openai},
+  };
+  return table;
+}
+}  // namespace
+
 const std::vector<std::string>& known_backends() {
-  static const std::vector<std::string> names = {"offline", "oracle", "openai"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const Backend& b : backends()) out.push_back(b.name);
+    return out;
+  }();
   return names;
 }
 
 void validate(const BackendSpec& spec, const std::string& where) {
   const auto& names = known_backends();
   if (std::find(names.begin(), names.end(), spec.backend) == names.end())
-    throw UserError(where + " '" + spec.backend + "' is not known" +
-                    did_you_mean(closest_match(spec.backend, names)) + "; allowed: " + join_allowed(names));
+    throw UserError(where + " '" + spec.backend + "' is not known" + did_you_mean(closest_match(spec.backend, names)) +
+                    "; allowed: " + join_allowed(names));
   if (spec.timeout_s && !(*spec.timeout_s > 0 && *spec.timeout_s <= kMaxTimeoutS))
     throw UserError(where + ": timeout must be a number of seconds in (0, " + std::to_string(int(kMaxTimeoutS)) + "]");
   if (spec.retries && (*spec.retries < 0 || *spec.retries > kMaxRetries))
     throw UserError(where + ": retries must be in 0.." + std::to_string(kMaxRetries));
   if (spec.backend != "openai" && (!spec.model.empty() || !spec.base_url.empty() || !spec.api_key_env.empty()))
-    throw UserError(where + ": model, base URL and API key variable belong to the openai backend, not '" + spec.backend + "'");
+    throw UserError(where + ": model, base URL and API key variable belong to the openai backend, not '" +
+                    spec.backend + "'");
 }
 
 std::unique_ptr<LanguageModel> make_model(const BackendSpec& spec, const Scenario* scenario) {
   validate(spec, "language model backend");
   std::unique_ptr<LanguageModel> model;
-  if (spec.backend == "offline") {
-    model = std::make_unique<OfflineModel>();
-  } else if (spec.backend == "oracle") {
-    if (!scenario) throw UserError("the oracle backend answers from a scenario's ground truth: give a scenario");
-    model = std::make_unique<OracleModel>(*scenario);
-  } else {
-    OpenAiConfig config;
-    if (!spec.model.empty()) config.model = spec.model;
-    if (!spec.base_url.empty()) config.base_url = spec.base_url;
-    if (!spec.api_key_env.empty()) config.api_key_env = spec.api_key_env;
-    if (spec.timeout_s) config.request_timeout_s = *spec.timeout_s;
-    if (spec.retries) config.max_retries = *spec.retries;
-    model = std::make_unique<OpenAiModel>(config);
-  }
+  for (const Backend& b : backends())
+    if (spec.backend == b.name) model = b.make(spec, scenario);
   if (spec.cache.empty()) return model;
   return std::make_unique<CachedModel>(std::move(model), spec.cache, spec.cache_mode);
 }

@@ -1,12 +1,12 @@
 #include "lm/cache.hpp"
 
-#include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <fcntl.h>
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <unordered_set>
 
 #include "core/error.hpp"
@@ -212,8 +212,7 @@ std::string cache_line(const CacheEntry& entry) {
 std::optional<CacheLine> parse_cache_line(std::string_view line, bool with_request) {
   if (line.size() < kChecksumTail + 2) return std::nullopt;
   const std::string_view tail = line.substr(line.size() - kChecksumTail);
-  if (tail.substr(0, kChecksumTag.size()) != kChecksumTag || tail.substr(tail.size() - 2) != "\"}")
-    return std::nullopt;
+  if (tail.substr(0, kChecksumTag.size()) != kChecksumTag || tail.substr(tail.size() - 2) != "\"}") return std::nullopt;
   std::string payload(line.substr(0, line.size() - kChecksumTail));
   payload += '}';
   if (sha256_hex(payload) != tail.substr(kChecksumTag.size(), kHexDigits)) return std::nullopt;
@@ -318,16 +317,19 @@ void ResponseCache::read_new_lines(int fd) {
   if (::fstat(fd, &st) != 0) throw UserError("cannot stat cache file '" + path_.string() + "': " + errno_text());
   const auto size = static_cast<std::uint64_t>(st.st_size);
   if (size < offset_) clear();  // truncated
-  const ScanEnd end = scan_lines(fd, offset_, path_, [this](std::string_view line) {
-    if (line.empty()) return;
-    auto parsed = parse_cache_line(line);
-    if (!parsed) {
-      ++invalid_;
-      return;
-    }
-    ++entries_;
-    replies_.try_emplace(std::move(parsed->key), std::move(parsed->reply));  // the first entry for a key wins
-  }, size - offset_);
+  const ScanEnd end = scan_lines(
+      fd, offset_, path_,
+      [this](std::string_view line) {
+        if (line.empty()) return;
+        auto parsed = parse_cache_line(line);
+        if (!parsed) {
+          ++invalid_;
+          return;
+        }
+        ++entries_;
+        replies_.try_emplace(std::move(parsed->key), std::move(parsed->reply));  // the first entry for a key wins
+      },
+      size - offset_);
   offset_ = end.offset;
   tail_bytes_ = end.tail_bytes;
   torn_ = tail_bytes_ > 0 ? 1 : 0;
@@ -382,8 +384,8 @@ CachedModel::CachedModel(std::unique_ptr<LanguageModel> inner, const fs::path& c
     : inner_(std::move(inner)), mode_(mode) {
   PLGA_CHECK(inner_ != nullptr, "CachedModel needs an inner model");
   if (mode_ != CacheMode::off)
-    cache_.emplace(cache, mode_ == CacheMode::replay ? ResponseCache::Access::read_only
-                                                     : ResponseCache::Access::read_write);
+    cache_.emplace(cache,
+                   mode_ == CacheMode::replay ? ResponseCache::Access::read_only : ResponseCache::Access::read_write);
 }
 
 Outcome CachedModel::complete(const Request& request) {
@@ -391,6 +393,9 @@ Outcome CachedModel::complete(const Request& request) {
   return std::move(complete_all({request}).front());
 }
 
+// Look every request up, ask the inner model the misses in one batch, store the answers; one function
+// because the replay-mode refusals, another process's entries for the same key and equal requests in one
+// batch are decided together.
 std::vector<Outcome> CachedModel::complete_all(const std::vector<Request>& requests) {
   if (mode_ == CacheMode::off) return inner_->complete_all(requests);
   const std::string backend_name = backend(), model_name = model();
@@ -432,8 +437,7 @@ std::vector<Outcome> CachedModel::complete_all(const std::vector<Request>& reque
       Failure f;
       f.kind = "cache_miss";
       f.message = "no cached reply for key " + keys[i] + " (" + backend_name + "/" + model_name + ") in '" +
-                  cache_->path().string() + "' (replay mode); last user message: \"" + prompt_start(requests[i]) +
-                  "\"";
+                  cache_->path().string() + "' (replay mode); last user message: \"" + prompt_start(requests[i]) + "\"";
       out[i] = Outcome::failed(std::move(f));
     }
   } else if (!ask.empty()) {
@@ -520,9 +524,12 @@ nlohmann::json to_json(const CacheStats& stats) {
                       {"model", model_id.second},
                       {"entries", counts.first},
                       {"distinct_keys", counts.second}});
-  return {{"path", stats.path.string()},       {"entries", stats.entries},
-          {"distinct_keys", stats.distinct_keys}, {"torn_lines", stats.torn_lines},
-          {"invalid_lines", stats.invalid_lines}, {"bytes", stats.bytes},
+  return {{"path", stats.path.string()},
+          {"entries", stats.entries},
+          {"distinct_keys", stats.distinct_keys},
+          {"torn_lines", stats.torn_lines},
+          {"invalid_lines", stats.invalid_lines},
+          {"bytes", stats.bytes},
           {"models", models}};
 }
 

@@ -43,8 +43,10 @@ struct VectorReader : nlohmann::json_sax<nlohmann::json> {
   bool number_unsigned(number_unsigned_t v) override { return number(double(v)); }
   bool number_float(number_float_t v, const string_t&) override { return number(v); }
   bool number(double v) {
-    if (in_vectors && depth == 3) current.push_back(v);
-    else if (depth == 1 && last_key == "dimensions") dims = int(v);
+    if (in_vectors && depth == 3)
+      current.push_back(v);
+    else if (depth == 1 && last_key == "dimensions")
+      dims = int(v);
     return true;
   }
   bool string(string_t&) override { return true; }
@@ -161,10 +163,7 @@ Embeddings Embeddings::load(const std::filesystem::path& file) {
   return e;
 }
 
-std::filesystem::path Embeddings::standard_path() {
-  if (const char* env = std::getenv("PLGA_DATA"); env && *env) return std::filesystem::path(env) / "glove-100d.bin";
-  return assets_dir().parent_path() / "data" / "glove-100d.bin";
-}
+std::filesystem::path Embeddings::standard_path() { return data_dir() / "glove-100d.bin"; }
 
 const Embeddings& Embeddings::standard() {
   static const Embeddings e = load(standard_path());
@@ -188,8 +187,10 @@ std::vector<float> Embeddings::phrase(std::string_view text) const {
     word.clear();
   };
   for (char c : text) {
-    if (std::isalpha(static_cast<unsigned char>(c))) word += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    else flush();
+    if (std::isalpha(static_cast<unsigned char>(c)))
+      word += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    else
+      flush();
   }
   flush();
   if (!known) return {};

@@ -16,7 +16,7 @@ class Embeddings {
  public:
   /// Load and verify `file` against `file`.sha256; a UserError says how to rebuild it when either fails.
   static Embeddings load(const std::filesystem::path& file);
-  /// data/glove-100d.bin under $PLGA_DATA or the source tree's data/, loaded once.
+  /// glove-100d.bin in data_dir() ($PLGA_DATA or share/plga-bench/data), loaded once.
   static const Embeddings& standard();
   static std::filesystem::path standard_path();
 

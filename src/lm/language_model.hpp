@@ -18,10 +18,10 @@ struct Message {
 
 struct Request {
   std::vector<Message> messages;
-  double temperature = 0.0;           ///< the paper used 0
-  std::optional<std::int64_t> seed;   ///< sampling seed, for backends that take one
+  double temperature = 0.0;          ///< the paper used 0
+  std::optional<std::int64_t> seed;  ///< sampling seed, for backends that take one
   int max_tokens = 1024;
-  std::string template_version;       ///< version of the prompt template that built the messages
+  std::string template_version;  ///< version of the prompt template that built the messages
 };
 
 struct Usage {
@@ -37,7 +37,7 @@ struct Reply {
   double latency_ms = 0.0;         ///< wall time of the call (0 for a cache hit); never part of a cache key
   int attempts = 1;                ///< HTTP attempts it took, retries included
   bool from_cache = false;
-  std::string cache_key;           ///< set by CachedModel
+  std::string cache_key;  ///< set by CachedModel
 };
 
 /// Why a call failed, in words safe to record: never an API key, never a header.

@@ -10,22 +10,23 @@ namespace {
 const std::set<std::string>& function_words() {
   static const std::set<std::string> words = {
       "a", "an", "the", "me", "my", "i", "to", "in", "into", "on", "onto", "of", "and", "or", "with", "for", "from",
-      "some", "something", "any", "anything", "it", "its", "that", "this", "these", "those", "is", "are", "be",
-      "down", "up", "away", "over", "off", "out", "user", "users", "person", "they", "them", "their", "prefers",
-      "prefer", "preference", "likes", "like", "wants", "want", "only", "always", "ones", "one", "objects",
-      "object", "things", "thing", "than", "more", "most", "less", "very", "both", "all", "each", "by", "at",
-      "as", "who", "which", "when", "where", "while", "because", "so", "just", "also", "rather", "such", "other",
-      "others", "can", "could", "would", "will", "should", "may", "might", "has", "have", "had", "was", "were",
-      "been", "being", "does", "do", "did", "what", "whatever", "across", "near", "past", "around", "through",
-      "along", "against", "onto", "upon", "there", "here", "please", "keep", "keeps", "use", "used", "using",
+      "some", "something", "any", "anything", "it", "its", "that", "this", "these", "those", "is", "are", "be", "down",
+      "up", "away", "over", "off", "out", "user", "users", "person", "they", "them", "their", "prefers", "prefer",
+      "preference", "likes", "like", "wants", "want", "only", "always", "ones", "one", "objects", "object", "things",
+      "thing", "than", "more", "most", "less", "very", "both", "all", "each", "by", "at", "as", "who", "which", "when",
+      "where", "while", "because", "so", "just", "also", "rather", "such", "other", "others", "can", "could", "would",
+      "will", "should", "may", "might", "has", "have", "had", "was", "were", "been", "being", "does", "do", "did",
+      "what", "whatever", "across", "near", "past", "around", "through", "along", "against", "onto", "upon", "there",
+      "here", "please", "keep", "keeps", "use", "used", "using",
       // the words WordNet's definitions are written with
       "made", "having", "consisting", "usually", "especially", "often", "typically", "etc", "part", "piece"};
   return words;
 }
 
 const std::set<std::string>& negations() {
-  static const std::set<std::string> words = {"avoid", "avoids", "avoiding", "not", "never", "no", "non", "dislike",
-                                              "dislikes", "hate", "hates", "without", "except", "nothing", "nor"};
+  static const std::set<std::string> words = {"avoid", "avoids",  "avoiding", "not",      "never",
+                                              "no",    "non",     "dislike",  "dislikes", "hate",
+                                              "hates", "without", "except",   "nothing",  "nor"};
   return words;
 }
 
@@ -42,15 +43,14 @@ constexpr std::size_t kMinAncestors = 6;
 // how far down the GloVe frequency list neighbours and qualities are looked for
 constexpr std::size_t kVocabulary = 30000;
 
-
 }  // namespace
 
 // The genus of a definition: its words before what qualifies it ("mildly acid red or yellow pulpy fruit"
 // | "eaten as a vegetable"; "a kitchen appliance" | "used for cooking food"): what the thing is a kind of.
 std::vector<std::string> genus_of(const std::string& gloss) {
-  static const std::set<std::string> qualifiers = {"that", "which", "who", "whose", "used", "for", "with", "consisting",
-                                                   "having", "made", "eaten", "in", "on", "to", "from", "where", "when",
-                                                   "usually", "especially", "containing", "designed", "intended"};
+  static const std::set<std::string> qualifiers = {
+      "that", "which", "who", "whose", "used",  "for",  "with",    "consisting", "having",     "made",     "eaten",
+      "in",   "on",    "to",  "from",  "where", "when", "usually", "especially", "containing", "designed", "intended"};
   std::vector<std::string> out;
   for (const auto& w : words_of(definition(gloss).substr(0, definition(gloss).find(';')))) {
     if (qualifiers.count(w)) break;
@@ -83,8 +83,11 @@ bool is_function_word(const std::string& word) { return function_words().count(w
 bool is_negation(const std::string& word) { return negations().count(word) > 0; }
 
 std::string plural(const std::string& noun) {
-  auto ends = [&](const std::string& t) { return noun.size() >= t.size() && noun.compare(noun.size() - t.size(), t.size(), t) == 0; };
-  const bool consonant_before = noun.size() >= 2 && std::string("aeiou").find(noun[noun.size() - 2]) == std::string::npos;
+  auto ends = [&](const std::string& t) {
+    return noun.size() >= t.size() && noun.compare(noun.size() - t.size(), t.size(), t) == 0;
+  };
+  const bool consonant_before =
+      noun.size() >= 2 && std::string("aeiou").find(noun[noun.size() - 2]) == std::string::npos;
   if (ends("s") || ends("x") || ends("z") || ends("ch") || ends("sh")) return noun + "es";
   if (ends("fe")) return noun.substr(0, noun.size() - 2) + "ves";
   if (ends("y") && consonant_before) return noun.substr(0, noun.size() - 1) + "ies";
@@ -96,7 +99,7 @@ struct Lexicon::Cache {
   std::map<std::string, double> hub;
   std::map<std::string, Profile> types, textures;
   std::map<std::string, std::string> stems;
-  std::map<std::string, Profile> lent;  // what an unknown word's GloVe neighbours share
+  std::map<std::string, Profile> lent;                   // what an unknown word's GloVe neighbours share
   std::map<std::string, std::set<std::uint32_t>> kinds;  // a word's specific kinds, for picking senses
   std::vector<std::string> background;
   std::vector<std::uint32_t> inanimate, not_things;
@@ -105,19 +108,23 @@ struct Lexicon::Cache {
 Lexicon::Lexicon(const WordNet& wordnet, const Embeddings& embeddings)
     : wn_(wordnet), emb_(embeddings), cache_(std::make_unique<Cache>()) {
   // frequent generic words: what "related to everything" means
-  for (const char* w : {"time", "year", "people", "way", "day", "man", "thing", "woman", "life", "child", "world",
-                        "school", "state", "family", "student", "group", "country", "problem", "hand", "part",
-                        "place", "case", "week", "company", "system", "program", "question", "work", "government",
-                        "number", "night", "point", "home", "water", "room", "mother", "area", "money", "story",
-                        "fact", "month", "lot", "right", "study", "book", "eye", "job", "word", "business", "issue",
-                        "side", "kind", "head", "house", "service", "friend", "father", "power", "hour", "game",
-                        "line", "end", "member", "law", "car", "city", "community", "name", "president", "team",
-                        "minute", "idea", "kid", "body", "information", "back", "parent", "face", "others", "level",
-                        "office", "door", "health", "person", "art", "war", "history", "party", "result", "change",
-                        "morning", "reason", "research", "girl", "guy", "moment", "air", "teacher", "force",
-                        "education", "good", "new", "first", "last", "long", "great", "little", "own", "other", "old",
-                        "big", "high", "different", "small", "large", "next", "early", "young", "important", "few",
-                        "public", "bad", "same", "able"})
+  for (const char* w :
+       {"time",      "year",    "people",      "way",       "day",        "man",    "thing",     "woman",
+        "life",      "child",   "world",       "school",    "state",      "family", "student",   "group",
+        "country",   "problem", "hand",        "part",      "place",      "case",   "week",      "company",
+        "system",    "program", "question",    "work",      "government", "number", "night",     "point",
+        "home",      "water",   "room",        "mother",    "area",       "money",  "story",     "fact",
+        "month",     "lot",     "right",       "study",     "book",       "eye",    "job",       "word",
+        "business",  "issue",   "side",        "kind",      "head",       "house",  "service",   "friend",
+        "father",    "power",   "hour",        "game",      "line",       "end",    "member",    "law",
+        "car",       "city",    "community",   "name",      "president",  "team",   "minute",    "idea",
+        "kid",       "body",    "information", "back",      "parent",     "face",   "others",    "level",
+        "office",    "door",    "health",      "person",    "art",        "war",    "history",   "party",
+        "result",    "change",  "morning",     "reason",    "research",   "girl",   "guy",       "moment",
+        "air",       "teacher", "force",       "education", "good",       "new",    "first",     "last",
+        "long",      "great",   "little",      "own",       "other",      "old",    "big",       "high",
+        "different", "small",   "large",       "next",      "early",      "young",  "important", "few",
+        "public",    "bad",     "same",        "able"})
     if (emb_.vector(w)) cache_->background.push_back(w);
   // what a thing on a table can be: a physical entity, but not a living being, a place or a part of a body
   for (const char* w : {"physical entity"})
@@ -131,7 +138,9 @@ Lexicon::~Lexicon() = default;
 std::string Lexicon::stem(const std::string& word) const {
   if (auto it = cache_->stems.find(word); it != cache_->stems.end()) return it->second;
   auto known = [&](const std::string& w) { return w.size() >= 3 && (is_noun(w) || is_adjective(w)); };
-  auto ends = [&](const std::string& t) { return word.size() > t.size() + 2 && word.compare(word.size() - t.size(), t.size(), t) == 0; };
+  auto ends = [&](const std::string& t) {
+    return word.size() > t.size() + 2 && word.compare(word.size() - t.size(), t.size(), t) == 0;
+  };
   std::string out = word;
   bool done = false;
   for (const std::string tail : {"ing", "ed"}) {
@@ -145,7 +154,8 @@ std::string Lexicon::stem(const std::string& word) const {
     for (const std::string tail : {"s", "es"})  // "plates" is a plate before it is a plat
       if (!done && ends(tail) && known(word.substr(0, word.size() - tail.size())))
         out = word.substr(0, word.size() - tail.size()), done = true;
-  if (!done && word.size() > 4 && word.compare(word.size() - 3, 3, "ies") == 0 && known(word.substr(0, word.size() - 3) + "y"))
+  if (!done && word.size() > 4 && word.compare(word.size() - 3, 3, "ies") == 0 &&
+      known(word.substr(0, word.size() - 3) + "y"))
     out = word.substr(0, word.size() - 3) + "y";
   return cache_->stems[word] = out;
 }
@@ -186,7 +196,7 @@ bool Lexicon::kind_of(const std::string& candidate, const std::vector<std::strin
     if (candidate == n || head == n) return true;
     if (wn_.is_a(candidate, n) || wn_.is_a(head, n)) return true;
     const auto& senses = wn_.senses(candidate, WordNet::Pos::noun).empty() ? wn_.senses(head, WordNet::Pos::noun)
-                                                                            : wn_.senses(candidate, WordNet::Pos::noun);
+                                                                           : wn_.senses(candidate, WordNet::Pos::noun);
     for (std::size_t i = 0; i < senses.size() && i < 2; ++i) {
       const auto genus = genus_of(wn_.synset(senses[i]).gloss);
       if (std::find(genus.begin(), genus.end(), n) != genus.end()) return true;
@@ -198,7 +208,7 @@ bool Lexicon::kind_of(const std::string& candidate, const std::vector<std::strin
 bool Lexicon::serves(const std::string& candidate, const std::vector<std::string>& nouns) const {
   const std::string head = head_noun(candidate);
   const auto& senses = wn_.senses(candidate, WordNet::Pos::noun).empty() ? wn_.senses(head, WordNet::Pos::noun)
-                                                                          : wn_.senses(candidate, WordNet::Pos::noun);
+                                                                         : wn_.senses(candidate, WordNet::Pos::noun);
   for (std::size_t i = 0; i < senses.size() && i < 2; ++i) {
     const auto gloss = words_of(definition(wn_.synset(senses[i]).gloss));
     for (const auto& n : nouns)
@@ -212,7 +222,8 @@ std::vector<std::uint32_t> Lexicon::physical_senses(const std::string& lemma) co
   for (auto s : wn_.senses(lemma, WordNet::Pos::noun)) {
     const auto up = wn_.ancestors(s);
     auto under = [&](const std::vector<std::uint32_t>& roots) {
-      return std::any_of(roots.begin(), roots.end(), [&](std::uint32_t r) { return std::find(up.begin(), up.end(), r) != up.end(); });
+      return std::any_of(roots.begin(), roots.end(),
+                         [&](std::uint32_t r) { return std::find(up.begin(), up.end(), r) != up.end(); });
     };
     if (under(cache_->inanimate) && !under(cache_->not_things)) out.push_back(s);
   }
@@ -244,8 +255,10 @@ void Lexicon::add_sense(Profile& p, std::uint32_t sense, double weight) const {
     const std::string& w = gloss[i];
     const bool after_article = i > 0 && (gloss[i - 1] == "a" || gloss[i - 1] == "an" || gloss[i - 1] == "the");
     const bool before_noun = i + 1 < gloss.size() && is_noun(gloss[i + 1]);
-    if (is_quality(w) && (!after_article || before_noun)) add(w, weight * kHypernym);
-    else if (is_noun(w) || is_adjective(w) || is_noun(stem(w)) || is_adjective(stem(w))) add(w, weight * kGloss);
+    if (is_quality(w) && (!after_article || before_noun))
+      add(w, weight * kHypernym);
+    else if (is_noun(w) || is_adjective(w) || is_noun(stem(w)) || is_adjective(stem(w)))
+      add(w, weight * kGloss);
   }
 }
 
@@ -345,13 +358,14 @@ const Lexicon::Profile& Lexicon::texture_profile(const std::string& texture) con
       for (std::size_t r = 0; r < senses.size() && r < 3; ++r)
         if (!wn_.synset(senses[r]).antonyms.empty())
           for (const auto& lemma : wn_.synset(senses[r]).words)
-          if (lemma.find(' ') == std::string::npos && lemma != w) p[stem(lemma)] = std::max(p[stem(lemma)], 0.5);
+            if (lemma.find(' ') == std::string::npos && lemma != w) p[stem(lemma)] = std::max(p[stem(lemma)], 0.5);
       continue;
     }
     const auto& adj = wn_.senses(w, WordNet::Pos::adjective);
     for (std::size_t r = 0; r < adj.size() && r < 2; ++r)
       for (const auto& x : words_of(definition(wn_.synset(adj[r]).gloss)))
-        if (!is_function_word(x) && x.size() >= 3 && is_noun(stem(x))) p[stem(x)] = std::max(p[stem(x)], kGloss / double(r + 1));
+        if (!is_function_word(x) && x.size() >= 3 && is_noun(stem(x)))
+          p[stem(x)] = std::max(p[stem(x)], kGloss / double(r + 1));
     const auto senses = physical_senses(w);
     for (std::size_t r = 0; r < senses.size() && r < 2; ++r) add_sense(p, senses[r], 0.8 / double(r + 1));
   }
@@ -413,7 +427,8 @@ bool Lexicon::signalled_by_colour(const std::string& quality) const {
   return false;
 }
 
-std::set<std::string> Lexicon::natural_colours(const std::vector<std::string>& nouns, const std::vector<std::string>& palette) const {
+std::set<std::string> Lexicon::natural_colours(const std::vector<std::string>& nouns,
+                                               const std::vector<std::string>& palette) const {
   std::set<std::string> out;
   for (const auto& n : nouns)
     for (auto s : wn_.senses(n, WordNet::Pos::noun))

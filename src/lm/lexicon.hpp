@@ -77,7 +77,8 @@ class Lexicon {
   /// Does the quality have a colour as its opposite (ripe: green)? Then colours signal it.
   bool signalled_by_colour(const std::string& quality) const;
   /// Colour words named in the definitions of the nouns ("red or yellow pulpy fruit").
-  std::set<std::string> natural_colours(const std::vector<std::string>& nouns, const std::vector<std::string>& palette) const;
+  std::set<std::string> natural_colours(const std::vector<std::string>& nouns,
+                                        const std::vector<std::string>& palette) const;
 
  private:
   struct Cache;

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "lm/lexicon.hpp"
+#include "lm/prompt_text.hpp"
 #include "lm/prompts.hpp"
 
 namespace plga::lm {
@@ -40,83 +41,14 @@ Task task_of(const std::string& command) {
   return Task::pick;
 }
 
-std::vector<std::string> split_list(const std::string& text) {
-  std::vector<std::string> out;
-  if (text.find("(none)") != std::string::npos) return out;
-  std::string item;
-  int depth = 0;
-  for (char c : text + ",") {
-    if (c == '(') ++depth;
-    if (c == ')') --depth;
-    if (c == ',' && depth == 0) {
-      const auto b = item.find_first_not_of(" \n"), e = item.find_last_not_of(" \n");
-      if (b != std::string::npos) out.push_back(item.substr(b, e - b + 1));
-      item.clear();
-    } else {
-      item += c;
-    }
-  }
-  return out;
+bool contains(const std::vector<std::string>& v, const std::string& x) {
+  return std::find(v.begin(), v.end(), x) != v.end();
 }
-
-std::string between(const std::string& text, const std::string& from, const std::string& to) {
-  const auto a = text.find(from);
-  if (a == std::string::npos) return "";
-  const auto b = text.find(to, a + from.size());
-  return text.substr(a + from.size(), b == std::string::npos ? std::string::npos : b - a - from.size());
-}
-
-bool contains(const std::vector<std::string>& v, const std::string& x) { return std::find(v.begin(), v.end(), x) != v.end(); }
 
 std::string join(const std::vector<std::string>& words) {
   std::string out;
   for (const auto& w : words) out += (out.empty() ? "" : " ") + w;
   return out;
-}
-
-std::string lower(const std::string& text) {
-  std::string out;
-  for (char c : text) out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
-// The preference prompt, read rather than matched: the command is the quoted text after "command", the
-// first scene's list follows "first scene" (after its '-' or ':'), the second's follows "second scene" up
-// to the next blank line or question.
-struct Scenes {
-  std::string command, shared, first, second;
-};
-std::optional<Scenes> read_scenes(const std::string& text) {
-  const std::string low = lower(text);
-  // the last mentions: the paper's text speaks of "the first scene" before it lists it
-  const auto one = low.rfind("first scene"), two = low.rfind("second scene");
-  if (one == std::string::npos || two == std::string::npos || two < one) return std::nullopt;
-  const auto cmd = low.find("command");
-  if (cmd == std::string::npos) return std::nullopt;
-  auto list_start = [&](std::size_t at) {
-    const auto p = low.find_first_of("-:\n", at);
-    return p == std::string::npos ? low.size() : p + 1;
-  };
-  Scenes s;
-  const auto q1 = text.find('"', cmd), q2 = q1 == std::string::npos ? q1 : text.find('"', q1 + 1);
-  if (q2 == std::string::npos) return std::nullopt;
-  s.command = text.substr(q1 + 1, q2 - q1 - 1);
-  const auto a = list_start(one + 11), b = list_start(two + 12);
-  s.first = text.substr(a, two > a ? two - a : 0);
-  std::size_t end = low.find("\n\n", b);
-  for (const std::string question : {"\nwhat ", "\nwhich ", "\nwhy "})
-    end = std::min(end, low.find(question, b));
-  s.second = text.substr(b, end == std::string::npos ? std::string::npos : end - b);
-  // what both scenes have: the list after the last "both" before the first scene, up to the line that
-  // says how they differ (or the first scene's)
-  const auto both = low.rfind("both", one);
-  if (both != std::string::npos) {
-    const auto from = list_start(both), differ = low.find("differ", from);
-    auto to = low.rfind('\n', differ < one ? differ : one);
-    if (to == std::string::npos || to < from) to = one;
-    if (from < to) s.shared = text.substr(from, to - from);
-  }
-  return s;
 }
 
 // One thing a scene lists: "dark red tomato (near centre)".
@@ -137,7 +69,8 @@ struct Command {
     const auto all = words_of(text);
     bool in_purpose = false;
     for (std::size_t i = 1; i < all.size(); ++i) {
-      if ((all[i] == "something" || all[i] == "anything") && i + 1 < all.size() && all[i + 1] == "to") in_purpose = true;
+      if ((all[i] == "something" || all[i] == "anything") && i + 1 < all.size() && all[i + 1] == "to")
+        in_purpose = true;
       const std::string w = lex.stem(all[i]);
       if (is_function_word(all[i]) || is_negation(all[i]) || !lex.is_noun(w)) continue;
       (in_purpose ? purpose : nouns).push_back(w);
@@ -172,7 +105,8 @@ class Reasoner {
     }
     const auto w = words_of(base);
     std::size_t split = 0;
-    if (w.size() >= 2 && !lex_.is_noun(join(w))) split = (w.size() >= 3 && (w[0] == "dark" || w[0] == "light" || w[0] == "pale")) ? 2 : 1;
+    if (w.size() >= 2 && !lex_.is_noun(join(w)))
+      split = (w.size() >= 3 && (w[0] == "dark" || w[0] == "light" || w[0] == "pale")) ? 2 : 1;
     t.texture = join(std::vector<std::string>(w.begin(), w.begin() + long(split)));
     t.type = join(std::vector<std::string>(w.begin() + long(split), w.end()));
     return t;
@@ -183,14 +117,15 @@ class Reasoner {
     // a colour's other meaning counts where it fits the thing: a green tomato is unripe, a green bin is not
     const auto colour = words_of(t.texture);
     for (const auto& [c, w] : lex_.texture_profile(t.texture))
-      if (contains(colour, c) || !lex_.is_colour(colour.empty() ? c : colour.back()) || lex_.related(c, t.head()) > kRelated)
+      if (contains(colour, c) || !lex_.is_colour(colour.empty() ? c : colour.back()) ||
+          lex_.related(c, t.head()) > kRelated)
         p[c] = std::max(p[c], 0.8 * w);
     return p;
   }
 
   // The preference query: which concept separates what the user did in one scene from the other.
   std::vector<std::pair<std::string, double>> explain(const std::string& command_text, std::vector<Thing> a,
-                                                       std::vector<Thing> b) const {
+                                                      std::vector<Thing> b) const {
     const Command command(lex_, command_text);
     std::string scene = command_text;  // what the things are seen with: it picks their senses
     for (const auto* side : {&a, &b})
@@ -214,7 +149,8 @@ class Reasoner {
     for (auto& t : scene)
       if (command.asks_for(lex_, t.type))
         for (const auto& o : scene)
-          if (!o.same_kind(t) && !o.place.empty() && o.place == t.place && !command.asks_for(lex_, o.type)) t.on = o.type;
+          if (!o.same_kind(t) && !o.place.empty() && o.place == t.place && !command.asks_for(lex_, o.type))
+            t.on = o.type;
   }
 
   // The pairs whose difference the preference must explain, the first the one the concept holds for. On a
@@ -292,7 +228,8 @@ class Reasoner {
   // the mean over the two scenes of its best evidence in each (a concept that separates both scenes beats
   // one that separates one), and it is named by a quality when one is nearly as strong (sharp, not
   // cutlery: the quality is what carries over to things the scenes do not show).
-  std::vector<Hypothesis> group(const std::string& scene, const std::vector<Thing>& pool, const std::vector<Hypothesis>& found) const {
+  std::vector<Hypothesis> group(const std::string& scene, const std::vector<Thing>& pool,
+                                const std::vector<Hypothesis>& found) const {
     std::vector<Lexicon::Profile> profiles;
     for (const auto& t : pool) profiles.push_back(profile(t, scene));
     std::map<std::string, std::vector<Hypothesis>> groups;
@@ -304,11 +241,13 @@ class Reasoner {
     }
     // names say what things are for ("drying towel", "sharp block"): a quality in a name comes first
     auto in_name = [&](const Hypothesis& m) {
-      return contains(lex_.content(m.example.type), m.idea) || (!m.example.on.empty() && contains(lex_.content(m.example.on), m.idea));
+      return contains(lex_.content(m.example.type), m.idea) ||
+             (!m.example.on.empty() && contains(lex_.content(m.example.on), m.idea));
     };
     std::vector<Hypothesis> ranked;
     for (auto& [key, members] : groups) {
-      std::stable_sort(members.begin(), members.end(), [](const auto& l, const auto& r) { return l.evidence > r.evidence; });
+      std::stable_sort(members.begin(), members.end(),
+                       [](const auto& l, const auto& r) { return l.evidence > r.evidence; });
       double per_scene[2] = {0.0, 0.0};
       for (const auto& m : members) per_scene[m.example.scene] = std::max(per_scene[m.example.scene], m.evidence);
       Hypothesis named = members.front();
@@ -325,12 +264,14 @@ class Reasoner {
       named.evidence = across ? strongest : 0.5 * (per_scene[0] + per_scene[1]);
       ranked.push_back(named);
     }
-    std::stable_sort(ranked.begin(), ranked.end(), [](const auto& l, const auto& r) { return l.evidence > r.evidence; });
+    std::stable_sort(ranked.begin(), ranked.end(),
+                     [](const auto& l, const auto& r) { return l.evidence > r.evidence; });
     return ranked;
   }
 
   // the strongest explanations in plain English, with probabilities in proportion to their evidence
-  std::vector<std::pair<std::string, double>> listed(const Command& command, const std::vector<Hypothesis>& ranked) const {
+  std::vector<std::pair<std::string, double>> listed(const Command& command,
+                                                     const std::vector<Hypothesis>& ranked) const {
     std::vector<std::pair<std::string, double>> out;
     std::set<std::string> said;
     double total = 0.0;
@@ -347,9 +288,8 @@ class Reasoner {
 
  public:
   // May the target have this type or colour, given the command and the preference?
-  std::pair<bool, std::string> relevant(const std::string& command_text, const std::string& preference,
-                                        bool about_type, const std::string& candidate,
-                                        const std::vector<std::string>& palette) const {
+  std::pair<bool, std::string> relevant(const std::string& command_text, const std::string& preference, bool about_type,
+                                        const std::string& candidate, const std::vector<std::string>& palette) const {
     const Command command(lex_, command_text);
     const Stated stated(lex_, command, preference);
     return about_type ? relevant_type(command, stated, command_text + " " + preference, candidate, palette)
@@ -379,7 +319,8 @@ class Reasoner {
   };
 
   std::pair<bool, std::string> relevant_type(const Command& command, const Stated& stated, const std::string& context,
-                                             const std::string& candidate, const std::vector<std::string>& palette) const {
+                                             const std::string& candidate,
+                                             const std::vector<std::string>& palette) const {
     const Lexicon::Profile& p = lex_.type_profile(candidate, context);
     const bool asked = command.asks_for(lex_, candidate);
     double carries = 0.0;
@@ -388,7 +329,8 @@ class Reasoner {
     for (const auto& c : stated.concept_words) {
       if (contains(palette, c) || lex_.is_colour(c)) continue;
       classes |= lex_.is_noun(c) && !lex_.is_adjective(c) && !lex_.kind_of(c, command.nouns) &&
-                 std::none_of(command.nouns.begin(), command.nouns.end(), [&](const std::string& n) { return lex_.kind_of(n, {c}); });
+                 std::none_of(command.nouns.begin(), command.nouns.end(),
+                              [&](const std::string& n) { return lex_.kind_of(n, {c}); });
       if (double b = lex_.bears(p, c); b > carries) carries = b, because = c;
       // GloVe association is a soft signal: a thing closely related to the concept counts as carrying it
       if (carries < kBears && lex_.related(c, head_noun(candidate)) > 2 * kRelated) carries = kBears, because = c;
@@ -396,35 +338,46 @@ class Reasoner {
     const bool carries_it = carries >= kBears;
     // the foil names it by its last word ("over plates"; "letter A" is named by "a", not by "letter")
     const auto name = words_of(candidate);
-    const bool is_foil = (contains(stated.foils, lex_.stem(name.empty() ? candidate : name.back())) || contains(stated.foils, candidate)) && !carries_it;
+    const bool is_foil = (contains(stated.foils, lex_.stem(name.empty() ? candidate : name.back())) ||
+                          contains(stated.foils, candidate)) &&
+                         !carries_it;
     const std::string a = "A " + candidate;
     switch (command.task) {
       case Task::path:  // what the command moves, or moves to, and what lies in its way
         if (asked) return {true, a + " is what the command moves or moves to."};
-        if (carries_it) return {true, a + " is " + because + ", which the user " + (stated.against ? "keeps away from" : "cares about") + ", so its place matters."};
+        if (carries_it)
+          return {true, a + " is " + because + ", which the user " +
+                            (stated.against ? "keeps away from" : "cares about") + ", so its place matters."};
         return {false, "Neither the command nor the preference bears on a " + candidate + "."};
       case Task::place:  // what is held, and where it may go
         if (asked) return {true, a + " is what the command puts down."};
-        if (stated.against) return carries_it ? std::pair{false, a + " is " + because + ", which the user avoids."}
-                                              : std::pair{true, a + " fits the command and the preference does not rule it out."};
+        if (stated.against)
+          return carries_it ? std::pair{false, a + " is " + because + ", which the user avoids."}
+                            : std::pair{true, a + " fits the command and the preference does not rule it out."};
         if (carries_it && !is_foil) return {true, a + " is " + because + ", where the user puts things."};
         return {false, "The preference does not point to a " + candidate + "."};
       case Task::pick:
-        if (stated.against) return asked && !carries_it ? std::pair{true, a + " fits the command and the preference does not rule it out."}
-                                                        : std::pair{false, carries_it ? a + " is " + because + ", which the user avoids." : "The command does not ask for a " + candidate + "."};
+        if (stated.against)
+          return asked && !carries_it
+                     ? std::pair{true, a + " fits the command and the preference does not rule it out."}
+                     : std::pair{false, carries_it ? a + " is " + because + ", which the user avoids."
+                                                   : "The command does not ask for a " + candidate + "."};
         if (is_foil) return {false, "The user prefers something else over a " + candidate + "."};
         if (carries_it) return {true, a + " is " + because + ", which the user prefers."};
         if (asked && !classes) return {true, a + " is what the command asks for."};
-        return {false, classes ? a + " is not " + join(stated.concept_words) + "." : "The command does not ask for a " + candidate + "."};
+        return {false, classes ? a + " is not " + join(stated.concept_words) + "."
+                               : "The command does not ask for a " + candidate + "."};
     }
     return {false, ""};
   }
 
-  std::pair<bool, std::string> relevant_colour(const Command& command, const Stated& stated, const std::string& candidate,
+  std::pair<bool, std::string> relevant_colour(const Command& command, const Stated& stated,
+                                               const std::string& candidate,
                                                const std::vector<std::string>& palette) const {
     const auto cw = words_of(candidate);
     for (const auto& w : stated.foils)
-      if (contains(cw, w) && (contains(palette, w) || lex_.is_colour(w))) return {false, "The user prefers other colours over " + candidate + "."};
+      if (contains(cw, w) && (contains(palette, w) || lex_.is_colour(w)))
+        return {false, "The user prefers other colours over " + candidate + "."};
     std::vector<std::string> named;  // colours and materials the preference names
     for (const auto& c : stated.concept_words)
       if (contains(palette, c) || lex_.is_colour(c)) named.push_back(c);
@@ -432,7 +385,8 @@ class Reasoner {
       bool match = false;
       for (const auto& m : named) match |= contains(cw, m) || lex_.bears(lex_.texture_profile(candidate), m) >= kBears;
       return {stated.against ? !match : match,
-              candidate + (match ? " is " : " is not ") + join(named) + (stated.against ? ", which the user avoids." : ", which the user named.")};
+              candidate + (match ? " is " : " is not ") + join(named) +
+                  (stated.against ? ", which the user avoids." : ", which the user named.")};
     }
     for (const auto& q : stated.concept_words)
       if (lex_.is_adjective(q) && lex_.signalled_by_colour(q)) {
@@ -495,8 +449,7 @@ class Reasoner {
     }
     const std::string held = command.nouns.empty() ? "it" : "the " + command.nouns.back();
     switch (command.task) {
-      case Task::pick:
-        return h.avoided ? "The user avoids " + what : "The user prefers " + what + " over " + other;
+      case Task::pick: return h.avoided ? "The user avoids " + what : "The user prefers " + what + " over " + other;
       case Task::place:
         return h.avoided ? "The user never puts " + held + " on " + what
                          : "The user puts " + held + " only on " + what + ", not on " + other;
@@ -539,13 +492,15 @@ Outcome OfflineModel::complete(const Request& request) {
       const Command command(lex, q->rule);
       if (q->about_type) {
         yes = command.asks_for(lex, q->candidate);
-        why = yes ? "A " + q->candidate + " is what the command asks for." : "The command does not ask for a " + q->candidate + ".";
+        why = yes ? "A " + q->candidate + " is what the command asks for."
+                  : "The command does not ask for a " + q->candidate + ".";
       } else {
         std::vector<std::string> named;  // colours the command itself names
         for (const auto& w : words_of(q->rule))
           if (lex.is_colour(w) || contains(palette, w)) named.push_back(w);
         const auto cw = words_of(q->candidate);
-        yes = named.empty() || std::any_of(cw.begin(), cw.end(), [&](const std::string& w) { return contains(named, w); });
+        yes = named.empty() ||
+              std::any_of(cw.begin(), cw.end(), [&](const std::string& w) { return contains(named, w); });
         why = named.empty() ? "The command does not restrict the colour." : "The command names the colour.";
       }
     }
@@ -566,7 +521,8 @@ Outcome OfflineModel::complete(const Request& request) {
     if (ranked.empty()) ranked.emplace_back(kIncidental, 1.0);
     nlohmann::json list = nlohmann::json::array();
     for (const auto& [h, p] : ranked) list.push_back({h, p});
-    reply.text = "Hypotheses from what tells the two scenes apart, weighted by how well each separates them:\n" + list.dump();
+    reply.text =
+        "Hypotheses from what tells the two scenes apart, weighted by how well each separates them:\n" + list.dump();
     return Outcome::success(reply);
   }
 

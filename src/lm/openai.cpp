@@ -228,9 +228,12 @@ struct Attempt {
 class Driver {
  public:
   Driver(std::string backend, const OpenAiConfig& config, const std::string& url, const std::string& shown_url,
-         const std::string& key,
-         const std::string& no_proxy)
-      : backend_(std::move(backend)), config_(config), url_(url), shown_url_(shown_url), key_(key),
+         const std::string& key, const std::string& no_proxy)
+      : backend_(std::move(backend)),
+        config_(config),
+        url_(url),
+        shown_url_(shown_url),
+        key_(key),
         no_proxy_(no_proxy) {}
   Driver(const Driver&) = delete;
   Driver& operator=(const Driver&) = delete;
@@ -280,7 +283,12 @@ std::vector<Outcome> Driver::run(const std::vector<Request>& requests) {
     if (fresh) {
       // each distinct request jitters from its own sub-stream: delays do not depend on completion order
       jobs_.push_back(Job{request_payload(config_.model, requests[i]),
-                          Rng(config_.jitter_seed).fork(key), 0, false, {}, {}, std::nullopt});
+                          Rng(config_.jitter_seed).fork(key),
+                          0,
+                          false,
+                          {},
+                          {},
+                          std::nullopt});
     }
     job_of[i] = it->second;
   }
@@ -432,19 +440,20 @@ Attempt Driver::classify(Transfer& t, CURLcode code) const {
     return a;
   };
   switch (code) {
-    case CURLE_OK:
-      break;
+    case CURLE_OK: break;
     case CURLE_FILESIZE_EXCEEDED:
     case CURLE_WRITE_ERROR:
       if (code == CURLE_FILESIZE_EXCEEDED || t.too_large)
-        return fail("too_large", "the reply from " + shown_url_ + " is larger than max_reply_bytes = " +
-                                     std::to_string(config_.max_reply_bytes) + " bytes",
+        return fail("too_large",
+                    "the reply from " + shown_url_ +
+                        " is larger than max_reply_bytes = " + std::to_string(config_.max_reply_bytes) + " bytes",
                     false);
       return fail("connection", "cannot store the reply from " + shown_url_ + ": " + detail, false);
     case CURLE_OPERATION_TIMEDOUT:
-      return fail("timeout", "no complete reply from " + shown_url_ + " within request_timeout_s = " +
-                                 format_seconds(config_.request_timeout_s) + " s (connect_timeout_s = " +
-                                 format_seconds(config_.connect_timeout_s) + " s): " + detail,
+      return fail("timeout",
+                  "no complete reply from " + shown_url_ +
+                      " within request_timeout_s = " + format_seconds(config_.request_timeout_s) +
+                      " s (connect_timeout_s = " + format_seconds(config_.connect_timeout_s) + " s): " + detail,
                   true);
     case CURLE_COULDNT_RESOLVE_HOST:
     case CURLE_COULDNT_RESOLVE_PROXY:
@@ -454,29 +463,31 @@ Attempt Driver::classify(Transfer& t, CURLcode code) const {
     case CURLE_GOT_NOTHING:
     case CURLE_SSL_CONNECT_ERROR:
     case CURLE_HTTP2:
-    case CURLE_HTTP2_STREAM:
-      return fail("connection", "cannot reach " + shown_url_ + ": " + detail, true);
+    case CURLE_HTTP2_STREAM: return fail("connection", "cannot reach " + shown_url_ + ": " + detail, true);
     case CURLE_PARTIAL_FILE:
-      return fail("body", "the reply from " + shown_url_ + " was truncated (" + std::to_string(t.body.size()) +
-                              " bytes arrived, fewer than announced): " + detail,
+      return fail("body",
+                  "the reply from " + shown_url_ + " was truncated (" + std::to_string(t.body.size()) +
+                      " bytes arrived, fewer than announced): " + detail,
                   false);
-    default:
-      return fail("connection", "request to " + shown_url_ + " failed: " + detail, false);
+    default: return fail("connection", "request to " + shown_url_ + " failed: " + detail, false);
   }
 
   if (status >= 200 && status < 300) return parse_reply(t.body);
   const std::string body = excerpt(scrub_body(t.body, key_));
   const bool retryable = status == 429 || (status >= 500 && status < 600);
   if (status == 429 || status == 503) a.retry_after = t.retry_after;
-  return fail("http", "HTTP " + std::to_string(status) + " from " + shown_url_ + ": " + (body.empty() ? "(empty body)" : body),
+  return fail("http",
+              "HTTP " + std::to_string(status) + " from " + shown_url_ + ": " + (body.empty() ? "(empty body)" : body),
               retryable);
 }
 
 Attempt Driver::parse_reply(const std::string& body) const {
   Attempt a;
   ChatReply read = read_chat_reply(body, key_, config_.model);
-  if (read.reply) a.reply = std::move(*read.reply);
-  else a.failure = make_failure("body", "the reply from " + shown_url_ + " " + read.error, 200);
+  if (read.reply)
+    a.reply = std::move(*read.reply);
+  else
+    a.failure = make_failure("body", "the reply from " + shown_url_ + " " + read.error, 200);
   return a;
 }
 
@@ -498,7 +509,8 @@ ChatReply read_chat_reply(const std::string& body, const std::string& secret, co
   const std::string shown = excerpt(scrub_body(body, secret));
   const json j = json::parse(body, nullptr, false);
   if (j.is_discarded()) return out.error = "is not JSON: " + (shown.empty() ? "(empty body)" : shown), out;
-  if (!j.is_object() || !j.contains("choices") || !j["choices"].is_array()) return out.error = "has no 'choices' list: " + shown, out;
+  if (!j.is_object() || !j.contains("choices") || !j["choices"].is_array())
+    return out.error = "has no 'choices' list: " + shown, out;
   const json& choices = j["choices"];
   if (choices.empty()) return out.error = "has an empty 'choices' list: " + shown, out;
   const json& first = choices[0];
@@ -516,7 +528,8 @@ ChatReply read_chat_reply(const std::string& body, const std::string& secret, co
     r.usage.prompt_tokens = count("prompt_tokens");
     r.usage.completion_tokens = count("completion_tokens");
   }
-  r.model = j.contains("model") && j["model"].is_string() ? scrub(j["model"].get<std::string>(), secret) : default_model;
+  r.model =
+      j.contains("model") && j["model"].is_string() ? scrub(j["model"].get<std::string>(), secret) : default_model;
   if (j.contains("system_fingerprint") && j["system_fingerprint"].is_string())
     r.system_fingerprint = scrub(j["system_fingerprint"].get<std::string>(), secret);
   out.reply = std::move(r);

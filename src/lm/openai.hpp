@@ -87,7 +87,7 @@ class OpenAiModel : public LanguageModel {
   OpenAiConfig config_;
   std::string url_;
   std::string shown_url_;  // url_ as messages may show it: no credentials, no query
-  std::string api_key_;  // secret: only ever copied into the Authorization header
+  std::string api_key_;    // secret: only ever copied into the Authorization header
   std::string no_proxy_;
 };
 

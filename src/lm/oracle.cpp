@@ -31,8 +31,8 @@ Outcome OracleModel::complete(const Request& request) {
   }
   const bool with_preference = ends_with(version, "/abstraction+preference");
   if (!with_preference && !ends_with(version, "/abstraction"))
-    return Outcome::failed({"request", "the oracle answers only the paper's two prompts (template version '" +
-                                           version + "')", 0, 1});
+    return Outcome::failed(
+        {"request", "the oracle answers only the paper's two prompts (template version '" + version + "')", 0, 1});
 
   const auto q = read_abstraction_question(user);
   if (!q) return Outcome::failed({"request", "no 'could the target object have ...' question in the prompt", 0, 1});

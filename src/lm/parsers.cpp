@@ -44,10 +44,13 @@ std::string python_quotes_to_json(std::string_view s) {
     const char c = s[i];
     if (in_double) {
       out += c;
-      if (c == '\\' && i + 1 < s.size()) out += s[++i];
-      else if (c == '"') in_double = false;
+      if (c == '\\' && i + 1 < s.size())
+        out += s[++i];
+      else if (c == '"')
+        in_double = false;
     } else if (in_single) {
-      const bool closes = c == '\'' && (i + 1 == s.size() || std::string_view(",] \n\t").find(s[i + 1]) != std::string_view::npos);
+      const bool closes =
+          c == '\'' && (i + 1 == s.size() || std::string_view(",] \n\t").find(s[i + 1]) != std::string_view::npos);
       if (closes) {
         out += '"';
         in_single = false;
@@ -119,7 +122,8 @@ std::optional<bool> parse_final_answer(std::string_view reply) {
   const std::string last = trim(newline == std::string::npos ? text : text.substr(newline + 1));
   std::string letters;
   for (char c : last)
-    if (std::isalpha(static_cast<unsigned char>(c))) letters += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (std::isalpha(static_cast<unsigned char>(c)))
+      letters += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (letters == "yes") return true;
   if (letters == "no") return false;
   return std::nullopt;
@@ -135,12 +139,16 @@ std::optional<PreferenceList> parse_preferences(std::string_view reply) {
     for (std::size_t i = start; i < reply.size(); ++i) {
       const char c = reply[i];
       if (in_string) {
-        if (c == '\\') ++i;
-        else if (c == quote) in_string = false;
+        if (c == '\\')
+          ++i;
+        else if (c == quote)
+          in_string = false;
         continue;
       }
-      if (c == '"') in_string = true, quote = c;
-      else if (c == '[') ++depth;
+      if (c == '"')
+        in_string = true, quote = c;
+      else if (c == '[')
+        ++depth;
       else if (c == ']' && --depth == 0) {
         end = i;
         break;

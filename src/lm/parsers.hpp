@@ -15,8 +15,8 @@ std::optional<bool> parse_final_answer(std::string_view reply);
 
 struct PreferenceList {
   std::vector<std::pair<std::string, double>> items;  ///< scores sum to 1 (normalised if the reply's did not)
-  double raw_sum = 1.0;     ///< what the reply's scores summed to
-  bool normalised = false;  ///< the scores were rescaled
+  double raw_sum = 1.0;                               ///< what the reply's scores summed to
+  bool normalised = false;                            ///< the scores were rescaled
   std::vector<double> scores() const;
 };
 

@@ -18,7 +18,8 @@ const std::map<std::string, std::set<std::string>>& allowed_slots() {
       {"preference.user", {"scene_intersection", "scene1_difference", "scene2_difference", "rule"}},
       {"abstraction.system", {"object_list", "object_colors"}},
       {"abstraction.user", {"rule", "group", "candidate", "object_list", "object_colors"}},
-      {"abstraction.user_with_preference", {"rule", "group", "candidate", "preference", "object_list", "object_colors"}},
+      {"abstraction.user_with_preference",
+       {"rule", "group", "candidate", "preference", "object_list", "object_colors"}},
   };
   return slots;
 }
@@ -45,7 +46,8 @@ std::string fill_slots(const std::string& text, const std::map<std::string, std:
     }
     const std::string name = text.substr(open + 1, close - open - 1);
     const auto it = values.find(name);
-    const bool is_slot = !name.empty() && name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") == std::string::npos;
+    const bool is_slot =
+        !name.empty() && name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") == std::string::npos;
     out += text.substr(at, open - at);
     if (is_slot) {
       PLGA_CHECK(it != values.end(), "prompt slot {" + name + "} has no value");
@@ -148,7 +150,8 @@ Request PromptTemplates::abstraction_request(const AbstractionQuery& q) const {
   if (with_preference) values["preference"] = *q.preference;
   Request r;
   r.messages = {{"system", fill_slots(text_.at("abstraction.system"), values)},
-                {"user", fill_slots(text_.at(with_preference ? "abstraction.user_with_preference" : "abstraction.user"), values)}};
+                {"user", fill_slots(text_.at(with_preference ? "abstraction.user_with_preference" : "abstraction.user"),
+                                    values)}};
   r.template_version = version_ + (with_preference ? "/abstraction+preference" : "/abstraction");
   return r;
 }

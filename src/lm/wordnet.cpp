@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cstdlib>
 #include <charconv>
+#include <cstdlib>
 #include <optional>
 #include <unordered_set>
 
@@ -54,7 +54,8 @@ std::string read_all(const std::filesystem::path& file) {
 template <class F>
 void for_each_line(const std::filesystem::path& file, const std::string& text, F line) {
   if (!text.empty() && text.back() != '\n')
-    throw UserError("WordNet file '" + file.string() + "' does not end with a complete line: it is cut short" + kReinstall);
+    throw UserError("WordNet file '" + file.string() + "' does not end with a complete line: it is cut short" +
+                    kReinstall);
   std::size_t at = 0;
   while (at < text.size()) {
     const std::size_t end = std::min(text.find('\n', at), text.size());
@@ -80,6 +81,8 @@ std::string normal_lemma(std::string_view word) {
   return out;
 }
 
+// Every data and index file read and verified line by line (offsets, links, index entries); one pass per
+// file in a fixed order, so a damaged copy is refused naming its file and line.
 WordNet WordNet::load(const std::filesystem::path& dir) {
   WordNet wn;
   std::unordered_map<Key, std::uint32_t> id_of;
@@ -107,7 +110,9 @@ WordNet WordNet::load(const std::filesystem::path& dir) {
       const auto words = fields.number(16);
       if (!offset || !words) malformed(file, line, "no synset offset and word count");
       // a data file's lines start with their own byte offset: an edited, cut or foreign line shows
-      if (*offset != at) malformed(file, line, "the offset " + std::to_string(*offset) + " is not the line's position " + std::to_string(at));
+      if (*offset != at)
+        malformed(file, line,
+                  "the offset " + std::to_string(*offset) + " is not the line's position " + std::to_string(at));
       Synset s;
       s.pos = pos;
       for (std::uint32_t i = 0; i < *words; ++i) {
@@ -124,10 +129,14 @@ WordNet WordNet::load(const std::filesystem::path& dir) {
         if (symbol.empty() || !target || fields.next().empty()) malformed(file, line, "a pointer is cut short");
         if (target_pos != "n" && target_pos != "a" && target_pos != "s") continue;
         const Pos tp = target_pos == "n" ? Pos::noun : Pos::adjective;
-        if (symbol == "@" || symbol == "@i") p.links.emplace_back('@', key_of(tp, *target));
-        else if (symbol == "&") p.links.emplace_back('&', key_of(tp, *target));
-        else if (symbol == "!") p.links.emplace_back('!', key_of(tp, *target));
-        else if (symbol == "=") p.links.emplace_back('=', key_of(tp, *target));
+        if (symbol == "@" || symbol == "@i")
+          p.links.emplace_back('@', key_of(tp, *target));
+        else if (symbol == "&")
+          p.links.emplace_back('&', key_of(tp, *target));
+        else if (symbol == "!")
+          p.links.emplace_back('!', key_of(tp, *target));
+        else if (symbol == "=")
+          p.links.emplace_back('=', key_of(tp, *target));
       }
       if (bar != std::string_view::npos) s.gloss = std::string(line.substr(bar + 3));
       while (!s.gloss.empty() && s.gloss.back() == ' ') s.gloss.pop_back();
@@ -140,9 +149,13 @@ WordNet WordNet::load(const std::filesystem::path& dir) {
     for (const auto& [symbol, key] : p.links) {
       const auto it = id_of.find(key);
       // every link of WordNet leads to a synset: one that leads nowhere means lines are missing
-      if (it == id_of.end()) malformed(data_file(wn.synsets_[p.id].pos), p.line, "a link leads to a synset the files do not hold");
+      if (it == id_of.end())
+        malformed(data_file(wn.synsets_[p.id].pos), p.line, "a link leads to a synset the files do not hold");
       Synset& s = wn.synsets_[p.id];
-      (symbol == '@' ? s.hypernyms : symbol == '&' ? s.similar : symbol == '!' ? s.antonyms : s.attributes)
+      (symbol == '@'   ? s.hypernyms
+       : symbol == '&' ? s.similar
+       : symbol == '!' ? s.antonyms
+                       : s.attributes)
           .push_back(it->second);
     }
 

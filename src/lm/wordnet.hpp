@@ -16,10 +16,10 @@ class WordNet {
   enum class Pos { noun, adjective };
   struct Synset {
     Pos pos = Pos::noun;
-    std::vector<std::string> words;      ///< lemmas, lower case, spaces for underscores
-    std::vector<std::uint32_t> hypernyms;  ///< nouns: @ and @i
-    std::vector<std::uint32_t> similar;    ///< adjectives: & (and satellites' heads)
-    std::vector<std::uint32_t> antonyms;   ///< ! (any source word)
+    std::vector<std::string> words;         ///< lemmas, lower case, spaces for underscores
+    std::vector<std::uint32_t> hypernyms;   ///< nouns: @ and @i
+    std::vector<std::uint32_t> similar;     ///< adjectives: & (and satellites' heads)
+    std::vector<std::uint32_t> antonyms;    ///< ! (any source word)
     std::vector<std::uint32_t> attributes;  ///< = : noun <-> adjective ("ripeness" <-> "ripe")
     std::string gloss;
   };

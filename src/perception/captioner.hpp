@@ -17,9 +17,9 @@ struct Caption {
   int id = 0;
   std::string type;
   std::string texture;
-  int pixels = 0;                 ///< visible pixels in the segmentation image
-  Eigen::Vector2d centroid_px;    ///< (column, row) mean of the visible pixels
-  Eigen::Vector2d centroid_world; ///< (x, y) on the table, m
+  int pixels = 0;                  ///< visible pixels in the segmentation image
+  Eigen::Vector2d centroid_px;     ///< (column, row) mean of the visible pixels
+  Eigen::Vector2d centroid_world;  ///< (x, y) on the table, m
 };
 
 struct SceneCaption {

@@ -26,6 +26,11 @@ struct Dataset;
 
 namespace plga::policy::internal {
 
+// index of conv weight element (o, c, y, x) stored (O, kH, kW, I)
+inline std::size_t ohwi(int o, int c, int y, int x, int channels, int k) {
+  return ((std::size_t(o) * k + y) * k + x) * channels + c;
+}
+
 /// std::allocator with 64-byte (cache line, AVX-512 register) alignment.
 template <class T>
 struct Aligned64 {

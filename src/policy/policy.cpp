@@ -80,7 +80,8 @@ void TrainSettings::validate() const {
   // bounded, so that a typo cannot ask for memory or time no machine has
   if (epochs < 0 || epochs > 100000)
     throw UserError("policy training: field 'epochs' must be in 0..100000, got " + std::to_string(epochs));
-  if (batch < 1 || batch > 4096) throw UserError("policy training: field 'batch' must be in 1..4096, got " + std::to_string(batch));
+  if (batch < 1 || batch > 4096)
+    throw UserError("policy training: field 'batch' must be in 1..4096, got " + std::to_string(batch));
   if (!(learning_rate > 0) || !std::isfinite(learning_rate))
     throw UserError("policy training: field 'learning_rate' must be positive and finite, got " +
                     std::to_string(learning_rate));

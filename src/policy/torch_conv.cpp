@@ -74,7 +74,8 @@ Reference reference_step(const Weights& w, const float* images_nchw, const float
       running.push_back(t);
     }
   }
-  const auto images = at::from_blob(const_cast<float*>(images_nchw), {batch, a.channels, a.height, a.width}, at::kFloat);
+  const auto images =
+      at::from_blob(const_cast<float*>(images_nchw), {batch, a.channels, a.height, a.width}, at::kFloat);
   const auto y = at::from_blob(const_cast<float*>(target), {batch, a.action_dim}, at::kFloat);
   const auto t = a.gcbc() ? at::from_blob(const_cast<float*>(text), {batch, a.text_dim}, at::kFloat) : at::Tensor();
   // the peer's modules written out: Conv-ReLU-BN twice, Conv-LeakyReLU-BN, flatten, the head

@@ -3,6 +3,7 @@
 find_package(pybind11 2.10 CONFIG REQUIRED)
 pybind11_add_module(plga_python MODULE NO_EXTRAS module.cpp language_model.cpp)
 set_target_properties(plga_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${PLGA_PYTHON_DIR}/plga_bench)
+target_include_directories(plga_python PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(plga_python PRIVATE plga::harness plga::envs plga_options)
 # the package's Python files, copied whenever they change
 add_custom_command(OUTPUT ${PLGA_PYTHON_DIR}/plga_bench/__init__.py

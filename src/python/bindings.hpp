@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 #include <pybind11/pybind11.h>
+#include <nlohmann/json.hpp>
 
 #include "config/scenario.hpp"
 
@@ -26,7 +26,8 @@ Scenario load_scenario(const std::string& name_or_file, const std::string& parti
 
 /// One built-in work item with `lm` ("offline", "oracle", or a Python object with complete(messages) -> str):
 /// {"record", "timing"}. `epochs` -1 keeps the default.
-py::dict train_eval(const std::string& name, const std::string& method, std::uint64_t seed, const std::string& participant,
-                    const py::object& lm, const std::string& head, int epochs, const std::string& cache);
+py::dict train_eval(const std::string& name, const std::string& method, std::uint64_t seed,
+                    const std::string& participant, const py::object& lm, const std::string& head, int epochs,
+                    const std::string& cache);
 
 }  // namespace plga::python

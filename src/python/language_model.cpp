@@ -34,7 +34,8 @@ class PythonModel : public lm::LanguageModel {
       throw UserError("lm: with a cache, the object needs a `model` attribute (a str naming the model in cache keys)");
     } else {
       const py::handle type = py::type::of(object_);
-      name_ = text_of(type.attr("__module__"), "lm: its class's module") + "." + text_of(type.attr("__qualname__"), "lm: its class");
+      name_ = text_of(type.attr("__module__"), "lm: its class's module") + "." +
+              text_of(type.attr("__qualname__"), "lm: its class");
     }
     if (name_.empty() || name_.size() > 200) throw UserError("lm: its model name must be 1..200 characters");
   }
@@ -105,8 +106,9 @@ std::unique_ptr<lm::LanguageModel> model_of(const py::object& lm, const Scenario
 
 }  // namespace
 
-py::dict train_eval(const std::string& name, const std::string& method, std::uint64_t seed, const std::string& participant,
-                    const py::object& lm, const std::string& head, int epochs, const std::string& cache) {
+py::dict train_eval(const std::string& name, const std::string& method, std::uint64_t seed,
+                    const std::string& participant, const py::object& lm, const std::string& head, int epochs,
+                    const std::string& cache) {
   const Scenario scenario = load_scenario(name, participant);
   harness::TrainEvalConfig config;
   config.method = abstraction::parse_method(method);
@@ -116,7 +118,8 @@ py::dict train_eval(const std::string& name, const std::string& method, std::uin
   if (at == heads.end()) throw UserError("head '" + head + "' is not a head; allowed: " + join_allowed(heads));
   config.head = static_cast<harness::Head>(at - heads.begin());
   if (epochs != -1) {
-    if (epochs < 0 || epochs > 1000000) throw UserError("epochs " + std::to_string(epochs) + " is out of range; allowed: 0..1000000");
+    if (epochs < 0 || epochs > 1000000)
+      throw UserError("epochs " + std::to_string(epochs) + " is out of range; allowed: 0..1000000");
     config.train.epochs = epochs;
   }
   const auto model = model_of(lm, scenario, cache);

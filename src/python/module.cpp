@@ -22,9 +22,9 @@
 #include "envs/registry.hpp"
 #include "harness/experiment.hpp"
 #include "harness/external.hpp"
-#include "harness/observe.hpp"
 #include "harness/runner.hpp"
 #include "perception/mask.hpp"
+#include "perception/observe.hpp"
 #include "python/bindings.hpp"
 
 namespace py = pybind11;
@@ -46,10 +46,6 @@ std::string text_of(const py::handle& value, const std::string& where) {
   return std::string(utf8, static_cast<std::size_t>(size));
 }
 
-namespace {
-std::filesystem::path scenarios_dir() { return assets_dir().parent_path() / "scenarios"; }
-}  // namespace
-
 std::vector<std::string> scenario_names() {
   std::vector<std::string> out;
   std::error_code ec;
@@ -65,7 +61,8 @@ Scenario load_scenario(const std::string& name_or_file, const std::string& parti
   if (!is_path) {
     const auto names = scenario_names();
     static const std::regex name_rule("[a-z0-9][a-z0-9-]{0,63}");
-    if (!std::regex_match(name_or_file, name_rule) || std::find(names.begin(), names.end(), name_or_file) == names.end())
+    if (!std::regex_match(name_or_file, name_rule) ||
+        std::find(names.begin(), names.end(), name_or_file) == names.end())
       throw UserError("scenario '" + name_or_file + "' is not one of " + scenarios_dir().string() +
                       did_you_mean(closest_match(name_or_file, names)) + "; allowed: " + join_allowed(names) +
                       ", or a path to a scenario file");
@@ -124,7 +121,8 @@ py::array_t<double> trajectory_array(const Trajectory& t) {
 std::vector<std::string> string_list(const py::handle& value, const std::string& where) {
   if (py::isinstance<py::str>(value)) return {text_of(value, where)};
   std::vector<std::string> out;
-  if (!py::isinstance<py::list>(value) && !py::isinstance<py::tuple>(value)) throw UserError(where + " must be a string or a list of strings");
+  if (!py::isinstance<py::list>(value) && !py::isinstance<py::tuple>(value))
+    throw UserError(where + " must be a string or a list of strings");
   for (const auto& item : value) out.push_back(text_of(item, where + " (each)"));
   return out;
 }
@@ -147,19 +145,27 @@ RelevantFeatures features_of(const py::object& spec, const Scenario* scenario) {
   const auto d = spec.cast<py::dict>();
   for (const auto& [key, value] : d) {
     const std::string k = text_of(key, "features: a key");
-    if (k != "types" && k != "textures") throw UserError("features: key '" + k + "' is not known; allowed: types, textures");
+    if (k != "types" && k != "textures")
+      throw UserError("features: key '" + k + "' is not known; allowed: types, textures");
   }
   if (!d.contains("types")) throw UserError("features: 'types' is missing (a list of catalog types)");
   RelevantFeatures f;
   f.types = string_list(d["types"], "features: 'types'");
-  const auto textures = d.contains("textures") ? string_list(d["textures"], "features: 'textures'") : std::vector<std::string>{"all"};
-  if (textures == std::vector<std::string>{"all"}) f.all_textures = true;
-  else f.textures = textures;
+  const auto textures =
+      d.contains("textures") ? string_list(d["textures"], "features: 'textures'") : std::vector<std::string>{"all"};
+  if (textures == std::vector<std::string>{"all"})
+    f.all_textures = true;
+  else
+    f.textures = textures;
   const Catalog& catalog = Catalog::standard();
   for (const auto& t : f.types)
-    if (!catalog.has_type(t)) throw UserError("features: type '" + t + "' is not in the catalog" + did_you_mean(closest_match(t, catalog.type_names())));
+    if (!catalog.has_type(t))
+      throw UserError("features: type '" + t + "' is not in the catalog" +
+                      did_you_mean(closest_match(t, catalog.type_names())));
   for (const auto& t : f.textures)
-    if (!catalog.has_texture(t)) throw UserError("features: texture '" + t + "' is not in the catalog" + did_you_mean(closest_match(t, catalog.texture_names())));
+    if (!catalog.has_texture(t))
+      throw UserError("features: texture '" + t + "' is not in the catalog" +
+                      did_you_mean(closest_match(t, catalog.texture_names())));
   return f;
 }
 
@@ -184,8 +190,7 @@ cv::Mat segmentation_of(const py::handle& array) {
   if (!py::isinstance<py::array_t<std::uint8_t>>(array))
     throw UserError("segmentation must be a 2-D uint8 array (obs[\"segmentation\"]), at most 4096 x 4096");
   const auto a = py::array_t<std::uint8_t, py::array::c_style>::ensure(array);  // a contiguous copy if strided
-  if (!a || a.ndim() != 2 || a.shape(0) < 1 || a.shape(1) < 1 ||
-      a.shape(0) > 4096 || a.shape(1) > 4096)
+  if (!a || a.ndim() != 2 || a.shape(0) < 1 || a.shape(1) < 1 || a.shape(0) > 4096 || a.shape(1) > 4096)
     throw UserError("segmentation must be a 2-D uint8 array (obs[\"segmentation\"]), at most 4096 x 4096");
   cv::Mat m(static_cast<int>(a.shape(0)), static_cast<int>(a.shape(1)), CV_8UC1);
   std::memcpy(m.data, a.data(), static_cast<std::size_t>(a.size()));
@@ -197,7 +202,8 @@ std::vector<ObjectSpec> caption_objects(const py::handle& caption) {
   if (!py::isinstance<py::list>(caption)) throw UserError("caption must be a list of dicts (obs[\"caption\"])");
   std::vector<ObjectSpec> out;
   for (const auto& entry : caption) {
-    if (!py::isinstance<py::dict>(entry) || !entry.contains("id") || !entry.contains("type") || !entry.contains("texture"))
+    if (!py::isinstance<py::dict>(entry) || !entry.contains("id") || !entry.contains("type") ||
+        !entry.contains("texture"))
       throw UserError("caption: every entry is a dict with id, type and texture (obs[\"caption\"])");
     const long long id = index_of(entry["id"], "caption: 'id'");
     if (id < 1 || id > 255) throw UserError("caption: an id is out of range; allowed: 1..255 (obs[\"caption\"])");
@@ -212,7 +218,8 @@ std::vector<ObjectSpec> caption_objects(const py::handle& caption) {
 
 // the 36 x 72 mask of an observation for a feature set, exactly as the built-in methods compute it
 py::array_t<std::uint8_t> mask_of_obs(const py::dict& obs, const py::object& features) {
-  if (!obs.contains("segmentation") || !obs.contains("caption")) throw UserError("mask: obs needs 'segmentation' and 'caption'");
+  if (!obs.contains("segmentation") || !obs.contains("caption"))
+    throw UserError("mask: obs needs 'segmentation' and 'caption'");
   const RelevantFeatures relevant = features_of(features, nullptr);
   std::vector<int> wanted;
   for (const auto& o : caption_objects(obs["caption"]))
@@ -222,17 +229,21 @@ py::array_t<std::uint8_t> mask_of_obs(const py::dict& obs, const py::object& fea
 
 // per thing of obs["things"], its 36 x 72 silhouette (things x 36 x 72)
 py::array_t<std::uint8_t> thing_masks(const py::dict& obs) {
-  if (!obs.contains("segmentation") || !obs.contains("things")) throw UserError("thing_masks: obs needs 'segmentation' and 'things'");
+  if (!obs.contains("segmentation") || !obs.contains("things"))
+    throw UserError("thing_masks: obs needs 'segmentation' and 'things'");
   const cv::Mat segmentation = segmentation_of(obs["segmentation"]);
   std::vector<cv::Mat> masks;
   const py::object things = obs["things"];
-  if (!py::isinstance<py::list>(things)) throw UserError("thing_masks: obs['things'] must be a list of lists of object ids");
+  if (!py::isinstance<py::list>(things))
+    throw UserError("thing_masks: obs['things'] must be a list of lists of object ids");
   for (const auto& thing : things) {
-    if (!py::isinstance<py::list>(thing)) throw UserError("thing_masks: obs['things'] must be a list of lists of object ids");
+    if (!py::isinstance<py::list>(thing))
+      throw UserError("thing_masks: obs['things'] must be a list of lists of object ids");
     std::vector<int> ids;
     for (const auto& id : thing) {
       const long long k = index_of(id, "thing_masks: an object id");
-      if (k < 1 || k > 255) throw UserError("thing_masks: object id " + std::to_string(k) + " is out of range; allowed: 1..255");
+      if (k < 1 || k > 255)
+        throw UserError("thing_masks: object id " + std::to_string(k) + " is out of range; allowed: 1..255");
       ids.push_back(static_cast<int>(k));
     }
     masks.push_back(perception::instantiate_ids(segmentation, ids).small);
@@ -246,8 +257,10 @@ py::array_t<std::uint8_t> thing_masks(const py::dict& obs) {
 py::dict choice_dict(const std::vector<envs::ChoiceRole>& roles, const envs::Choice& c) {
   py::dict out;
   for (std::size_t r = 0; r < roles.size(); ++r) {
-    if (roles[r].one) out[py::str(roles[r].name)] = c.chosen[r].front();
-    else out[py::str(roles[r].name)] = py::cast(c.chosen[r]);
+    if (roles[r].one)
+      out[py::str(roles[r].name)] = c.chosen[r].front();
+    else
+      out[py::str(roles[r].name)] = py::cast(c.chosen[r]);
   }
   return out;
 }
@@ -266,11 +279,20 @@ py::list caption_list(const perception::SceneCaption& caption) {
 class Env {
  public:
   Env(Scenario scenario, std::uint64_t seed, const std::string& split)
-      : scenario_(std::move(scenario)), env_(envs::make_env(scenario_, Catalog::standard())), seed_(seed), split_(split) {
-    if (split == "test") states_ = envs::test_scenes(scenario_, seed);
-    else if (split == "train") states_ = envs::demo_scenes(scenario_, seed);
-    else if (split == "training_like") states_ = envs::training_like_scenes(scenario_, seed);
-    else throw UserError("split '" + split + "' is not known; allowed: test, train (the demonstrations' states), training_like (the ceiling's)");
+      : scenario_(std::move(scenario)),
+        env_(envs::make_env(scenario_, Catalog::standard())),
+        seed_(seed),
+        split_(split) {
+    if (split == "test")
+      states_ = envs::test_scenes(scenario_, seed);
+    else if (split == "train")
+      states_ = envs::demo_scenes(scenario_, seed);
+    else if (split == "training_like")
+      states_ = envs::training_like_scenes(scenario_, seed);
+    else
+      throw UserError(
+          "split '" + split +
+          "' is not known; allowed: test, train (the demonstrations' states), training_like (the ceiling's)");
   }
 
   Env(const Env&) = delete;  // the family env refers to scenario_
@@ -280,7 +302,8 @@ class Env {
 
   py::tuple reset(std::size_t state) {
     if (state >= states_.size())
-      throw UserError("state " + std::to_string(state) + " is out of range; allowed: 0.." + std::to_string(states_.size() - 1));
+      throw UserError("state " + std::to_string(state) + " is out of range; allowed: 0.." +
+                      std::to_string(states_.size() - 1));
     current_ = state;
     open_ = true;
     const Scene& scene = states_[state];
@@ -292,15 +315,20 @@ class Env {
   py::tuple step(const py::object& action) {
     if (!open_) throw UserError(current_ ? "this episode is over: call reset() first" : "call reset() before step()");
     const Scene& scene = states_[*current_];
-    const nlohmann::json answer = py::isinstance<py::dict>(action) ? choice_json(action.cast<py::dict>()) : vector_json(action);
+    const nlohmann::json answer =
+        py::isinstance<py::dict>(action) ? choice_json(action.cast<py::dict>()) : vector_json(action);
     const Action a = harness::ground_answer(*env_, scene, answer, scenario_.family);
     open_ = false;  // a malformed action above leaves the episode open
     const envs::Episode e = env_->execute(scene, a);
     Scene after = scene;
-    for (std::size_t i = 0; i < after.objects.size() && i < e.final_poses.size(); ++i) after.objects[i].pose = e.final_poses[i];
+    for (std::size_t i = 0; i < after.objects.size() && i < e.final_poses.size(); ++i)
+      after.objects[i].pose = e.final_poses[i];
     // what an answers file keeps of the step (harness/external.hpp): a run executes `answer` again
-    nlohmann::json record = {{"context", scene.context}, {"answer", answer}, {"action", nlohmann::json::array()},
-                             {"success", e.success}, {"outcome", e.outcome}};
+    nlohmann::json record = {{"context", scene.context},
+                             {"answer", answer},
+                             {"action", nlohmann::json::array()},
+                             {"success", e.success},
+                             {"outcome", e.outcome}};
     for (const auto& w : a.waypoints) record["action"].push_back(to_json(w));
     py::dict info("success"_a = e.success, "outcome"_a = e.outcome, "context"_a = scene.context,
                   "waypoints"_a = waypoints_array(a), "trajectory"_a = trajectory_array(e.trajectory),
@@ -315,16 +343,20 @@ class Env {
 
   py::array_t<std::uint8_t> mask(const py::object& features) {
     const Scene& scene = opened();
-    const harness::Observation o = harness::observe(renderer(), scene, scenario_.settings.workspace);
-    return image_array(perception::instantiate(o.segmentation, scene, abstraction::keep(o.caption.features(), features_of(features, &scenario_))).small);
+    const perception::Observation o = perception::observe(renderer(), scene, scenario_.settings.workspace);
+    return image_array(
+        perception::instantiate(o.segmentation, scene,
+                                abstraction::keep(o.caption.features(), features_of(features, &scenario_)))
+            .small);
   }
 
   py::dict spec() const {
     py::list roles;
     for (const auto& r : env_->choice_roles()) roles.append(py::dict("name"_a = r.name, "one"_a = r.one));
-    return py::dict("scenario"_a = scenario_.name, "participant"_a = scenario_.participant, "family"_a = scenario_.family,
-                    "command"_a = scenario_.command, "seed"_a = seed_, "split"_a = split_, "states"_a = states_.size(),
-                    "choice_roles"_a = roles, "action_dim"_a = env_->action_dim(), "success_rule"_a = env_->success_rule(),
+    return py::dict("scenario"_a = scenario_.name, "participant"_a = scenario_.participant,
+                    "family"_a = scenario_.family, "command"_a = scenario_.command, "seed"_a = seed_,
+                    "split"_a = split_, "states"_a = states_.size(), "choice_roles"_a = roles,
+                    "action_dim"_a = env_->action_dim(), "success_rule"_a = env_->success_rule(),
                     "config_sha256"_a = harness::scenario_sha256(scenario_));
   }
 
@@ -335,12 +367,14 @@ class Env {
   }
 
   render::Renderer& renderer() {
-    if (!renderer_) renderer_ = std::make_unique<render::Renderer>(Catalog::standard(), scenario_.settings.render, scenario_.settings.workspace);
+    if (!renderer_)
+      renderer_ = std::make_unique<render::Renderer>(Catalog::standard(), scenario_.settings.render,
+                                                     scenario_.settings.workspace);
     return *renderer_;
   }
 
   py::dict observation(const Scene& scene) {
-    const harness::Observation o = harness::observe(renderer(), scene, scenario_.settings.workspace);
+    const perception::Observation o = perception::observe(renderer(), scene, scenario_.settings.workspace);
     py::list things;
     for (const auto& thing : envs::things(scene)) {
       py::list ids;
@@ -374,7 +408,8 @@ class Env {
       throw UserError("action must be a dict {role: thing} (choose head) or " + expected);
     const py::array raw = py::array::ensure(action);  // its shape first: a huge array is refused uncopied
     if (!raw || raw.ndim() != 1 || raw.size() != env_->action_dim())
-      throw UserError(harness::regress_length_message(env_->action_dim(), raw ? static_cast<std::size_t>(raw.size()) : 0, scenario_.family));
+      throw UserError(harness::regress_length_message(
+          env_->action_dim(), raw ? static_cast<std::size_t>(raw.size()) : 0, scenario_.family));
     const auto values = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(raw);
     if (!values) throw UserError("action: the regress head's vector must hold numbers");
     nlohmann::json out = nlohmann::json::array();
@@ -409,7 +444,8 @@ py::dict external_items(const std::string& file, const std::string& seeds, const
   for (const auto& item : x.items())
     if (!item.built_in && slice.has(item))
       items.append(py::dict("id"_a = item.id(), "method"_a = item.method, "scenario"_a = item.scenario,
-                            "participant"_a = item.participant, "seed"_a = item.seed, "answers"_a = x.answers_file(item).string()));
+                            "participant"_a = item.participant, "seed"_a = item.seed,
+                            "answers"_a = x.answers_file(item).string()));
   py::list methods;
   for (const auto& m : x.external) methods.append(m.name);
   return py::dict("name"_a = x.name, "methods"_a = methods, "items"_a = items);
@@ -425,7 +461,8 @@ std::unique_ptr<Env> item_env(const std::string& file, const std::string& seeds,
 
 // ------------------------------------------------------------------------------------- demonstrations
 
-py::dict demos(const std::string& name, std::uint64_t seed, const std::string& participant, const py::object& features) {
+py::dict demos(const std::string& name, std::uint64_t seed, const std::string& participant,
+               const py::object& features) {
   const Scenario scenario = load_scenario(name, participant);
   const auto env = envs::make_env(scenario, Catalog::standard());
   const RelevantFeatures relevant = features_of(features, &scenario);
@@ -438,10 +475,11 @@ py::dict demos(const std::string& name, std::uint64_t seed, const std::string& p
   const auto roles = env->choice_roles();
   for (std::size_t i = 0; i < all.size(); ++i) {
     const Demo& d = all[i];
-    const harness::Observation o = harness::observe(renderer, d.scene, scenario.settings.workspace);
+    const perception::Observation o = perception::observe(renderer, d.scene, scenario.settings.workspace);
     rgb.push_back(o.rgb);
     segmentation.push_back(o.segmentation);
-    masks.push_back(perception::instantiate(o.segmentation, d.scene, abstraction::keep(o.caption.features(), relevant)).small);
+    masks.push_back(
+        perception::instantiate(o.segmentation, d.scene, abstraction::keep(o.caption.features(), relevant)).small);
     const std::vector<float> v = env->encode(d.action);
     std::copy(v.begin(), v.end(), actions.mutable_data(static_cast<py::ssize_t>(i)));
     success.mutable_at(static_cast<py::ssize_t>(i)) = d.success;
@@ -474,7 +512,8 @@ PYBIND11_MODULE(_core, m) {
   });
   m.def("scenario_names", &scenario_names, "The scenarios of scenarios/, by name.");
   py::class_<Env>(m, "Env")
-      .def(py::init([](const std::string& scenario, std::uint64_t seed, const std::string& participant, const std::string& split) {
+      .def(py::init([](const std::string& scenario, std::uint64_t seed, const std::string& participant,
+                       const std::string& split) {
              return std::make_unique<Env>(load_scenario(scenario, participant), seed, split);
            }),
            "scenario"_a, "seed"_a, "participant"_a, "split"_a)
@@ -489,7 +528,8 @@ PYBIND11_MODULE(_core, m) {
   m.def("mask", &mask_of_obs, "obs"_a, "features"_a);
   m.def("thing_masks", &thing_masks, "obs"_a);
   m.def("demos", &demos, "scenario"_a, "seed"_a, "participant"_a, "features"_a);
-  m.def("train_eval", &train_eval, "scenario"_a, "method"_a, "seed"_a, "participant"_a, "lm"_a, "head"_a, "epochs"_a, "cache"_a);
+  m.def("train_eval", &train_eval, "scenario"_a, "method"_a, "seed"_a, "participant"_a, "lm"_a, "head"_a, "epochs"_a,
+        "cache"_a);
   m.def("version", [] { return to_python(plga::build_info()); });
   m.def("method_names", &plga::abstraction::method_names, "The built-in methods, as experiment files name them.");
 }

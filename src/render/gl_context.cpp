@@ -1,8 +1,8 @@
 #include "render/gl_context.hpp"
 
 #define GL_GLEXT_PROTOTYPES 1
-#include <GL/osmesa.h>
 #include <GL/gl.h>
+#include <GL/osmesa.h>
 
 #include <cstdlib>
 #include <vector>
@@ -25,9 +25,17 @@ struct GlContext::Handle {
 
 GlContext::GlContext(int width, int height) : handle_(std::make_unique<Handle>()) {
   setenv("LP_NUM_THREADS", "0", 0);  // 0: keep a value the user chose
-  const int attributes[] = {OSMESA_FORMAT,        OSMESA_RGBA,         OSMESA_DEPTH_BITS, 24,
-                            OSMESA_PROFILE,       OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION,
-                            3,                    OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+  const int attributes[] = {OSMESA_FORMAT,
+                            OSMESA_RGBA,
+                            OSMESA_DEPTH_BITS,
+                            24,
+                            OSMESA_PROFILE,
+                            OSMESA_CORE_PROFILE,
+                            OSMESA_CONTEXT_MAJOR_VERSION,
+                            3,
+                            OSMESA_CONTEXT_MINOR_VERSION,
+                            3,
+                            0};
   handle_->context = OSMesaCreateContextAttribs(attributes, nullptr);
   if (!handle_->context)
     throw UserError("OSMesa could not create an OpenGL 3.3 core context (install libosmesa6, or run scripts/setup.sh)");
@@ -44,8 +52,7 @@ GlContext::~GlContext() = default;
 
 void GlContext::make_current() {
   if (OSMesaGetCurrentContext() == handle_->context) return;
-  if (!OSMesaMakeCurrent(handle_->context, handle_->buffer.data(), GL_UNSIGNED_BYTE, handle_->width,
-                         handle_->height))
+  if (!OSMesaMakeCurrent(handle_->context, handle_->buffer.data(), GL_UNSIGNED_BYTE, handle_->width, handle_->height))
     throw std::runtime_error("OSMesaMakeCurrent failed");
 }
 

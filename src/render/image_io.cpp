@@ -13,8 +13,10 @@ namespace plga::render {
 void write_png(const std::filesystem::path& path, const cv::Mat& image) {
   // a fresh buffer: converting into a header that shares `image`'s pixels would swap the caller's channels
   cv::Mat stored;
-  if (image.type() == CV_8UC3) cv::cvtColor(image, stored, cv::COLOR_RGB2BGR);
-  else stored = image;
+  if (image.type() == CV_8UC3)
+    cv::cvtColor(image, stored, cv::COLOR_RGB2BGR);
+  else
+    stored = image;
   PLGA_CHECK(stored.type() == CV_8UC3 || stored.type() == CV_8UC1, "write_png takes 8-bit RGB or grey images");
   std::vector<unsigned char> bytes;
   if (!cv::imencode(".png", stored, bytes)) throw UserError("cannot encode PNG for '" + path.string() + "'");

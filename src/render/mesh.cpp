@@ -21,7 +21,8 @@ struct Builder {
     const Eigen::Vector3d wn = (rotation * n).normalized();
     out.push_back({{float(wp.x()), float(wp.y()), float(wp.z())}, {float(wn.x()), float(wn.y()), float(wn.z())}});
   }
-  void triangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c, const Eigen::Vector3d& n) {
+  void triangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                const Eigen::Vector3d& n) {
     vertex(a, n), vertex(b, n), vertex(c, n);
   }
   void quad(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c, const Eigen::Vector3d& d,
@@ -95,12 +96,8 @@ std::vector<Vertex> mesh_of(const TypeSpec& type) {
         b.prism(circle, h.z());
         break;
       }
-      case PartSpec::Kind::sphere:
-        b.sphere(h.x());
-        break;
-      case PartSpec::Kind::prism:
-        b.prism(ccw(part.polygon), h.z());
-        break;
+      case PartSpec::Kind::sphere: b.sphere(h.x()); break;
+      case PartSpec::Kind::prism: b.prism(ccw(part.polygon), h.z()); break;
     }
   }
   return out;

@@ -102,7 +102,9 @@ struct Renderer::Gl {
 };
 
 Renderer::Renderer(const Catalog& catalog, const RenderSettings& settings, const Workspace& workspace)
-    : catalog_(catalog), settings_(settings), camera_{workspace, settings.width, settings.height},
+    : catalog_(catalog),
+      settings_(settings),
+      camera_{workspace, settings.width, settings.height},
       gl_(std::make_unique<Gl>(settings.width, settings.height)) {
   auto& g = *gl_;
 
@@ -161,8 +163,8 @@ Renderer::Renderer(const Catalog& catalog, const RenderSettings& settings, const
   glGenTextures(1, &g.textures);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D_ARRAY, g.textures);
-  glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RGB8, kTextureSize, kTextureSize, static_cast<GLsizei>(textures.size()),
-               0, GL_RGB, GL_UNSIGNED_BYTE, nullptr);
+  glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RGB8, kTextureSize, kTextureSize, static_cast<GLsizei>(textures.size()), 0,
+               GL_RGB, GL_UNSIGNED_BYTE, nullptr);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   for (std::size_t i = 0; i < textures.size(); ++i) {
     const cv::Mat image = make_texture_image(textures[i], kTextureSize);

@@ -42,8 +42,8 @@ cv::Mat contact_sheet(const std::vector<cv::Mat>& tiles, const std::vector<std::
   for (int i = 0; i < n; ++i) {
     PLGA_CHECK(tiles[i].cols == w && tiles[i].rows == h && tiles[i].type() == CV_8UC3, "tiles must match");
     const int x = pad + (i % columns) * (w + pad), y = pad + (i / columns) * (h + strip + pad);
-    cv::putText(sheet, captions[i], cv::Point(x + 2, y + 15), cv::FONT_HERSHEY_SIMPLEX, 0.45,
-                cv::Scalar(235, 235, 235), 1, cv::LINE_AA);
+    cv::putText(sheet, captions[i], cv::Point(x + 2, y + 15), cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(235, 235, 235),
+                1, cv::LINE_AA);
     tiles[i].copyTo(sheet(cv::Rect(x, y + strip, w, h)));
   }
   return sheet;

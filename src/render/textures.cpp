@@ -53,9 +53,7 @@ class TileNoise {
   }
 
  private:
-  double value(int i, int j) const {
-    return values_[static_cast<std::size_t>(wrap(j, py_) * px_ + wrap(i, px_))];
-  }
+  double value(int i, int j) const { return values_[static_cast<std::size_t>(wrap(j, py_) * px_ + wrap(i, px_))]; }
   int px_, py_;
   std::vector<double> values_;
 };
@@ -153,8 +151,7 @@ cv::Mat wooden(const TextureSpec& spec, Rng& rng, int size) {
 
 // round specks: one per cell of a jittered grid, each dark, light or absent with its own radius
 struct Specks {
-  Specks(Rng rng, int n)
-      : cells(rng.fork("cells"), n), kind(static_cast<std::size_t>(n * n)), radius(kind.size()) {
+  Specks(Rng rng, int n) : cells(rng.fork("cells"), n), kind(static_cast<std::size_t>(n * n)), radius(kind.size()) {
     for (std::size_t i = 0; i < kind.size(); ++i) {
       const double k = rng.uniform();
       kind[i] = k < 0.45 ? -1 : (k < 0.7 ? 1 : 0);
@@ -193,8 +190,7 @@ cv::Mat tiles(const TextureSpec& spec, Rng& rng, int size) {
     const double grout = 1.0 - smoothstep(0.018, 0.026, d);
     const int cell = static_cast<int>(v * 2.0) * 2 + static_cast<int>(u * 2.0);
     const double bevel = 1.0 - 0.12 * (1.0 - smoothstep(0.026, 0.05, d));
-    const Color tile =
-        spec.color * (shade[static_cast<std::size_t>(cell)] * bevel * (0.96 + 0.08 * grain.at(u, v)));
+    const Color tile = spec.color * (shade[static_cast<std::size_t>(cell)] * bevel * (0.96 + 0.08 * grain.at(u, v)));
     return mix(tile, spec.color2, grout);
   });
 }
@@ -237,8 +233,8 @@ cv::Mat tiger(const TextureSpec& spec, Rng& rng, int size) {
   const double phase = rng.uniform();
   return paint(size, [&](double u, double v) -> Color {
     // three diagonal stripes per row; integer coefficients of u and v keep them periodic
-    const double t = 3.0 * u + 2.0 * v + 0.12 * std::sin(kTwoPi * (2.0 * u - 2.0 * v + phase)) +
-                     0.3 * (warp.at(u, v) - 0.5);
+    const double t =
+        3.0 * u + 2.0 * v + 0.12 * std::sin(kTwoPi * (2.0 * u - 2.0 * v + phase)) + 0.3 * (warp.at(u, v) - 0.5);
     const double s = std::abs(fract(t) - 0.5);
     const double half = 0.1 + 0.1 * width.at(u, v);
     const double stripe = 1.0 - smoothstep(half - 0.03, half + 0.01, s);
@@ -247,17 +243,15 @@ cv::Mat tiger(const TextureSpec& spec, Rng& rng, int size) {
 }
 
 cv::Mat rainbow(const TextureSpec&, Rng& rng, int size) {
-  static const std::array<Color, 6> bands = {Color(0.9, 0.1, 0.1),   Color(1.0, 0.55, 0.05),
-                                             Color(0.97, 0.9, 0.1),  Color(0.15, 0.72, 0.2),
-                                             Color(0.12, 0.35, 0.9), Color(0.55, 0.2, 0.8)};
+  static const std::array<Color, 6> bands = {Color(0.9, 0.1, 0.1),   Color(1.0, 0.55, 0.05), Color(0.97, 0.9, 0.1),
+                                             Color(0.15, 0.72, 0.2), Color(0.12, 0.35, 0.9), Color(0.55, 0.2, 0.8)};
   const double phase = rng.uniform();
   return paint(size, [&](double u, double v) -> Color {
     // red straddles the wrap and the wave stays under half a band, so no band edge touches the border
     const double t = 6.0 * u + 0.5 + 0.3 * std::sin(kTwoPi * (v + phase));
     const int i = static_cast<int>(std::floor(t));
     const double blend = smoothstep(0.8, 1.0, fract(t));
-    return mix(bands[static_cast<std::size_t>(wrap(i, 6))], bands[static_cast<std::size_t>(wrap(i + 1, 6))],
-               blend);
+    return mix(bands[static_cast<std::size_t>(wrap(i, 6))], bands[static_cast<std::size_t>(wrap(i + 1, 6))], blend);
   });
 }
 
@@ -333,8 +327,7 @@ cv::Mat make_texture_image(const TextureSpec& spec, int size) {
   for (const auto& entry : pattern_table()) allowed.push_back(entry.first);
   const std::string hint = closest_match(spec.pattern, allowed);
   throw UserError("texture \"" + spec.name + "\": unknown pattern \"" + spec.pattern + "\"" +
-                  (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)") +
-                  "; allowed: " + join_allowed(allowed));
+                  (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)") + "; allowed: " + join_allowed(allowed));
 }
 
 }  // namespace plga

@@ -18,9 +18,7 @@ BodyShape make_body_shape(const TypeSpec& type) {
       case PartSpec::Kind::cylinder:
         shape = std::make_unique<btCylinderShapeZ>(btVector3(btScalar(h.x()), btScalar(h.y()), btScalar(h.z())));
         break;
-      case PartSpec::Kind::sphere:
-        shape = std::make_unique<btSphereShape>(btScalar(h.x()));
-        break;
+      case PartSpec::Kind::sphere: shape = std::make_unique<btSphereShape>(btScalar(h.x())); break;
       case PartSpec::Kind::prism: {
         auto hull = std::make_unique<btConvexHullShape>();
         for (const auto& p : part.polygon)
@@ -35,8 +33,8 @@ BodyShape make_body_shape(const TypeSpec& type) {
     shape->setMargin(btScalar(0.001));
     btTransform local;
     local.setIdentity();
-    local.setOrigin(btVector3(btScalar(part.offset.x()), btScalar(part.offset.y()),
-                              btScalar(part.offset.z() - out.centre_height)));
+    local.setOrigin(
+        btVector3(btScalar(part.offset.x()), btScalar(part.offset.y()), btScalar(part.offset.z() - out.centre_height)));
     local.setRotation(btQuaternion(btVector3(0, 0, 1), btScalar(part.yaw)));
     out.compound->addChildShape(local, shape.get());
     out.owned.push_back(std::move(shape));

@@ -9,8 +9,8 @@
 namespace plga::sim {
 
 namespace {
-constexpr double kTipRadius = 0.008;       // m
-constexpr double kTipHalfLength = 0.03;    // m
+constexpr double kTipRadius = 0.008;     // m
+constexpr double kTipHalfLength = 0.03;  // m
 }  // namespace
 
 struct Suction::Parts {

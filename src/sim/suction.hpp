@@ -14,10 +14,10 @@ class btTypedConstraint;
 namespace plga::sim {
 
 struct PickPlaceResult {
-  int grasped = -1;          ///< body index held, -1 if the pick touched nothing graspable
-  bool released = false;     ///< the held body was put down and let go
+  int grasped = -1;            ///< body index held, -1 if the pick touched nothing graspable
+  bool released = false;       ///< the held body was put down and let go
   std::string outcome = "ok";  ///< "ok", or what went wrong
-  Trajectory trajectory;     ///< the executed tip path
+  Trajectory trajectory;       ///< the executed tip path
 };
 
 class Suction {

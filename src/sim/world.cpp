@@ -175,7 +175,8 @@ bool World::touching(btCollisionObject* probe, int body, double within) const {
 
 bool World::touching(int a, int b, double within) const {
   AnyContact result(within);
-  bt_->world.contactPairTest(a < 0 ? bt_->table.get() : rigid_body(a), b < 0 ? bt_->table.get() : rigid_body(b), result);
+  bt_->world.contactPairTest(a < 0 ? bt_->table.get() : rigid_body(a), b < 0 ? bt_->table.get() : rigid_body(b),
+                             result);
   return result.found;
 }
 

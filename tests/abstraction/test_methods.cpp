@@ -5,11 +5,12 @@
 #include "abstraction/methods.hpp"
 #include "config/participants.hpp"
 #include "core/error.hpp"
-#include "envs/registry.hpp"
 #include "envs/demos.hpp"
-#include "harness/observe.hpp"
+#include "envs/registry.hpp"
+#include "harness/train_eval.hpp"
 #include "lm/oracle.hpp"
 #include "lm/parsers.hpp"
+#include "perception/observe.hpp"
 #include "support.hpp"
 
 using plga::Catalog;
@@ -26,7 +27,7 @@ Scenario scenario(const std::string& name) {
 
 struct Seen {
   std::vector<DemoView> demos;
-  std::vector<plga::harness::Observation> all;  // demos then test states
+  std::vector<plga::perception::Observation> all;  // demos then test states
 };
 
 Seen observe(const Scenario& s) {
@@ -34,12 +35,12 @@ Seen observe(const Scenario& s) {
   const auto env = plga::envs::make_env(s, Catalog::standard());
   Seen seen;
   for (const auto& scene : plga::envs::demo_scenes(s, 0)) {
-    auto o = plga::harness::observe(renderer, scene, s.settings.workspace);
-    seen.demos.push_back({env->oracle(scene), o.caption.features(), o.phrases, plga::harness::things_of(scene)});
+    auto o = plga::perception::observe(renderer, scene, s.settings.workspace);
+    seen.demos.push_back({env->oracle(scene), o.caption.features(), o.phrases, plga::perception::things_of(scene)});
     seen.all.push_back(std::move(o));
   }
   for (const auto& scene : plga::envs::test_scenes(s, 0))
-    seen.all.push_back(plga::harness::observe(renderer, scene, s.settings.workspace));
+    seen.all.push_back(plga::perception::observe(renderer, scene, s.settings.workspace));
   return seen;
 }
 
@@ -125,7 +126,8 @@ TEST_CASE("PLGA asks about the Delta pair whose scenes differ in what lies in th
     const Seen seen = observe(s);
     const auto [types, textures] = plga::harness::seen_candidates(seen.all);
     plga::lm::OracleModel oracle(s);
-    const AbstractionRecord r = abstract(Method::plga, s.command, seen.demos, types, textures, oracle, nullptr, Catalog::standard());
+    const AbstractionRecord r =
+        abstract(Method::plga, s.command, seen.demos, types, textures, oracle, nullptr, Catalog::standard());
     REQUIRE(r.inference);
     INFO(name << ": pair " << r.pairs.front().a << ", " << r.pairs.front().b);
     REQUIRE(r.pairs.size() > 1);
@@ -141,13 +143,16 @@ TEST_CASE("active PLGA asks the human exactly when the entropy is above epsilon,
   const auto [types, textures] = plga::harness::seen_candidates(seen.all);
   const auto human = simulated_human(s, plga::Participants::standard());
   Scripted sure(R"([["The user prefers apples", 0.8], ["The user prefers bananas", 0.2]])");
-  const auto quiet = abstract(Method::active_plga, s.command, seen.demos, types, textures, sure, human.get(), Catalog::standard());
+  const auto quiet =
+      abstract(Method::active_plga, s.command, seen.demos, types, textures, sure, human.get(), Catalog::standard());
   REQUIRE(quiet.inference->entropy_bits == Approx(0.7219).margin(1e-4));
   REQUIRE_FALSE(quiet.asked);
   REQUIRE(quiet.preference == "The user prefers apples");
 
-  Scripted unsure(R"([["The user prefers apples", 0.4], ["The user prefers bananas", 0.4], ["The user prefers yellow fruit", 0.2]])");
-  const auto asked = abstract(Method::active_plga, s.command, seen.demos, types, textures, unsure, human.get(), Catalog::standard());
+  Scripted unsure(
+      R"([["The user prefers apples", 0.4], ["The user prefers bananas", 0.4], ["The user prefers yellow fruit", 0.2]])");
+  const auto asked =
+      abstract(Method::active_plga, s.command, seen.demos, types, textures, unsure, human.get(), Catalog::standard());
   REQUIRE(asked.asked);
   REQUIRE(asked.answer == "Apples. The sour green ones most, but any apple will do.");
   REQUIRE(asked.preference == asked.answer);
@@ -157,7 +162,8 @@ TEST_CASE("active PLGA asks the human exactly when the entropy is above epsilon,
   REQUIRE(json["inference"]["hypotheses"].size() == 3);
 
   // passive PLGA never asks, whatever the entropy
-  const auto passive = abstract(Method::plga, s.command, seen.demos, types, textures, unsure, human.get(), Catalog::standard());
+  const auto passive =
+      abstract(Method::plga, s.command, seen.demos, types, textures, unsure, human.get(), Catalog::standard());
   REQUIRE_FALSE(passive.asked);
   REQUIRE(passive.preference == "The user prefers apples");
 }
@@ -166,7 +172,8 @@ TEST_CASE("active LGA takes the ticked features and counts them; GCBC asks nothi
   const Scenario s = scenario("preferred-dish");
   const auto human = simulated_human(s, plga::Participants::standard());
   Scripted model("[]");
-  const auto r = abstract(Method::active_lga, s.command, {}, {"bowl"}, {"red"}, model, human.get(), Catalog::standard());
+  const auto r =
+      abstract(Method::active_lga, s.command, {}, {"bowl"}, {"red"}, model, human.get(), Catalog::standard());
   REQUIRE(r.asked);
   REQUIRE(r.relevant.types == std::vector<std::string>{"tomato", "peach", "bowl"});
   REQUIRE(r.features_ticked == 4);  // three types and "any texture"
@@ -190,7 +197,7 @@ TEST_CASE("with no Delta pair PLGA falls back to LGA and says so") {
 
 TEST_CASE("an unknown method is refused with the allowed names") {
   REQUIRE_THROWS_WITH(parse_method("plag"), Contains("unknown method 'plag' (did you mean 'plga'?)") &&
-                                               Contains("allowed: gcbc, lga, plga, active-plga, active-lga"));
+                                                Contains("allowed: gcbc, lga, plga, active-plga, active-lga"));
 }
 
 TEST_CASE("a person at the terminal answers the preference and ticks features, re-asked on a typo") {
@@ -212,15 +219,17 @@ TEST_CASE("an abstraction the language model did not answer is an error, never a
   const Seen seen = observe(s);
   const auto [types, textures] = plga::harness::seen_candidates(seen.all);
   Down down;
-  REQUIRE_THROWS_MATCHES(abstract(Method::lga, s.command, seen.demos, types, textures, down, nullptr, Catalog::standard()),
-                         plga::LmUnavailable,
-                         Catch::Matchers::Message("language model unavailable: " + std::to_string(types.size() + textures.size()) + " of " +
-                                                  std::to_string(types.size() + textures.size()) +
-                                                  " LGA questions got no reply (first: connection: connection refused by 127.0.0.1:9); "
-                                                  "rerun with --retry-failed once it answers"));
+  REQUIRE_THROWS_MATCHES(
+      abstract(Method::lga, s.command, seen.demos, types, textures, down, nullptr, Catalog::standard()),
+      plga::LmUnavailable,
+      Catch::Matchers::Message("language model unavailable: " + std::to_string(types.size() + textures.size()) +
+                               " of " + std::to_string(types.size() + textures.size()) +
+                               " LGA questions got no reply (first: connection: connection refused by 127.0.0.1:9); "
+                               "rerun with --retry-failed once it answers"));
   Down half(true);  // the questions answered, the preference query refused
-  REQUIRE_THROWS_WITH(abstract(Method::plga, s.command, seen.demos, types, textures, half, nullptr, Catalog::standard()),
-                      Catch::Matchers::StartsWith("language model unavailable: the preference query got no reply (connection:"));
+  REQUIRE_THROWS_WITH(
+      abstract(Method::plga, s.command, seen.demos, types, textures, half, nullptr, Catalog::standard()),
+      Catch::Matchers::StartsWith("language model unavailable: the preference query got no reply (connection:"));
   // GCBC asks nothing, so a down model does not touch it
   REQUIRE_NOTHROW(abstract(Method::gcbc, s.command, seen.demos, types, textures, down, nullptr, Catalog::standard()));
 }

@@ -4,8 +4,8 @@
 // are in test_run.cpp, the loaders' own cases in config/, lm/ and harness/.
 #include <catch2/catch.hpp>
 
-#include <algorithm>
 #include <sys/stat.h>
+#include <algorithm>
 
 #include "core/hash.hpp"
 #include "support.hpp"
@@ -83,26 +83,30 @@ TEST_CASE("bad input: scenario files, flags and numbers end with one clear line 
     REQUIRE_THAT(r.output, Contains("unknown command 'juggle'"));
   }
   SECTION("numbers parsed whole and bounded where they enter, with one set of bounds") {
-    const Run retries = run_cli("lm ask --backend openai --base-url http://127.0.0.1:9/v1 --retries 99999999999 --user hi");
+    const Run retries =
+        run_cli("lm ask --backend openai --base-url http://127.0.0.1:9/v1 --retries 99999999999 --user hi");
     one_line(retries);
     REQUIRE_THAT(retries.output, Contains("--retries must be in 0..100, got 99999999999"));
     const Run timeout = run_cli("lm ask --backend openai --base-url http://127.0.0.1:9/v1 --timeout 1e9 --user hi");
     one_line(timeout);
     REQUIRE_THAT(timeout.output, Contains("--timeout must be a number of seconds in (0, 3600], got '1e9'"));
     for (const std::string bad : {"0.2abc", "nan", "-0.1", "2"}) {
-      const Run t = run_cli("check " + dir.string() + " --write-reference " + (dir / "ref.json").string() + " --tolerance " + bad);
+      const Run t = run_cli("check " + dir.string() + " --write-reference " + (dir / "ref.json").string() +
+                            " --tolerance " + bad);
       one_line(t);
       REQUIRE_THAT(t.output, Contains("--tolerance must be a number in [0, 1], got '" + bad + "'"));
     }
     REQUIRE_FALSE(fs::exists(dir / "ref.json"));
-    const auto x = plga::test::write_file(dir / "huge.yaml", "name: huge\nscenario_dir: " + (plga::test::source_dir() / "scenarios").string() +
-                                                                "\nseeds: 1\ntrain: {batch: 2147483647}\nruns:\n  - {scenarios: [ripe], methods: [lga]}\n");
+    const auto x = plga::test::write_file(
+        dir / "huge.yaml",
+        "name: huge\nscenario_dir: " + (plga::test::source_dir() / "scenarios").string() +
+            "\nseeds: 1\ntrain: {batch: 2147483647}\nruns:\n  - {scenarios: [ripe], methods: [lga]}\n");
     const Run batch = run_cli("run " + x.string() + " --out " + (dir / "huge-out").string());
     one_line(batch);
-    REQUIRE_THAT(batch.output, Contains("huge.yaml:4:8: field 'train'") && Contains("'batch' must be in 1..4096, got 2147483647"));
+    REQUIRE_THAT(batch.output,
+                 Contains("huge.yaml:4:8: field 'train'") && Contains("'batch' must be in 1..4096, got 2147483647"));
   }
 }
-
 
 TEST_CASE("bad input: what is not a regular, bounded UTF-8 file is refused before it is read") {
   const auto dir = plga::test::temp_dir("files");
@@ -111,7 +115,8 @@ TEST_CASE("bad input: what is not a regular, bounded UTF-8 file is refused befor
     fs::create_directories(dir / "scenario.yaml");
     const Run r = run_cli("demos " + (dir / "scenario.yaml").string() + out);
     one_line(r);
-    REQUIRE_THAT(r.output, Contains("YAML file '" + (dir / "scenario.yaml").string() + "' is a directory; give a file"));
+    REQUIRE_THAT(r.output,
+                 Contains("YAML file '" + (dir / "scenario.yaml").string() + "' is a directory; give a file"));
   }
   SECTION("a device that never ends, and a FIFO nobody writes to") {
     for (const std::string device : {"/dev/zero", "/dev/null"}) {
@@ -132,7 +137,9 @@ TEST_CASE("bad input: what is not a regular, bounded UTF-8 file is refused befor
   }
   SECTION("text that is not UTF-8, in any field, and in a flag") {
     std::string text = plga::test::read_file(plga::test::ripe_yaml());
-    text.replace(text.find("command: bring me a tomato"), 26, "command: bring me a tom\xC3" "(ato");
+    text.replace(text.find("command: bring me a tomato"), 26,
+                 "command: bring me a tom\xC3"
+                 "(ato");
     plga::test::write_file(dir / "latin.yaml", text);
     const Run r = run_cli("demos " + (dir / "latin.yaml").string() + out);
     one_line(r);
@@ -158,17 +165,26 @@ TEST_CASE("bad input: a scenario whose slots allow too many layouts is refused a
   // 12 locations and 12 objects that may stand anywhere: 12! layouts
   std::string locations, objects;
   for (int i = 0; i < 12; ++i)
-    locations += std::string(i ? ", " : "") + "[" + std::to_string(-0.25 + 0.1 * (i % 6)) + ", " + std::to_string(i < 6 ? -0.15 : 0.15) + "]";
-  objects += "      - {role: target, type: tomato, texture: red, slots: any}\n      - {role: goal, type: square, texture: blue, slots: any}\n";
+    locations += std::string(i ? ", " : "") + "[" + std::to_string(-0.25 + 0.1 * (i % 6)) + ", " +
+                 std::to_string(i < 6 ? -0.15 : 0.15) + "]";
+  objects +=
+      "      - {role: target, type: tomato, texture: red, slots: any}\n      - {role: goal, type: square, texture: "
+      "blue, slots: any}\n";
   for (int i = 0; i < 10; ++i) objects += "      - {role: distractor, type: block, texture: yellow, slots: any}\n";
   const auto file = plga::test::write_file(
-      dir / "crowded.yaml", "name: crowded\nfamily: pick\ncommand: bring me a fruit\npreference: the user only wants ripe fruit\n"
-                            "relevant: {types: [tomato], textures: [red]}\nlanguage_relevant: {types: [tomato], textures: all}\n"
-                            "settings: {workspace: {locations: [" + locations + "]}}\n"
-                            "train:\n  - context: one\n    objects:\n" + objects + "test:\n  - context: one\n    objects:\n" + objects);
+      dir / "crowded.yaml",
+      "name: crowded\nfamily: pick\ncommand: bring me a fruit\npreference: the user only wants ripe fruit\n"
+      "relevant: {types: [tomato], textures: [red]}\nlanguage_relevant: {types: [tomato], textures: all}\n"
+      "settings: {workspace: {locations: [" +
+          locations +
+          "]}}\n"
+          "train:\n  - context: one\n    objects:\n" +
+          objects + "test:\n  - context: one\n    objects:\n" + objects);
   const Run r = run_cli("scenarios " + file.string() + " --out " + (dir / "o").string());
   one_line(r);
-  REQUIRE_THAT(r.output, Contains("crowded.yaml:9:5: field 'train[0]': context 'one': the objects' slots allow more than 100000 layouts"));
+  REQUIRE_THAT(
+      r.output,
+      Contains("crowded.yaml:9:5: field 'train[0]': context 'one': the objects' slots allow more than 100000 layouts"));
 }
 
 TEST_CASE("bad input: result directories that plga did not write are refused by merge and check") {
@@ -183,9 +199,11 @@ TEST_CASE("bad input: result directories that plga did not write are refused by 
     std::string experiment, message;
   };
   // a well-formed head, to which each case adds its items and runs
-  const std::string head = R"({"name": "x", "seeds": [0], "abstraction": {"epsilon": 1}, "lm": {}, "human": "simulated", )";
-  const std::string a_run = R"({"scenario": "s", "family": "pick", "personal": false, "participants": [], "methods": ["plga"], )"
-                          R"("effective": {"counts": {"test_states": 5}}})";
+  const std::string head =
+      R"({"name": "x", "seeds": [0], "abstraction": {"epsilon": 1}, "lm": {}, "human": "simulated", )";
+  const std::string a_run =
+      R"({"scenario": "s", "family": "pick", "personal": false, "participants": [], "methods": ["plga"], )"
+      R"("effective": {"counts": {"test_states": 5}}})";
   const std::string item = R"({"id": "s.plga.s0", "scenario": "s", "method": "plga", "seed": 0, "participant": ""})";
   for (const Case& c : std::vector<Case>{
            {"{truncated", "is not valid JSON (experiment)"},
@@ -194,35 +212,50 @@ TEST_CASE("bad input: result directories that plga did not write are refused by 
            {R"({"name": "x", "items": {}, "runs": []})", "has no array 'items'"},
            {head + R"("items": [], "runs": [{"scenario": "s"}]})", "run s has no string 'family'"},
            {head + R"("items": [], "runs": [{"scenario": 3}]})", "a run has no string 'scenario'"},
-           {head + R"("items": [{"id": "../../escape"}], "runs": []})", "item id '../../escape' is not a file name plga writes"},
-           {head + R"("items": [)" + item + ", " + item + "], \"runs\": [" + a_run + "]}", "item id 's.plga.s0' is listed twice"},
+           {head + R"("items": [{"id": "../../escape"}], "runs": []})",
+            "item id '../../escape' is not a file name plga writes"},
+           {head + R"("items": [)" + item + ", " + item + "], \"runs\": [" + a_run + "]}",
+            "item id 's.plga.s0' is listed twice"},
            {head + R"("items": [)" + item + R"(], "runs": []})", "item s.plga.s0 belongs to no run"},
-           {R"({"name": "x", "seeds": [], "abstraction": {"epsilon": 1}, "items": [], "runs": []})", "its seed list is empty"},
+           {R"({"name": "x", "seeds": [], "abstraction": {"epsilon": 1}, "items": [], "runs": []})",
+            "its seed list is empty"},
        }) {
     INFO(c.experiment);
     const Run r = run_cli("merge " + shard("bad", c.experiment) + out);
     one_line(r);
     REQUIRE_THAT(r.output, Contains(c.message));
   }
-  // a record whose head is right and whose tests are of the wrong type: the aggregation names the directory
+  // a record whose head is right and whose tests are of the wrong type: the record reader names file and field
   const std::string forged = shard("forged", head + R"("items": [)" + item + "], \"runs\": [" + a_run + "]}");
-  plga::test::write_file(dir / "forged" / "items" / "s.plga.s0.json", R"({"success_rate": 1, "tests": "all passed"})");
+  plga::test::write_file(dir / "forged" / "items" / "s.plga.s0.json",
+                         R"({"scenario": "s", "method": "plga", "success_rate": 1, "tests": "all passed"})");
   const Run r = run_cli("merge " + forged + out);
   one_line(r);
-  REQUIRE_THAT(r.output, Contains("a file in " + (dir / "merged").string() + " does not have the fields plga-bench writes") &&
-                             Contains("rerun the experiment there"));
-  plga::test::write_file(dir / "forged" / "items" / "s.plga.s0.json", R"({"constants": {"straight": {}}, "scenario": "s", "constant_order": ["straight"]})");
+  REQUIRE_THAT(r.output, Contains("s.plga.s0.json is not a file written by plga-bench run: has no array 'tests'"));
+  plga::test::write_file(dir / "forged" / "items" / "s.plga.s0.json",
+                         R"({"scenario": "s", "method": "plga", "success_rate": 1, "tests": [{"success": "yes"}]})");
+  const Run test = run_cli("merge " + forged + out);
+  one_line(test);
+  REQUIRE_THAT(test.output,
+               Contains("s.plga.s0.json is not a file written by plga-bench run: a test has no boolean 'success'"));
+  plga::test::write_file(dir / "forged" / "items" / "s.plga.s0.json",
+                         R"({"constants": {"straight": {}}, "scenario": "s", "method": "floor", "success_rate": 0, )"
+                         R"("constant_order": ["straight"]})");
   const Run constants = run_cli("merge " + forged + out);
   one_line(constants);
-  REQUIRE_THAT(constants.output, Contains("s.plga.s0.json is not a file written by plga-bench run: constant straight has no number 'success_rate'"));
+  REQUIRE_THAT(
+      constants.output,
+      Contains(
+          "s.plga.s0.json is not a file written by plga-bench run: constant straight has no number 'success_rate'"));
   REQUIRE_FALSE(fs::exists(dir / "escape"));
 
   plga::test::write_file(dir / "merged" / "summary.json", R"({"experiment": "x", "cells": 3})");
   plga::test::write_file(dir / "ref.json", R"({"experiment": "x", "tolerance": 0.1, "cells": [{"scenario": "s"}]})");
   const Run check = run_cli("check " + (dir / "merged").string() + " --against " + (dir / "ref.json").string());
   one_line(check);
-  REQUIRE_THAT(check.output, Contains("check: " + (dir / "ref.json").string() + " or " + (dir / "merged" / "summary.json").string() +
-                                      " is not in the shape plga-bench writes"));
+  REQUIRE_THAT(check.output,
+               Contains("check: " + (dir / "ref.json").string() + " or " + (dir / "merged" / "summary.json").string() +
+                        " is not in the shape plga-bench writes"));
   const Run device = run_cli("check " + (dir / "merged").string() + " --against /dev/zero");
   one_line(device);
   REQUIRE_THAT(device.output, Contains("reference '/dev/zero' is not a regular file"));
@@ -231,7 +264,8 @@ TEST_CASE("bad input: result directories that plga did not write are refused by 
 TEST_CASE("bad input: damaged knowledge data is refused with how to repair it, never a smaller lexicon") {
   const auto dir = plga::test::temp_dir("knowledge");
   SECTION("WordNet cut in half") {
-    for (const char* f : {"data.noun", "data.adj", "index.noun", "index.adj"}) fs::copy_file(fs::path("/usr/share/wordnet") / f, dir / f);
+    for (const char* f : {"data.noun", "data.adj", "index.noun", "index.adj"})
+      fs::copy_file(fs::path("/usr/share/wordnet") / f, dir / f);
     const std::string text = plga::test::read_file(dir / "data.noun");
     plga::test::write_file(dir / "data.noun", text.substr(0, text.find('\n', text.size() / 2) + 1));
     const Run r = run_cli("lm eval " + ripe(), "PLGA_WORDNET=" + dir.string());
@@ -240,7 +274,9 @@ TEST_CASE("bad input: damaged knowledge data is refused with how to repair it, n
                                Contains("apt-get install --reinstall wordnet-base"));
   }
   SECTION("forged vectors whose checksum matches") {
-    const std::string forged = std::string("PLGAEMB1") + std::string("\xff\xff\xff\x00\x64\x00\x00\x00", 8) + "\x03" "cat";
+    const std::string forged = std::string("PLGAEMB1") + std::string("\xff\xff\xff\x00\x64\x00\x00\x00", 8) +
+                               "\x03"
+                               "cat";
     plga::test::write_file(dir / "glove-100d.bin", forged);
     plga::test::write_file(dir / "glove-100d.bin.sha256", plga::sha256_hex(forged) + "\n");
     const Run r = run_cli("lm eval " + ripe(), "PLGA_DATA=" + dir.string());

@@ -120,7 +120,8 @@ TEST_CASE("render writes the image, segmentation, caption, masks and config") {
 
 TEST_CASE("render takes a feature set for the mask") {
   const auto out = plga::test::temp_dir("render-features");
-  const Run r = run("render " + ripe() + " --seed 3 --features tomato:red,tomato:green,square:blue --out " + out.string());
+  const Run r =
+      run("render " + ripe() + " --seed 3 --features tomato:red,tomato:green,square:blue --out " + out.string());
   REQUIRE(r.status == 0);
   const auto scene = nlohmann::json::parse(plga::test::read_file(out / "scene.json"));
   REQUIRE(scene["mask_features"].size() == 3);
@@ -131,8 +132,10 @@ TEST_CASE("render takes a feature set for the mask") {
 
 TEST_CASE("images are byte-identical across runs and LP_NUM_THREADS settings") {
   const auto a = plga::test::temp_dir("lp0"), b = plga::test::temp_dir("lp4");
-  REQUIRE(run("render " + ripe() + " --seed 5 --context 'dark red anywhere' --out " + a.string(), "LP_NUM_THREADS=0").status == 0);
-  REQUIRE(run("render " + ripe() + " --seed 5 --context 'dark red anywhere' --out " + b.string(), "LP_NUM_THREADS=4").status == 0);
+  REQUIRE(run("render " + ripe() + " --seed 5 --context 'dark red anywhere' --out " + a.string(), "LP_NUM_THREADS=0")
+              .status == 0);
+  REQUIRE(run("render " + ripe() + " --seed 5 --context 'dark red anywhere' --out " + b.string(), "LP_NUM_THREADS=4")
+              .status == 0);
   for (const char* name : {"rgb.png", "segmentation.png", "mask.png", "mask_36x72.png", "caption.json"}) {
     INFO(name);
     REQUIRE(file_hash(a / name) == file_hash(b / name));
@@ -197,7 +200,8 @@ TEST_CASE("render and demos are byte-identical for a seed in the place and sweep
 }
 
 TEST_CASE("every command prints its own usage with --help, and --version names the build") {
-  for (const std::string command : {"run", "merge", "check", "render", "demos", "export", "scenarios", "train-eval", "catalog", "lm", "cache", "data"}) {
+  for (const std::string command : {"run", "merge", "check", "render", "demos", "export", "scenarios", "train-eval",
+                                    "catalog", "lm", "cache", "data"}) {
     const Run r = run(command + " --help");
     INFO(command << ": " << r.output);
     CHECK(r.status == 0);

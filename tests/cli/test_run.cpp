@@ -19,17 +19,23 @@ namespace {
 
 // small enough for a test: three families, two methods, two seeds, short training
 fs::path tiny_experiment(const fs::path& dir, const std::string& name = "tiny", const std::string& extra = "") {
-  return plga::test::write_file(dir / (name + ".yaml"),
-                                "name: " + name + "\nscenario_dir: " + (plga::test::source_dir() / "scenarios").string() +
-                                    "\nseeds: 2\ntrain: {epochs: 20}\n" + extra +
-                                    "runs:\n  - {scenarios: [ripe, hot, sweepable], methods: [lga, plga]}\n"
-                                    "  - {scenarios: [favorite-food], methods: [active-plga], participants: [p01, p02]}\n");
+  return plga::test::write_file(
+      dir / (name + ".yaml"),
+      "name: " + name + "\nscenario_dir: " + (plga::test::source_dir() / "scenarios").string() +
+          "\nseeds: 2\ntrain: {epochs: 20}\n" + extra +
+          "runs:\n  - {scenarios: [ripe, hot, sweepable], methods: [lga, plga]}\n"
+          "  - {scenarios: [favorite-food], methods: [active-plga], participants: [p01, p02]}\n");
 }
 
 // the files that must be byte-identical however the items were scheduled
-const std::vector<std::string> kDeterministic = {"records.jsonl", "summary.csv", "stats.csv", "report.md",
-                                                 "figures/success_generic.png", "figures/entropy.png",
-                                                 "figures/panel_ripe.png", "figures/panel_sweepable.png"};
+const std::vector<std::string> kDeterministic = {"records.jsonl",
+                                                 "summary.csv",
+                                                 "stats.csv",
+                                                 "report.md",
+                                                 "figures/success_generic.png",
+                                                 "figures/entropy.png",
+                                                 "figures/panel_ripe.png",
+                                                 "figures/panel_sweepable.png"};
 
 std::string without_context(const fs::path& dir, const std::string& file) {
   if (file != "report.md") return read_file(dir / file);
@@ -61,7 +67,8 @@ bool wait_for_records(const fs::path& dir, int n, pid_t pid) {
 pid_t start_run(const fs::path& experiment, const fs::path& out, const char* workers) {
   const pid_t pid = ::fork();
   if (pid == 0) {
-    ::execl(PLGA_CLI, PLGA_CLI, "run", experiment.c_str(), "--workers", workers, "--out", out.c_str(), static_cast<char*>(nullptr));
+    ::execl(PLGA_CLI, PLGA_CLI, "run", experiment.c_str(), "--workers", workers, "--out", out.c_str(),
+            static_cast<char*>(nullptr));
     ::_exit(127);
   }
   return pid;
@@ -84,7 +91,8 @@ TEST_CASE("run: results do not depend on the worker count, and shards merge into
   REQUIRE(s1.status == 0);
   REQUIRE_THAT(s1.output, Contains("shard 1/2 complete") && Contains("plga-bench merge"));
   REQUIRE(count_records(dir / "s1") == 8);
-  const auto merged = run_cli("merge " + (dir / "s1").string() + " " + (dir / "s2").string() + " --out " + (dir / "merged").string());
+  const auto merged =
+      run_cli("merge " + (dir / "s1").string() + " " + (dir / "s2").string() + " --out " + (dir / "merged").string());
   INFO(merged.output);
   REQUIRE(merged.status == 0);
   REQUIRE_THAT(merged.output, Contains("16 items"));
@@ -111,9 +119,11 @@ TEST_CASE("run: results do not depend on the worker count, and shards merge into
   // a job array resubmitted with another task count would slice the items another way: refused
   const auto resliced = run_cli("run " + x.string() + " --shard 2/3 --out " + (dir / "s2").string());
   REQUIRE(resliced.status == 2);
-  REQUIRE_THAT(resliced.output, Contains("--shard 2/3: " + (dir / "s2").string() + " was run as shard 2/2, a slicing into 2 parts") &&
-                                    Contains("--shard 2/2"));
-  REQUIRE(run_cli("run " + x.string() + " --shard 2/2 --out " + (dir / "s2").string()).status == 0);  // resubmitted alike
+  REQUIRE_THAT(resliced.output,
+               Contains("--shard 2/3: " + (dir / "s2").string() + " was run as shard 2/2, a slicing into 2 parts") &&
+                   Contains("--shard 2/2"));
+  REQUIRE(run_cli("run " + x.string() + " --shard 2/2 --out " + (dir / "s2").string()).status ==
+          0);  // resubmitted alike
 }
 
 TEST_CASE("run: a rerun after Ctrl-C or kill -9 finishes the rest, and ends with the same bytes") {
@@ -128,8 +138,10 @@ TEST_CASE("run: a rerun after Ctrl-C or kill -9 finishes the rest, and ends with
     ::kill(pid, signal);
     int status = 0;
     ::waitpid(pid, &status, 0);
-    if (signal == SIGINT) REQUIRE((WIFEXITED(status) && WEXITSTATUS(status) == 130));
-    else REQUIRE(WIFSIGNALED(status));
+    if (signal == SIGINT)
+      REQUIRE((WIFEXITED(status) && WEXITSTATUS(status) == 130));
+    else
+      REQUIRE(WIFSIGNALED(status));
     const int kept = count_records(out);
     INFO("signal " << signal << ", records kept " << kept);
     REQUIRE(kept >= 2);
@@ -148,7 +160,8 @@ TEST_CASE("run: a rerun after Ctrl-C or kill -9 finishes the rest, and ends with
     // a moment after two records appeared both workers are inside their next items (each takes over 0.3 s);
     // right at that moment they may have written a record and not yet replied, which counts as finished
     std::this_thread::sleep_for(std::chrono::milliseconds(150));
-    std::istringstream children(read_file("/proc/" + std::to_string(pid) + "/task/" + std::to_string(pid) + "/children"));
+    std::istringstream children(
+        read_file("/proc/" + std::to_string(pid) + "/task/" + std::to_string(pid) + "/children"));
     int killed = 0;
     for (long worker; children >> worker; ++killed) ::kill(static_cast<pid_t>(worker), SIGKILL);
     INFO("workers killed: " << killed);
@@ -158,13 +171,18 @@ TEST_CASE("run: a rerun after Ctrl-C or kill -9 finishes the rest, and ends with
     REQUIRE(count_records(out) == 16);
     const std::string records = read_file(out / "records.jsonl");
     int died = 0;
-    for (std::size_t at = 0; (at = records.find("the worker process died (signal 9 (Killed)) while running this item", at)) != std::string::npos; ++at) ++died;
+    for (std::size_t at = 0; (at = records.find("the worker process died (signal 9 (Killed)) while running this item",
+                                                at)) != std::string::npos;
+         ++at)
+      ++died;
     REQUIRE(died >= 1);
-    REQUIRE_THAT(read_file(out / "report.md"), Contains("Warning: " + std::to_string(died) + " items failed with an error"));
+    REQUIRE_THAT(read_file(out / "report.md"),
+                 Contains("Warning: " + std::to_string(died) + " items failed with an error"));
     const auto retried = run_cli("run " + x.string() + " --retry-failed --out " + out.string());
     INFO(retried.output);
     REQUIRE(retried.status == 0);
-    REQUIRE_THAT(retried.output, Contains(std::to_string(16 - died) + " already complete") && Contains(std::to_string(died) + " to run"));
+    REQUIRE_THAT(retried.output, Contains(std::to_string(16 - died) + " already complete") &&
+                                     Contains(std::to_string(died) + " to run"));
     for (const auto& f : kDeterministic) REQUIRE(without_context(out, f) == without_context(dir / "clean", f));
   }
   // a third run has nothing left to do
@@ -180,9 +198,11 @@ TEST_CASE("run: an output directory of another experiment or other settings is r
   const auto other = run_cli("run " + tiny_experiment(dir, "other").string() + " --out " + out.string());
   REQUIRE(other.status == 2);
   REQUIRE_THAT(other.output, Contains("holds results of experiment 'tiny', not 'other'"));
-  const auto changed = run_cli("run " + tiny_experiment(dir, "tiny", "abstraction: {epsilon: 0.5}\n").string() + " --out " + out.string());
+  const auto changed = run_cli("run " + tiny_experiment(dir, "tiny", "abstraction: {epsilon: 0.5}\n").string() +
+                               " --out " + out.string());
   REQUIRE(changed.status == 2);
-  REQUIRE_THAT(changed.output, Contains("holds a record of ripe.lga.s0 made with different settings (abstraction differ)"));
+  REQUIRE_THAT(changed.output,
+               Contains("holds a record of ripe.lga.s0 made with different settings (abstraction differ)"));
   REQUIRE(count_records(out) == 8);  // nothing was touched
   // more seeds with the same settings extend the directory
   const auto more = run_cli("run " + tiny_experiment(dir).string() + " --out " + out.string());
@@ -199,11 +219,13 @@ TEST_CASE("run: an output directory of another experiment or other settings is r
 TEST_CASE("run: an item over item_timeout is stopped and recorded as failed, and the sweep goes on") {
   const fs::path dir = plga::test::temp_dir("run-timeout");
   const fs::path out = dir / "out";
-  const auto r = run_cli("run " + tiny_experiment(dir, "tiny", "item_timeout: 0.05\n").string() + " --seeds 1 --out " + out.string());
+  const auto r = run_cli("run " + tiny_experiment(dir, "tiny", "item_timeout: 0.05\n").string() + " --seeds 1 --out " +
+                         out.string());
   INFO(r.output);
   REQUIRE(r.status == 0);
   REQUIRE_THAT(r.output, Contains("ran 8 items (8 failed)") && Contains("warning: 8 items failed"));
-  REQUIRE_THAT(read_file(out / "records.jsonl"), Contains("the item ran longer than item_timeout (0.05 s) and its worker was stopped"));
+  REQUIRE_THAT(read_file(out / "records.jsonl"),
+               Contains("the item ran longer than item_timeout (0.05 s) and its worker was stopped"));
   REQUIRE_THAT(read_file(out / "report.md"), Contains("Warning: 8 items failed with an error"));
 }
 
@@ -215,7 +237,8 @@ TEST_CASE("run: a language model that is down gives recorded failures, never res
   const auto x = plga::test::write_file(
       dir / "down.yaml", "name: down\nscenario_dir: " + (plga::test::source_dir() / "scenarios").string() +
                              "\nseeds: 3\nworkers: 1\ntrain: {epochs: 5}\n"
-                             "lm: {backend: openai, model: test-model, base_url: 'http://127.0.0.1:" + std::to_string(port) +
+                             "lm: {backend: openai, model: test-model, base_url: 'http://127.0.0.1:" +
+                             std::to_string(port) +
                              "/v1', retries: 0, timeout: 2}\n"
                              "runs:\n  - {scenarios: [ripe, hot, sweepable], methods: [gcbc, lga, plga]}\n");
   const auto r = run_cli("run " + x.string() + " --out " + out.string());
@@ -234,7 +257,8 @@ TEST_CASE("run: a language model that is down gives recorded failures, never res
     }
     INFO(record["item"]);
     REQUIRE(record["error"].is_string());
-    CHECK_THAT(record["error"].get<std::string>(), Contains("language model unavailable: ") && Contains("got no reply"));
+    CHECK_THAT(record["error"].get<std::string>(),
+               Contains("language model unavailable: ") && Contains("got no reply"));
     CHECK(record["success_rate"] == 0.0);
     ++unavailable;
   }
@@ -251,7 +275,8 @@ TEST_CASE("run: temporaries left by a killed writer are removed, a live process'
   fs::create_directories(out / "items");
   // no process has PID 2^31 - 1; this test's own PID is alive
   const fs::path stale = plga::test::write_file(out / "items" / "ripe.lga.s0.json.tmp2147483647", "");
-  const fs::path live = plga::test::write_file(out / "items" / ("ripe.lga.s1.json.tmp" + std::to_string(::getpid())), "");
+  const fs::path live =
+      plga::test::write_file(out / "items" / ("ripe.lga.s1.json.tmp" + std::to_string(::getpid())), "");
   const fs::path other = plga::test::write_file(out / "notes.tmp", "mine");  // not a temporary of ours
   const auto r = run_cli("run " + tiny_experiment(dir).string() + " --seeds 1 --out " + out.string());
   INFO(r.output);
@@ -263,7 +288,8 @@ TEST_CASE("run: temporaries left by a killed writer are removed, a live process'
 
 TEST_CASE("bench/quick.yaml passes the regression gate against the committed reference") {
   const fs::path out = plga::test::temp_dir("quick") / "quick";
-  const auto run = run_cli("run " + (plga::test::source_dir() / "bench" / "quick.yaml").string() + " --out " + out.string());
+  const auto run =
+      run_cli("run " + (plga::test::source_dir() / "bench" / "quick.yaml").string() + " --out " + out.string());
   INFO(run.output);
   REQUIRE(run.status == 0);
   const fs::path reference = plga::test::source_dir() / "results" / "reference" / "quick.json";
@@ -280,14 +306,16 @@ TEST_CASE("bench/quick.yaml passes the regression gate against the committed ref
   REQUIRE(failed.status == 1);
   REQUIRE_THAT(failed.output, Contains("check FAILED: 1 problem") && Contains("ripe plga: success"));
   ref["experiment"] = "paper";
-  const auto wrong = run_cli("check " + out.string() + " --against " + plga::test::write_file(out.parent_path() / "wrong.json", ref.dump()).string());
+  const auto wrong = run_cli("check " + out.string() + " --against " +
+                             plga::test::write_file(out.parent_path() / "wrong.json", ref.dump()).string());
   REQUIRE(wrong.status == 2);
   REQUIRE_THAT(wrong.output, Contains("is a reference for experiment 'paper', but"));
 }
 
 TEST_CASE("bench/bounds.yaml (oracle LM): floors stay at chance, ceilings high, and the gate holds its reference") {
   const fs::path out = plga::test::temp_dir("bounds") / "bounds";
-  const auto run = run_cli("run " + (plga::test::source_dir() / "bench" / "bounds.yaml").string() + " --out " + out.string());
+  const auto run =
+      run_cli("run " + (plga::test::source_dir() / "bench" / "bounds.yaml").string() + " --out " + out.string());
   INFO(run.output);
   REQUIRE(run.status == 0);
   const auto summary = nlohmann::json::parse(read_file(out / "summary.json"));

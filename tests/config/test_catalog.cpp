@@ -4,8 +4,8 @@
 #include "core/error.hpp"
 #include "support.hpp"
 
-using plga::Catalog;
 using Catch::Matchers::Contains;
+using plga::Catalog;
 
 namespace {
 const Catalog& catalog() { return Catalog::standard(); }
@@ -13,15 +13,21 @@ const Catalog& catalog() { return Catalog::standard(); }
 
 TEST_CASE("the catalog has every object type the paper uses") {
   // the 48 LGA types (facts.md), then the objects PLGA's scenarios add
-  const std::vector<std::string> lga = {
-      "L-shaped block", "tomato", "peach", "apple", "banana", "pepper", "drying rack", "drying cloth",
-      "dish towel", "plate", "mug", "cup", "saucer", "coaster", "block", "bowl", "container", "cross",
-      "diamond", "flower", "heart", "hexagon", "letter A", "letter E", "letter G", "letter M", "letter R",
-      "letter T", "letter V", "pallet", "pan", "pentagon", "ring", "round", "shorter block", "small block",
-      "star", "triangle", "book", "iPad", "phone", "laptop", "bin", "stove", "sharp block", "knife", "rug", "box"};
+  const std::vector<std::string> lga = {"L-shaped block", "tomato",   "peach",         "apple",
+                                        "banana",         "pepper",   "drying rack",   "drying cloth",
+                                        "dish towel",     "plate",    "mug",           "cup",
+                                        "saucer",         "coaster",  "block",         "bowl",
+                                        "container",      "cross",    "diamond",       "flower",
+                                        "heart",          "hexagon",  "letter A",      "letter E",
+                                        "letter G",       "letter M", "letter R",      "letter T",
+                                        "letter V",       "pallet",   "pan",           "pentagon",
+                                        "ring",           "round",    "shorter block", "small block",
+                                        "star",           "triangle", "book",          "iPad",
+                                        "phone",          "laptop",   "bin",           "stove",
+                                        "sharp block",    "knife",    "rug",           "box"};
   REQUIRE(lga.size() == 48);
-  const std::vector<std::string> plga = {"drying towel", "sink", "food", "dust", "floor", "trash bin",
-                                         "recycling bin", "square"};
+  const std::vector<std::string> plga = {"drying towel", "sink",      "food",          "dust",
+                                         "floor",        "trash bin", "recycling bin", "square"};
   for (const auto* list : {&lga, &plga})
     for (const auto& name : *list) {
       INFO(name);
@@ -30,9 +36,9 @@ TEST_CASE("the catalog has every object type the paper uses") {
 }
 
 TEST_CASE("the catalog has every texture the paper uses, with dark variants") {
-  const std::vector<std::string> textures = {
-      "brick", "tiles", "wooden", "granite", "plastic", "styrofoam", "carpet", "tiger", "rainbow", "blue",
-      "green", "olive", "orange", "pink", "purple", "red", "yellow", "cyan", "glass", "metal", "gray"};
+  const std::vector<std::string> textures = {"brick",  "tiles",   "wooden", "granite", "plastic", "styrofoam", "carpet",
+                                             "tiger",  "rainbow", "blue",   "green",   "olive",   "orange",    "pink",
+                                             "purple", "red",     "yellow", "cyan",    "glass",   "metal",     "gray"};
   for (const auto& name : textures) {
     INFO(name);
     REQUIRE(catalog().has_texture(name));
@@ -53,7 +59,7 @@ TEST_CASE("every type has a sensible size and mass") {
     REQUIRE(!t.parts.empty());
     REQUIRE(t.mass >= 0.0);
     REQUIRE(t.extent.minCoeff() > 0.0);
-    REQUIRE(t.extent.head<2>().maxCoeff() <= 0.25);  // fits between two slots
+    REQUIRE(t.extent.head<2>().maxCoeff() <= 0.25);                                 // fits between two slots
     for (const auto& p : t.parts) REQUIRE(p.offset.z() - p.size.z() / 2 >= -1e-9);  // nothing below the table
   }
   REQUIRE(catalog().type("sink").is_fixture());
@@ -74,15 +80,16 @@ TEST_CASE("catalog files are loaded strictly") {
   auto load = [&](const std::string& text) {
     return Catalog::load(plga::test::write_file(dir / "catalog.yaml", text));
   };
-  REQUIRE_THROWS_WITH(load("textures:\n  red: {color: [1, 0, 0]}\ntypes:\n  cube: {mass: 1, partz: []}\n"),
-                      Contains("catalog.yaml:4:19: field 'types.cube.partz': unknown key 'partz' (did you mean 'parts'?)"));
+  REQUIRE_THROWS_WITH(
+      load("textures:\n  red: {color: [1, 0, 0]}\ntypes:\n  cube: {mass: 1, partz: []}\n"),
+      Contains("catalog.yaml:4:19: field 'types.cube.partz': unknown key 'partz' (did you mean 'parts'?)"));
   REQUIRE_THROWS_WITH(load("textures:\n  red: {color: [1, 0]}\ntypes: {}\n"),
                       Contains("catalog.yaml:2:16: field 'textures.red.color': expected 3 numbers, got 2"));
   REQUIRE_THROWS_WITH(load("textures:\n  red: {color: [1, 0, 0], pattern: woody}\ntypes: {}\n"),
                       Contains("'woody' is not allowed") && Contains("wooden"));
-  REQUIRE_THROWS_WITH(
-      load("textures: {}\ntypes:\n  wedge: {mass: 1, parts: [{prism: {points: [[0, 0], [1, 0], [0.5, -0.2], [0.5, 1]], height: 0.1}}]}\n"),
-      Contains("convex"));
+  REQUIRE_THROWS_WITH(load("textures: {}\ntypes:\n  wedge: {mass: 1, parts: [{prism: {points: [[0, 0], [1, 0], [0.5, "
+                           "-0.2], [0.5, 1]], height: 0.1}}]}\n"),
+                      Contains("convex"));
   REQUIRE_THROWS_WITH(load("textures: {}\ntypes:\n  heavy: {mass: -1, parts: [{box: [0.1, 0.1, 0.1]}]}\n"),
                       Contains("field 'types.heavy.mass': mass must be in [0, 20] kg"));
 }

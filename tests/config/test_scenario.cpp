@@ -6,9 +6,9 @@
 #include "core/error.hpp"
 #include "support.hpp"
 
+using Catch::Matchers::Contains;
 using plga::Catalog;
 using plga::Scenario;
-using Catch::Matchers::Contains;
 
 namespace {
 
@@ -68,15 +68,17 @@ TEST_CASE("scenario errors name file, line, column, field and what is allowed") 
   }
   SECTION("impossible layout: two objects pinned to one slot") {
     REQUIRE_THROWS_WITH(load_text(ripe_with("texture: green, slots: [3, 4]", "texture: green, slots: [5]")),
-                        Contains("context 'ripe near': impossible layout") && Contains("bad.yaml:18:5: field 'train[0]'") && Contains("objects pinned to one slot: other (") && Contains("bad.yaml:22:9)"));
+                        Contains("context 'ripe near': impossible layout") &&
+                            Contains("bad.yaml:18:5: field 'train[0]'") &&
+                            Contains("objects pinned to one slot: other (") && Contains("bad.yaml:22:9)"));
   }
   SECTION("slot out of range") {
     REQUIRE_THROWS_WITH(load_text(ripe_with("slots: [1, 2]}", "slots: [1, 9]}")),
                         Contains("slot 9 does not exist; slots are 1..5"));
   }
   SECTION("malformed YAML gives the line") {
-    REQUIRE_THROWS_WITH(load_text(ripe_with("name: ripe", "name: [ripe")), Contains("bad.yaml:") &&
-                                                                             Contains("malformed YAML"));
+    REQUIRE_THROWS_WITH(load_text(ripe_with("name: ripe", "name: [ripe")),
+                        Contains("bad.yaml:") && Contains("malformed YAML"));
   }
   SECTION("missing required key") {
     REQUIRE_THROWS_WITH(load_text(ripe_with("command: bring me a tomato\n", "")),
@@ -108,9 +110,9 @@ TEST_CASE("defaults live in one place and are saved with the scenario") {
 }
 
 TEST_CASE("a key given twice is refused, naming both places") {
-  REQUIRE_THROWS_WITH(load_text(ripe_with("success:", "counts: {test_states: 3}\nsuccess:")),
-                      Contains("bad.yaml:42:1: field 'counts': key 'counts' is given twice (first at") &&
-                          Contains("bad.yaml:40:1)"));
+  REQUIRE_THROWS_WITH(
+      load_text(ripe_with("success:", "counts: {test_states: 3}\nsuccess:")),
+      Contains("bad.yaml:42:1: field 'counts': key 'counts' is given twice (first at") && Contains("bad.yaml:40:1)"));
 }
 
 namespace {
@@ -126,56 +128,73 @@ std::string with(std::string text, const std::string& find, const std::string& r
 
 TEST_CASE("bad scenarios of the new families and schema are refused at load, naming the field") {
   SECTION("ground truth naming an unknown feature") {
-    REQUIRE_THROWS_WITH(load_text(with(scenario_text("hot"), "types: [food, sink, stove, pan]", "types: [food, sink, stoev, pan]")),
-                        Contains("field 'relevant.types'") && Contains("object type 'stoev' is not in the catalog") &&
-                            Contains("did you mean 'stove'?"));
-    REQUIRE_THROWS_WITH(load_text(with(scenario_text("non-electronic"), "except: [iPad, laptop, phone]", "except: [iPad, labtop, phone]")),
+    REQUIRE_THROWS_WITH(
+        load_text(with(scenario_text("hot"), "types: [food, sink, stove, pan]", "types: [food, sink, stoev, pan]")),
+        Contains("field 'relevant.types'") && Contains("object type 'stoev' is not in the catalog") &&
+            Contains("did you mean 'stove'?"));
+    REQUIRE_THROWS_WITH(load_text(with(scenario_text("non-electronic"), "except: [iPad, laptop, phone]",
+                                       "except: [iPad, labtop, phone]")),
                         Contains("field 'relevant.except'") && Contains("did you mean 'laptop'?"));
   }
   SECTION("a test distribution equal to the training distribution") {
-    const std::string context = "    objects:\n"
-                                "      - {role: target, type: tomato, texture: red, slots: [1, 2]}\n"
-                                "      - {role: goal, type: square, texture: blue, slots: [5]}\n";
-    REQUIRE_THROWS_WITH(load_text("name: same\nfamily: pick\ncommand: bring me a tomato\npreference: ripe\n"
-                                  "relevant: {types: [tomato], textures: [red]}\n"
-                                  "train:\n  - context: a\n" + context + "test:\n  - context: b\n" + context),
-                        Contains("bad.yaml:12:3: field 'test'") &&
-                            Contains("the test distribution equals the training distribution"));
+    const std::string context =
+        "    objects:\n"
+        "      - {role: target, type: tomato, texture: red, slots: [1, 2]}\n"
+        "      - {role: goal, type: square, texture: blue, slots: [5]}\n";
+    REQUIRE_THROWS_WITH(
+        load_text("name: same\nfamily: pick\ncommand: bring me a tomato\npreference: ripe\n"
+                  "relevant: {types: [tomato], textures: [red]}\n"
+                  "train:\n  - context: a\n" +
+                  context + "test:\n  - context: b\n" + context),
+        Contains("bad.yaml:12:3: field 'test'") && Contains("the test distribution equals the training distribution"));
   }
   SECTION("contexts that cannot be laid out") {
     const std::string slotted = plga::test::read_file(plga::test::source_dir() / "tests" / "data" / "hot.yaml");
-    REQUIRE_THROWS_WITH(load_text(with(slotted, "{role: goal,       type: sink,  texture: metal,  slots: [2]}", "{role: goal,       type: sink,  texture: metal,  slots: [1]}")),
+    REQUIRE_THROWS_WITH(load_text(with(slotted, "{role: goal,       type: sink,  texture: metal,  slots: [2]}",
+                                       "{role: goal,       type: sink,  texture: metal,  slots: [1]}")),
                         Contains("context 'hot stove in the way': impossible layout"));
-    REQUIRE_THROWS_WITH(load_text(with(slotted, "[0.50, 0.01]", "[0.50, 0.20]")),
-                        Contains("context 'hot stove in the way': the target and the avoid may overlap at slots 1 and 3"));
+    REQUIRE_THROWS_WITH(
+        load_text(with(slotted, "[0.50, 0.01]", "[0.50, 0.20]")),
+        Contains("context 'hot stove in the way': the target and the avoid may overlap at slots 1 and 3"));
   }
   SECTION("personal rules outside a personalised scenario, and its own keys") {
-    REQUIRE_THROWS_WITH(load_text(with(scenario_text("ripe"), "{role: target,     type: tomato, texture: red,   slots: [1, 2]}", "{role: target, type: preferred, slots: [1, 2]}")),
-                        Contains("'preferred' needs a personalised scenario"));
-    REQUIRE_THROWS_WITH(load_text(with(scenario_text("favorite-food"), "language_relevant:", "relevant: {types: [apple], textures: all}\nlanguage_relevant:")),
+    REQUIRE_THROWS_WITH(
+        load_text(with(scenario_text("ripe"), "{role: target,     type: tomato, texture: red,   slots: [1, 2]}",
+                       "{role: target, type: preferred, slots: [1, 2]}")),
+        Contains("'preferred' needs a personalised scenario"));
+    REQUIRE_THROWS_WITH(load_text(with(scenario_text("favorite-food"), "language_relevant:",
+                                       "relevant: {types: [apple], textures: all}\nlanguage_relevant:")),
                         Contains("field 'relevant'") && Contains("takes 'relevant' from each participant"));
-    REQUIRE_THROWS_WITH(load_text(with(scenario_text("favorite-food"), "{role: target,     type: preferred,   slots: [1, 2]}", "{role: target, type: preferred, texture: red, slots: [1, 2]}")),
-                        Contains("draws its texture from the pool; remove 'texture'"));
+    REQUIRE_THROWS_WITH(
+        load_text(with(scenario_text("favorite-food"), "{role: target,     type: preferred,   slots: [1, 2]}",
+                       "{role: target, type: preferred, texture: red, slots: [1, 2]}")),
+        Contains("draws its texture from the pool; remove 'texture'"));
   }
   SECTION("stacking and clusters") {
-    REQUIRE_THROWS_WITH(load_text(with(scenario_text("dry"), "texture: [red, blue, yellow], on: previous}", "texture: [red, blue, yellow], on: below}")),
+    REQUIRE_THROWS_WITH(load_text(with(scenario_text("dry"), "texture: [red, blue, yellow], on: previous}",
+                                       "texture: [red, blue, yellow], on: below}")),
                         Contains("expected 'previous'"));
-    REQUIRE_THROWS_WITH(load_text(with(scenario_text("sweepable"), "slots: [1, 2, 3], count: 3}", "slots: [1, 2, 3], count: 40}")),
-                        Contains("field 'train[0].objects[0].count'") && Contains("must be in 1..12"));
+    REQUIRE_THROWS_WITH(
+        load_text(with(scenario_text("sweepable"), "slots: [1, 2, 3], count: 3}", "slots: [1, 2, 3], count: 40}")),
+        Contains("field 'train[0].objects[0].count'") && Contains("must be in 1..12"));
   }
   SECTION("free placement") {
     const std::string hot = scenario_text("hot");
-    REQUIRE_THROWS_WITH(load_text(with(hot, "area: {x: [0.40, 0.60], y: [0.24, 0.36]}}", "area: {x: [0.40, 0.90], y: [0.24, 0.36]}}")),
-                        Contains("field 'train[0].objects[0].area.x'") && Contains("within [0.25, 0.75]"));
-    REQUIRE_THROWS_WITH(load_text(with(hot, "between: {objects: [1, 2], along: [0.4, 0.6]", "between: {objects: [1, 4], along: [0.4, 0.6]")),
-                        Contains("field 'train[0].objects[2].between.objects'") && Contains("listed before this one (1..2)"));
+    REQUIRE_THROWS_WITH(
+        load_text(with(hot, "area: {x: [0.40, 0.60], y: [0.24, 0.36]}}", "area: {x: [0.40, 0.90], y: [0.24, 0.36]}}")),
+        Contains("field 'train[0].objects[0].area.x'") && Contains("within [0.25, 0.75]"));
+    REQUIRE_THROWS_WITH(
+        load_text(
+            with(hot, "between: {objects: [1, 2], along: [0.4, 0.6]", "between: {objects: [1, 4], along: [0.4, 0.6]")),
+        Contains("field 'train[0].objects[2].between.objects'") && Contains("listed before this one (1..2)"));
     REQUIRE_THROWS_WITH(load_text(with(hot, "texture: orange, area:", "texture: orange, slots: [1], area:")),
                         Contains("has no slot; remove 'slots'"));
   }
 }
 
 TEST_CASE("a scenario name is a safe file name: no path, no dot, bounded") {
-  for (const std::string& bad : std::vector<std::string>{"'../../..'", "''", "'favorite-food.p01'", "'a/b'", "'-x'", "'" + std::string(300, 'a') + "'"}) {
+  for (const std::string& bad : std::vector<std::string>{"'../../..'", "''", "'favorite-food.p01'", "'a/b'", "'-x'",
+                                                         "'" + std::string(300, 'a') + "'"}) {
     INFO(bad);
     REQUIRE_THROWS_WITH(load_text(ripe_with("name: ripe", "name: " + bad)),
                         Contains("bad.yaml:") && Contains("field 'name'") && Contains("is no name: it names files") &&

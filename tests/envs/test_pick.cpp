@@ -1,14 +1,14 @@
 #include <catch2/catch.hpp>
 
 #include "core/rng.hpp"
-#include "envs/registry.hpp"
 #include "envs/demos.hpp"
 #include "envs/pick.hpp"
+#include "envs/registry.hpp"
 #include "support.hpp"
 
+using Catch::Matchers::Contains;
 using plga::Catalog;
 using plga::Scenario;
-using Catch::Matchers::Contains;
 
 namespace {
 

@@ -9,8 +9,8 @@
 #include "abstraction/preference.hpp"
 #include "abstraction/relevance.hpp"
 #include "config/participants.hpp"
-#include "envs/registry.hpp"
 #include "envs/demos.hpp"
+#include "envs/registry.hpp"
 #include "support.hpp"
 
 using plga::Catalog;
@@ -108,7 +108,8 @@ TEST_CASE("test states are stratified over the test contexts and keyed by scenar
   // another scenario with the same slots draws other layouts
   const auto a = plga::envs::test_scenes(ripe, 0), b = plga::envs::test_scenes(container, 0);
   int same = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) same += a[i].objects[0].slot == b[i].objects[0].slot && a[i].objects[1].slot == b[i].objects[1].slot;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    same += a[i].objects[0].slot == b[i].objects[0].slot && a[i].objects[1].slot == b[i].objects[1].slot;
   REQUIRE(same < static_cast<int>(a.size()));
 }
 
@@ -122,7 +123,8 @@ TEST_CASE("sweep scenes must be read: positions vary, the detour side follows th
     if (d.action.waypoints.size() == 4 && d.scene.context == "hot stove in the way")
       (d.action.waypoints[1].x > d.action.waypoints[0].x ? left : right) += 1;
   }
-  INFO("food x positions (cm) seen: " << food_x.size() << "; detours away from the robot " << left << ", towards it " << right);
+  INFO("food x positions (cm) seen: " << food_x.size() << "; detours away from the robot " << left << ", towards it "
+                                      << right);
   CHECK(food_x.size() >= 8);
   CHECK(left > 0);
   CHECK(right > 0);
@@ -147,7 +149,8 @@ TEST_CASE("the choose head grounds a choice in the oracle's routine") {
   REQUIRE(env->execute(scene, env->ground(scene, right)).success);
   plga::envs::Choice wrong = right;
   for (int k = 0; k < static_cast<int>(things.size()); ++k)
-    if (scene.objects[static_cast<std::size_t>(things[static_cast<std::size_t>(k)].front())].role == "other") wrong.chosen[0] = {k};
+    if (scene.objects[static_cast<std::size_t>(things[static_cast<std::size_t>(k)].front())].role == "other")
+      wrong.chosen[0] = {k};
   const auto e = env->execute(scene, env->ground(scene, wrong));
   REQUIRE_FALSE(e.success);
   REQUIRE_THAT(e.outcome, Catch::Matchers::Contains("from the goal"));
@@ -166,9 +169,12 @@ TEST_CASE("the family registry refuses unknown families and rules a family has n
     return Scenario::load(plga::test::write_file(dir / "bad.yaml", t), Catalog::standard());
   };
   REQUIRE_THROWS_WITH(plga::envs::make_env(with("family: pick", "family: pik"), Catalog::standard()),
-                      Catch::Matchers::Contains("bad.yaml:11:9: field 'family': family 'pik' is not known (did you mean 'pick'?); allowed: pick, place, sweep"));
-  REQUIRE_THROWS_WITH(plga::envs::make_env(with("success: {radius: 0.10}", "success: {radius: 0.10, path_ratio: 1.5}"), Catalog::standard()),
-                      Catch::Matchers::Contains("field 'success.path_ratio' is no rule of the pick family; it reads radius"));
+                      Catch::Matchers::Contains("bad.yaml:11:9: field 'family': family 'pik' is not known (did you "
+                                                "mean 'pick'?); allowed: pick, place, sweep"));
+  REQUIRE_THROWS_WITH(
+      plga::envs::make_env(with("success: {radius: 0.10}", "success: {radius: 0.10, path_ratio: 1.5}"),
+                           Catalog::standard()),
+      Catch::Matchers::Contains("field 'success.path_ratio' is no rule of the pick family; it reads radius"));
 }
 
 TEST_CASE("every participant's personalised scenarios can be played and need their preference") {
@@ -217,17 +223,24 @@ TEST_CASE("a family refuses roles it has no use for, and missing ones") {
     return Scenario::load(plga::test::write_file(dir / "bad.yaml", text), Catalog::standard());
   };
   REQUIRE_THROWS_WITH(plga::envs::make_env(load("ripe", "role: other,", "role: avoid,"), Catalog::standard()),
-                      Catch::Matchers::Contains("role 'avoid' has no meaning in a pick scenario; allowed: target, goal, other, distractor"));
-  REQUIRE_THROWS_WITH(plga::envs::make_env(load("stable", "{role: held,       type: pan,", "{role: other,       type: pan,"), Catalog::standard()),
-                      Catch::Matchers::Contains("place context 'stable near' needs exactly 1 object(s) with role held (has 0)"));
-  REQUIRE_THROWS_WITH(plga::envs::make_env(load("hot", "{role: target,     type: food,  texture: orange, area:", "{role: target,     type: sink,  texture: orange, area:"), Catalog::standard()),
+                      Catch::Matchers::Contains(
+                          "role 'avoid' has no meaning in a pick scenario; allowed: target, goal, other, distractor"));
+  REQUIRE_THROWS_WITH(
+      plga::envs::make_env(load("stable", "{role: held,       type: pan,", "{role: other,       type: pan,"),
+                           Catalog::standard()),
+      Catch::Matchers::Contains("place context 'stable near' needs exactly 1 object(s) with role held (has 0)"));
+  REQUIRE_THROWS_WITH(plga::envs::make_env(load("hot", "{role: target,     type: food,  texture: orange, area:",
+                                                "{role: target,     type: sink,  texture: orange, area:"),
+                                           Catalog::standard()),
                       Catch::Matchers::Contains("the target type 'sink' is a fixture (mass 0) and cannot be moved"));
 }
 
 TEST_CASE("an unknown participant and a participant for a generic scenario are refused") {
-  const Scenario food = Scenario::load(plga::test::source_dir() / "scenarios" / "favorite-food.yaml", Catalog::standard());
-  REQUIRE_THROWS_WITH(plga::for_participant(food, plga::Participants::standard(), "p13"),
-                      Catch::Matchers::Contains("unknown participant 'p13'") && Catch::Matchers::Contains("allowed: p01, p02"));
+  const Scenario food =
+      Scenario::load(plga::test::source_dir() / "scenarios" / "favorite-food.yaml", Catalog::standard());
+  REQUIRE_THROWS_WITH(
+      plga::for_participant(food, plga::Participants::standard(), "p13"),
+      Catch::Matchers::Contains("unknown participant 'p13'") && Catch::Matchers::Contains("allowed: p01, p02"));
   const Scenario ripe = Scenario::load(plga::test::ripe_yaml(), Catalog::standard());
   REQUIRE_THROWS_WITH(plga::for_participant(ripe, plga::Participants::standard(), "p01"),
                       Catch::Matchers::Contains("scenario 'ripe' is not personalised; it takes no participant"));
@@ -240,7 +253,7 @@ TEST_CASE("a personalised test draws from the test pool: what the participant's 
     std::set<std::string> out;
     for (const auto& c : contexts)
       for (const auto& rule : c.objects)
-        if (rule.personal == "preferred")
+        if (rule.personal == plga::PersonalDraw::preferred)
           for (const auto& f : rule.pairs) out.insert(f.texture + " " + f.type);
     return out;
   };
@@ -257,11 +270,14 @@ TEST_CASE("a personalised test draws from the test pool: what the participant's 
   text.replace(text.find(from), from.size(), "");
   const Scenario without = Scenario::load(plga::test::write_file(dir / "no-sharp.yaml", text), Catalog::standard());
   REQUIRE_THROWS_WITH(plga::for_participant(without, plga::Participants::standard(), "p01"),
-                      Catch::Matchers::Contains("p01.yaml") && Catch::Matchers::Contains("participant 'p01' leaves no preferred object in the test_pool") &&
+                      Catch::Matchers::Contains("p01.yaml") &&
+                          Catch::Matchers::Contains("participant 'p01' leaves no preferred object in the test_pool") &&
                           Catch::Matchers::Contains("their choice must match some of the pool and not all of it"));
-  const std::string group = "test_pool:           # new things of the same kinds, each in another kind's training colour\n";
+  const std::string group =
+      "test_pool:           # new things of the same kinds, each in another kind's training colour\n";
   REQUIRE(text.find(group) != std::string::npos);
   text.replace(text.find(group), group.size(), "test_pool:\n  - {types: [sharp block], textures: all}\n");
   REQUIRE_THROWS_WITH(Scenario::load(plga::test::write_file(dir / "all.yaml", text), Catalog::standard()),
-                      Catch::Matchers::Contains("field 'test_pool[0].textures'") && Catch::Matchers::Contains("a pool lists its textures"));
+                      Catch::Matchers::Contains("field 'test_pool[0].textures'") &&
+                          Catch::Matchers::Contains("a pool lists its textures"));
 }

@@ -24,7 +24,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   const std::string secret = "sk-fuzz";
   const auto read = plga::lm::read_chat_reply(text, secret, "fallback-model");
-  if (read.reply && (read.reply->text.find(secret) != std::string::npos || read.reply->model.find(secret) != std::string::npos))
+  if (read.reply &&
+      (read.reply->text.find(secret) != std::string::npos || read.reply->model.find(secret) != std::string::npos))
     std::abort();
   if (!read.reply && (read.error.empty() || read.error.find(secret) != std::string::npos)) std::abort();
   return 0;

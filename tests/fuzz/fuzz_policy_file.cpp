@@ -1,16 +1,16 @@
 // libFuzzer target: policy files. A real file (an untrained network, saved once) is edited by the input:
 // "H" + text replaces the JSON header line, anything else is a length to cut the file to and byte edits.
 // A UserError is the expected outcome; any other exception, a crash or a sanitizer report is a defect.
+#include <unistd.h>
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
-#include <algorithm>
 #include <cstdio>
 #include <cstring>
-#include <vector>
 #include <fstream>
 #include <iterator>
 #include <string>
-#include <unistd.h>
+#include <vector>
 
 #include "core/error.hpp"
 #include "policy/policy.hpp"
@@ -37,8 +37,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const std::size_t header_end = base.find('\n', base.find('\n') + 1) + 1;
   std::string bytes = base;
   if (size > 0 && data[0] == 'H') {
-    bytes = base.substr(0, base.find('\n') + 1) + std::string(reinterpret_cast<const char*>(data) + 1, size - 1) + "\n" +
-            base.substr(header_end);
+    bytes = base.substr(0, base.find('\n') + 1) + std::string(reinterpret_cast<const char*>(data) + 1, size - 1) +
+            "\n" + base.substr(header_end);
   } else if (size >= 4) {
     std::uint32_t cut = 0;
     std::memcpy(&cut, data, 4);
@@ -49,7 +49,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   }
   static const std::string file = "/tmp/plga-fuzz-policy-" + std::to_string(::getpid()) + ".bin";
-  std::ofstream(file, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  std::ofstream(file, std::ios::binary | std::ios::trunc)
+      .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   try {
     (void)plga::policy::Policy::load(file);
   } catch (const plga::UserError&) {

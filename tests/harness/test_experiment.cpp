@@ -17,7 +17,8 @@ namespace {
 // an experiment file in a fresh directory, its scenarios from the repository
 fs::path experiment_file(const std::string& body) {
   const fs::path dir = plga::test::temp_dir("experiment");
-  return plga::test::write_file(dir / "x.yaml", "name: x\nscenario_dir: " + (plga::test::source_dir() / "scenarios").string() + "\n" + body);
+  return plga::test::write_file(
+      dir / "x.yaml", "name: x\nscenario_dir: " + (plga::test::source_dir() / "scenarios").string() + "\n" + body);
 }
 
 std::string refusal(const std::string& body) {
@@ -34,9 +35,9 @@ const std::string kRuns = "runs:\n  - {scenarios: [ripe], methods: [lga, plga]}\
 }  // namespace
 
 TEST_CASE("an experiment expands into items in a fixed order, participants included") {
-  const auto x = load_experiment(experiment_file(
-      "seeds: 2\nruns:\n  - {scenarios: [ripe], methods: [plga, lga]}\n"
-      "  - {scenarios: [favorite-food], methods: [active-plga], participants: [p02, p01]}\n"));
+  const auto x = load_experiment(
+      experiment_file("seeds: 2\nruns:\n  - {scenarios: [ripe], methods: [plga, lga]}\n"
+                      "  - {scenarios: [favorite-food], methods: [active-plga], participants: [p02, p01]}\n"));
   const auto items = x.items();
   std::vector<std::string> ids;
   for (const auto& i : items) ids.push_back(i.id());
@@ -52,23 +53,27 @@ TEST_CASE("an experiment expands into items in a fixed order, participants inclu
 TEST_CASE("item configurations differ exactly where results can") {
   const auto a = load_experiment(experiment_file("seeds: [0, 1]\n" + kRuns));
   const auto b = load_experiment(experiment_file("seeds: [0, 1]\ntrain: {epochs: 10}\n" + kRuns));
-  const auto c = load_experiment(experiment_file("seeds: [0, 1]\nworkers: 1\noverrides:\n  ripe: {counts: {test_states: 3}}\n" + kRuns));
+  const auto c = load_experiment(
+      experiment_file("seeds: [0, 1]\nworkers: 1\noverrides:\n  ripe: {counts: {test_states: 3}}\n" + kRuns));
   const auto item = a.items().front();
-  REQUIRE(plga::harness::config_sha256(a, item) == plga::harness::config_sha256(load_experiment(experiment_file("seeds: [0, 1]\nworkers: 2\n" + kRuns)), item));
+  REQUIRE(plga::harness::config_sha256(a, item) ==
+          plga::harness::config_sha256(load_experiment(experiment_file("seeds: [0, 1]\nworkers: 2\n" + kRuns)), item));
   REQUIRE(plga::harness::config_sha256(a, item) != plga::harness::config_sha256(b, item));
   REQUIRE(plga::harness::config_sha256(a, item) != plga::harness::config_sha256(c, item));
   REQUIRE(c.runs.front().scenario.test_states == 3);
 }
 
 TEST_CASE("bad experiments are refused before any work, naming the field and what is allowed") {
-  CHECK_THAT(refusal("seeds: []\n" + kRuns), Contains("x.yaml:3:8: field 'seeds'") && Contains("the seed list is empty"));
+  CHECK_THAT(refusal("seeds: []\n" + kRuns),
+             Contains("x.yaml:3:8: field 'seeds'") && Contains("the seed list is empty"));
   CHECK_THAT(refusal("seeds: 1\nruns:\n  - {scenarios: [rpie], methods: [plga]}\n"),
              Contains("scenario 'rpie' is not known") && Contains("did you mean 'ripe'") && Contains("favorite-food"));
   {
     const auto empty = plga::test::temp_dir("no-scenarios");
     fs::create_directories(empty / "scenarios");
     const auto x = plga::test::write_file(empty / "x.yaml", "name: x\nscenario_dir: scenarios\nseeds: 1\n" + kRuns);
-    CHECK_THROWS_WITH(load_experiment(x), Contains("allowed: none (scenario_dir " + (empty / "scenarios").string() + " holds no .yaml file), or a path"));
+    CHECK_THROWS_WITH(load_experiment(x), Contains("allowed: none (scenario_dir " + (empty / "scenarios").string() +
+                                                   " holds no .yaml file), or a path"));
   }
   CHECK_THAT(refusal("seeds: 1\nruns:\n  - {scenarios: [ripe], methods: [plgaa]}\n"),
              Contains("field 'runs[0].methods[0]'") && Contains("'plgaa'") && Contains("active-plga"));
@@ -77,14 +82,17 @@ TEST_CASE("bad experiments are refused before any work, naming the field and wha
              Contains("'p99'") && Contains("p01"));
   CHECK_THAT(refusal("seeds: 1\nruns:\n  - {scenarios: [ripe], methods: [plga], participants: [p01]}\n"),
              Contains("'ripe' is generic"));
-  CHECK_THAT(refusal("seeds: 1\nruns:\n  - {scenarios: [ripe, ripe], methods: [plga]}\n"), Contains("'ripe' is in two runs"));
-  CHECK_THAT(refusal("seeds: 1\nruns:\n  - {scenarios: [ripe], methods: [plga, plga]}\n"), Contains("method 'plga' is listed twice"));
+  CHECK_THAT(refusal("seeds: 1\nruns:\n  - {scenarios: [ripe, ripe], methods: [plga]}\n"),
+             Contains("'ripe' is in two runs"));
+  CHECK_THAT(refusal("seeds: 1\nruns:\n  - {scenarios: [ripe], methods: [plga, plga]}\n"),
+             Contains("method 'plga' is listed twice"));
   CHECK_THAT(refusal("seeds: 1\nruns:\n  - {scenarios: [favorite-food], methods: [plga], participants: [p01, p01]}\n"),
              Contains("participant 'p01' is listed twice"));
   CHECK_THAT(refusal("seeds: [0, 0]\n" + kRuns), Contains("seed 0 is listed twice"));
   CHECK_THAT(refusal("seeds: 1\nhuman: tty\n" + kRuns), Contains("set workers: 1"));
   CHECK_THAT(refusal("seeds: 1\ntrain: {epochs: -1}\n" + kRuns), Contains("field 'train'") && Contains("epochs"));
-  CHECK_THAT(refusal("seeds: 1\nlm: {backend: offline, model: gpt-4}\n" + kRuns), Contains("belongs to the openai backend"));
+  CHECK_THAT(refusal("seeds: 1\nlm: {backend: offline, model: gpt-4}\n" + kRuns),
+             Contains("belongs to the openai backend"));
   CHECK_THAT(refusal("seeds: 1\noverrides:\n  hot: {counts: {test_states: 3}}\n" + kRuns), Contains("no run uses"));
   CHECK_THAT(refusal("seeds: 1\noverrides:\n  ripe: {command: hi}\n" + kRuns), Contains("unknown key 'command'"));
   CHECK_THAT(refusal("seeds: 1\nseed: 2\n" + kRuns), Contains("unknown key 'seed'") && Contains("seeds"));
@@ -126,9 +134,9 @@ TEST_CASE("the committed experiment files load, with the paper's shape") {
 }
 
 TEST_CASE("an external method is declared once and named in runs, its items pointing at answers files") {
-  const auto x = load_experiment(experiment_file(
-      "seeds: 2\nexternal:\n  my-cnn: {answers: answers/cnn, description: a CNN}\n"
-      "runs:\n  - {scenarios: [ripe], methods: [lga, my-cnn]}\n"));
+  const auto x =
+      load_experiment(experiment_file("seeds: 2\nexternal:\n  my-cnn: {answers: answers/cnn, description: a CNN}\n"
+                                      "runs:\n  - {scenarios: [ripe], methods: [lga, my-cnn]}\n"));
   const auto items = x.items();
   REQUIRE(items.size() == 4);
   REQUIRE(items[2].id() == "ripe.my-cnn.s0");
@@ -158,6 +166,7 @@ TEST_CASE("external methods are refused with the field and what is allowed") {
                Contains("external method 'cnn' is in no run's methods"));
   REQUIRE_THAT(refusal("seeds: 1\nexternal:\n  cnn: {answers: a}\nruns:\n  - {scenarios: [ripe], methods: [cnm]}\n"),
                Contains("'cnm'") && Contains("cnn") && Contains("active-plga"));
-  REQUIRE_THAT(refusal("seeds: 1\nexternal:\n  cnn: {answers: a}\nruns:\n  - {scenarios: [ripe], methods: [cnn, cnn]}\n"),
-               Contains("method 'cnn' is listed twice"));
+  REQUIRE_THAT(
+      refusal("seeds: 1\nexternal:\n  cnn: {answers: a}\nruns:\n  - {scenarios: [ripe], methods: [cnn, cnn]}\n"),
+      Contains("method 'cnn' is listed twice"));
 }

@@ -24,7 +24,8 @@ Scenario ripe() { return Scenario::load(plga::test::source_dir() / "scenarios" /
 json answer_of(const plga::envs::Env& env, const plga::envs::Choice& c) {
   json out = json::object();
   const auto roles = env.choice_roles();
-  for (std::size_t r = 0; r < roles.size(); ++r) out[roles[r].name] = roles[r].one ? json(c.chosen[r].front()) : json(c.chosen[r]);
+  for (std::size_t r = 0; r < roles.size(); ++r)
+    out[roles[r].name] = roles[r].one ? json(c.chosen[r].front()) : json(c.chosen[r]);
   return out;
 }
 
@@ -33,12 +34,16 @@ json oracle_answers(const Scenario& s, std::uint64_t seed) {
   const auto env = plga::envs::make_env(s, Catalog::standard());
   json tests = json::array();
   for (const auto& scene : plga::envs::test_scenes(s, seed))
-    tests.push_back({{"context", scene.context}, {"answer", answer_of(*env, env->oracle_choice(scene))}, {"success", false}});
-  return {{"method", "mine"}, {"scenario", s.name}, {"participant", ""}, {"seed", seed}, {"split", "test"},
-          {"config_sha256", plga::harness::scenario_sha256(s)}, {"tests", tests}};
+    tests.push_back(
+        {{"context", scene.context}, {"answer", answer_of(*env, env->oracle_choice(scene))}, {"success", false}});
+  return {{"method", "mine"}, {"scenario", s.name}, {"participant", ""},
+          {"seed", seed},     {"split", "test"},    {"config_sha256", plga::harness::scenario_sha256(s)},
+          {"tests", tests}};
 }
 
-fs::path write(const json& j) { return plga::test::write_file(plga::test::temp_dir("answers") / "answers.json", j.dump()); }
+fs::path write(const json& j) {
+  return plga::test::write_file(plga::test::temp_dir("answers") / "answers.json", j.dump());
+}
 
 std::string refusal(const json& j, std::uint64_t seed = 0) {
   const Scenario s = ripe();
@@ -81,9 +86,12 @@ TEST_CASE("a missing or malformed answer fails its own state, saying why, and th
   REQUIRE(r.error.empty());
   const json& t = r.record["tests"];
   REQUIRE_THAT(t[0]["outcome"].get<std::string>(), Equals("error: policy raised ValueError: no ripe fruit"));
-  REQUIRE_THAT(t[1]["outcome"].get<std::string>(), Contains("action: role 'pick': thing 99 is out of range; allowed: 0.."));
-  REQUIRE_THAT(t[2]["outcome"].get<std::string>(), Contains("role 'grab' is not one of the pick family's; allowed: pick, onto"));
-  REQUIRE_THAT(t[3]["outcome"].get<std::string>(), Contains("the regress head's vector must have 12 numbers for the pick family, got 2"));
+  REQUIRE_THAT(t[1]["outcome"].get<std::string>(),
+               Contains("action: role 'pick': thing 99 is out of range; allowed: 0.."));
+  REQUIRE_THAT(t[2]["outcome"].get<std::string>(),
+               Contains("role 'grab' is not one of the pick family's; allowed: pick, onto"));
+  REQUIRE_THAT(t[3]["outcome"].get<std::string>(),
+               Contains("the regress head's vector must have 12 numbers for the pick family, got 2"));
   for (int i = 0; i < 4; ++i) REQUIRE(!t[i]["success"].get<bool>());
   const std::size_t n = t.size();
   REQUIRE(r.success_rate == Approx(double(n - 4) / double(n)));
@@ -115,17 +123,21 @@ TEST_CASE("an answers file for another item is refused, naming the file, the fie
   const auto cut = plga::harness::read_answers(write(j), s, "mine", 0, good["tests"].size());
   REQUIRE(cut.answers[0].why_none.size() == 1003);
   // a value of the file is never echoed whole (a long or deeply nested one would break the message)
-  REQUIRE_THAT(with("method", std::string(500, 'm')), Contains("is 'mmmm") && Contains("...', but this item's is 'mine'"));
+  REQUIRE_THAT(with("method", std::string(500, 'm')),
+               Contains("is 'mmmm") && Contains("...', but this item's is 'mine'"));
   json unsplit = good;
   unsplit.erase("split");
-  const std::string deep = std::string(100000, '[') + std::string(100000, ']');  // written as text: dump() would recurse
-  const fs::path nested = plga::test::write_file(plga::test::temp_dir("answers") / "nested.json", "{\"split\": " + deep + ", " + unsplit.dump().substr(1));
+  const std::string deep =
+      std::string(100000, '[') + std::string(100000, ']');  // written as text: dump() would recurse
+  const fs::path nested = plga::test::write_file(plga::test::temp_dir("answers") / "nested.json",
+                                                 "{\"split\": " + deep + ", " + unsplit.dump().substr(1));
   REQUIRE_THROWS_WITH(plga::harness::read_answers(nested, s, "mine", 0, good["tests"].size()),
                       Contains("field 'split' is a JSON array; a run judges the test states"));
   REQUIRE_THAT(with("method", 5), Contains("field 'method' must be the method's name"));
   REQUIRE_THAT(refusal(json::array()), Contains("not a JSON object"));
   const fs::path torn = plga::test::write_file(plga::test::temp_dir("answers") / "torn.json", "{\"method\": \"mi");
-  REQUIRE_THROWS_WITH(plga::harness::read_answers(torn, s, "mine", 0, 1), Contains("torn.json: not valid JSON (at byte"));
+  REQUIRE_THROWS_WITH(plga::harness::read_answers(torn, s, "mine", 0, 1),
+                      Contains("torn.json: not valid JSON (at byte"));
   const fs::path nowhere = plga::test::temp_dir("answers") / "none.json";
   REQUIRE_THROWS_WITH(plga::harness::read_answers(nowhere, s, "mine", 0, 1),
                       Contains("none.json: no answers file for this item") && Contains("plga_bench.evaluate"));

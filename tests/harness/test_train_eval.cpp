@@ -107,7 +107,8 @@ TEST_CASE("a policy trained on the oracle's demonstrations reproduces them") {
     const auto r = run(scenario(name), Method::plga, 0, true);
     int ok = 0;
     for (const auto& t : r.demo_rollouts) ok += t.success;
-    INFO(name << ": " << ok << " of " << r.demo_rollouts.size() << " demonstration states solved by the trained policy");
+    INFO(name << ": " << ok << " of " << r.demo_rollouts.size()
+              << " demonstration states solved by the trained policy");
     CHECK(ok >= 18);  // 90%
   }
 }
@@ -129,6 +130,10 @@ TEST_CASE("the same seed gives the same weights, masks and successes") {
 TEST_CASE("PLGA beats LGA and GCBC on ripe (oracle LM, 3 seeds)") { plga_beats_lga_beats_gcbc("ripe"); }
 TEST_CASE("PLGA beats LGA and GCBC on container (oracle LM, 3 seeds)") { plga_beats_lga_beats_gcbc("container"); }
 TEST_CASE("PLGA beats LGA and GCBC on sharp (oracle LM, 3 seeds)") { plga_beats_lga_beats_gcbc("sharp"); }
-TEST_CASE("PLGA beats LGA and GCBC on non-electronic (oracle LM, 3 seeds)") { plga_beats_lga_beats_gcbc("non-electronic"); }
+TEST_CASE("PLGA beats LGA and GCBC on non-electronic (oracle LM, 3 seeds)") {
+  plga_beats_lga_beats_gcbc("non-electronic");
+}
 TEST_CASE("PLGA beats LGA and GCBC on hot (oracle LM, 3 seeds)") { plga_beats_lga_beats_gcbc("hot"); }
-TEST_CASE("PLGA beats LGA and GCBC on favorite-food (oracle LM, 3 seeds)") { plga_beats_lga_beats_gcbc("favorite-food"); }
+TEST_CASE("PLGA beats LGA and GCBC on favorite-food (oracle LM, 3 seeds)") {
+  plga_beats_lga_beats_gcbc("favorite-food");
+}

@@ -42,7 +42,7 @@ struct HttpResponse {
 struct HttpRequest {
   std::string method;
   std::string path;
-  std::string head;  ///< the request line and headers exactly as received
+  std::string head;                                          ///< the request line and headers exactly as received
   std::vector<std::pair<std::string, std::string>> headers;  ///< names lower-cased, values trimmed
   std::string body;
 

@@ -11,9 +11,9 @@
 #include "lm/wordnet.hpp"
 #include "support.hpp"
 
+using Catch::Matchers::Contains;
 using plga::lm::Embeddings;
 using plga::lm::WordNet;
-using Catch::Matchers::Contains;
 namespace fs = std::filesystem;
 
 TEST_CASE("WordNet knows kinds of things and opposite qualities") {
@@ -72,14 +72,28 @@ TEST_CASE("forged embeddings with a matching checksum are refused, not trusted")
     return b;
   };
   REQUIRE_THROWS_WITH(Embeddings::load(forge("not an embeddings file at all")), Contains("no header"));
-  REQUIRE_THROWS_WITH(Embeddings::load(forge(header(1000000, 100) + "\x03" "cat")), Contains("word list is cut short"));
-  REQUIRE_THROWS_WITH(Embeddings::load(forge(header(1, 100) + "\x03" "cat" + std::string(12, '\0'))),
+  REQUIRE_THROWS_WITH(Embeddings::load(forge(header(1000000, 100) + "\x03"
+                                                                    "cat")),
+                      Contains("word list is cut short"));
+  REQUIRE_THROWS_WITH(Embeddings::load(forge(header(1, 100) +
+                                             "\x03"
+                                             "cat" +
+                                             std::string(12, '\0'))),
                       Contains("the values do not fit 1 words of 100 numbers"));
-  REQUIRE_THROWS_WITH(Embeddings::load(forge(header(1, 0) + "\x03" "cat")), Contains("0 dimensions"));
+  REQUIRE_THROWS_WITH(Embeddings::load(forge(header(1, 0) + "\x03"
+                                                            "cat")),
+                      Contains("0 dimensions"));
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  REQUIRE_THROWS_WITH(Embeddings::load(forge(header(1, 1) + "\x03" "cat" + std::string(reinterpret_cast<const char*>(&nan), 4))),
+  REQUIRE_THROWS_WITH(Embeddings::load(forge(header(1, 1) +
+                                             "\x03"
+                                             "cat" +
+                                             std::string(reinterpret_cast<const char*>(&nan), 4))),
                       Contains("not a finite number"));
-  REQUIRE_THROWS_WITH(Embeddings::load(forge(header(2, 1) + "\x03" "cat\x03" "cat" + std::string(8, '\0'))),
+  REQUIRE_THROWS_WITH(Embeddings::load(forge(header(2, 1) +
+                                             "\x03"
+                                             "cat\x03"
+                                             "cat" +
+                                             std::string(8, '\0'))),
                       Contains("'cat' is listed twice"));
 }
 
@@ -101,7 +115,8 @@ TEST_CASE("a damaged WordNet copy is refused with how to repair it, and the lexi
     REQUIRE_THROWS_WITH(WordNet::load(dir), Contains("data.noun' does not end with a complete line") &&
                                                 Contains("apt-get install --reinstall wordnet-base"));
     cut_after_half(dir / "data.noun", true);
-    REQUIRE_THROWS_WITH(WordNet::load(dir), Contains("data.noun' is damaged: a link leads to a synset the files do not hold"));
+    REQUIRE_THROWS_WITH(WordNet::load(dir),
+                        Contains("data.noun' is damaged: a link leads to a synset the files do not hold"));
   }
   SECTION("an index file cut at a line's end") {
     const auto dir = copy("index");
@@ -113,14 +128,16 @@ TEST_CASE("a damaged WordNet copy is refused with how to repair it, and the lexi
     std::string text = plga::test::read_file(dir / "data.adj");
     const std::size_t line = text.find('\n', text.size() / 3) + 1;
     plga::test::write_file(dir / "data.adj", text.substr(0, line) + "garbage\n" + text.substr(line));
-    REQUIRE_THROWS_WITH(WordNet::load(dir), Contains("data.adj' is damaged: no synset offset and word count in line 'garbage'"));
+    REQUIRE_THROWS_WITH(WordNet::load(dir),
+                        Contains("data.adj' is damaged: no synset offset and word count in line 'garbage'"));
     plga::test::write_file(dir / "data.adj", text.substr(0, line) + "0" + text.substr(line));
     REQUIRE_THROWS_WITH(WordNet::load(dir), Contains("is not the line's position"));
   }
   SECTION("a missing file") {
     const auto dir = copy("missing");
     fs::remove(dir / "index.noun");
-    REQUIRE_THROWS_WITH(WordNet::load(dir), Contains("index.noun' is missing (install wordnet-base, or set PLGA_WORDNET)"));
+    REQUIRE_THROWS_WITH(WordNet::load(dir),
+                        Contains("index.noun' is missing (install wordnet-base, or set PLGA_WORDNET)"));
   }
   REQUIRE(WordNet::standard().sha256().size() == 64);
   REQUIRE(WordNet::standard().sha256() == WordNet::load(real).sha256());

@@ -35,7 +35,7 @@ TEST_CASE("offline abstraction answers follow the command, and the preference wh
   REQUIRE(ask("bring me a tomato", std::nullopt, true, "tomato") == true);
   REQUIRE(ask("bring me a tomato", std::nullopt, true, "peach") == false);
   REQUIRE(ask("bring me a tomato", std::nullopt, true, "star") == false);
-  REQUIRE(ask("bring me a fruit", std::nullopt, true, "tomato") == true);  // WordNet's gloss: "...pulpy fruit"
+  REQUIRE(ask("bring me a fruit", std::nullopt, true, "tomato") == true);   // WordNet's gloss: "...pulpy fruit"
   REQUIRE(ask("bring me a tomato", std::nullopt, false, "green") == true);  // any colour: the command says none
   REQUIRE(ask("pick up the red bowl", std::nullopt, false, "green") == false);
   REQUIRE(ask("pick up the red bowl", std::nullopt, false, "red") == true);
@@ -70,10 +70,11 @@ TEST_CASE("offline preferences: a confident explanation when WordNet has one, sp
 
   // foods with no quality between them that WordNet knows: several explanations fit about equally
   const auto favourite = plga::lm::ask_preferences(
-      model(), prompts.preference_request({"bring me my favorite food",
-                                           {"blue square (middle centre)"},
-                                           {"yellow banana (near centre)", "purple apple (far right)", "red tomato (far centre)"},
-                                           {"yellow banana (far right)", "purple apple (near centre)", "red tomato (near right)"}}));
+      model(), prompts.preference_request(
+                   {"bring me my favorite food",
+                    {"blue square (middle centre)"},
+                    {"yellow banana (near centre)", "purple apple (far right)", "red tomato (far centre)"},
+                    {"yellow banana (far right)", "purple apple (near centre)", "red tomato (near right)"}}));
   REQUIRE(favourite.list);
   const double h_favourite = plga::lm::entropy_bits(favourite.list->scores());
   INFO("entropy ripe " << h_ripe << ", favourite " << h_favourite);
@@ -97,8 +98,10 @@ TEST_CASE("offline preferences: the concept that separates the scenes, on the si
   // where things lie is evidence: the red bowl lies on the drying towel, the yellow one in the sink
   const std::string dry = top({"bring me a cereal bowl",
                                {},
-                               {"cyan drying towel (near centre)", "metal sink (far right)", "red bowl (near centre)", "yellow bowl (far right)"},
-                               {"cyan drying towel (far right)", "metal sink (near right)", "red bowl (far right)", "yellow bowl (near right)"}});
+                               {"cyan drying towel (near centre)", "metal sink (far right)", "red bowl (near centre)",
+                                "yellow bowl (far right)"},
+                               {"cyan drying towel (far right)", "metal sink (near right)", "red bowl (far right)",
+                                "yellow bowl (near right)"}});
   REQUIRE_THAT(dry, Catch::Matchers::StartsWith("The user prefers dry bowls, from the drying towel"));
   // ... and that hypothesis, read back, makes what dries relevant and the sink not
   REQUIRE(ask("bring me a cereal bowl", dry, true, "drying rack") == true);
@@ -107,27 +110,33 @@ TEST_CASE("offline preferences: the concept that separates the scenes, on the si
 }
 
 TEST_CASE("offline answers come from reading the prompt, so a reworded prompt gets the same answers") {
-  const auto paper = ask("bring me a fruit", std::string("The user prefers ripe tomatoes over green ones"), false, "green");
+  const auto paper =
+      ask("bring me a fruit", std::string("The user prefers ripe tomatoes over green ones"), false, "green");
   plga::lm::Request reworded;
-  reworded.messages = {{"system", "You help a robot decide which objects matter. Object colors:\nred, green, yellow\n\n"},
-                       {"user", "Command: \"bring me a fruit\". The user's preference is \"The user prefers ripe tomatoes over "
-                                "green ones\". May the object to fetch be of colour \"green\"? End with Final answer: yes or no."}};
+  reworded.messages = {
+      {"system", "You help a robot decide which objects matter. Object colors:\nred, green, yellow\n\n"},
+      {"user",
+       "Command: \"bring me a fruit\". The user's preference is \"The user prefers ripe tomatoes over "
+       "green ones\". May the object to fetch be of colour \"green\"? End with Final answer: yes or no."}};
   const auto answer = plga::lm::ask_yes_no(model(), reworded);
   REQUIRE(paper == false);
   REQUIRE(answer.answer == paper);
 
   plga::lm::Request scenes;
-  scenes.messages = {{"user", "Two tabletop scenes; the user moved differently in them. Shared: blue square.\n"
-                              "In the first scene: red tomato (near centre), green tomato (far right)\n"
-                              "In the second scene: red tomato (far right), green tomato (near centre)\n\n"
-                              "The user's command was \"bring me a tomato\". List likely preferences as [[text, score], ...]."}};
+  scenes.messages = {
+      {"user",
+       "Two tabletop scenes; the user moved differently in them. Shared: blue square.\n"
+       "In the first scene: red tomato (near centre), green tomato (far right)\n"
+       "In the second scene: red tomato (far right), green tomato (near centre)\n\n"
+       "The user's command was \"bring me a tomato\". List likely preferences as [[text, score], ...]."}};
   const auto read = plga::lm::ask_preferences(model(), scenes);
   REQUIRE(read.list);
   REQUIRE(read.list->items.front().first == "The user prefers ripe tomatoes over green ones");
 }
 
 TEST_CASE("the offline model is deterministic and says when it cannot read a prompt") {
-  plga::lm::Request r = PromptTemplates::standard().preference_request({"bring me a tomato", {}, {"red tomato (near left)"}, {"green tomato (near left)"}});
+  plga::lm::Request r = PromptTemplates::standard().preference_request(
+      {"bring me a tomato", {}, {"red tomato (near left)"}, {"green tomato (near left)"}});
   const auto a = model().complete(r), b = OfflineModel().complete(r);
   REQUIRE(a.ok());
   REQUIRE(a.reply->text == b.reply->text);
@@ -138,5 +147,6 @@ TEST_CASE("the offline model is deterministic and says when it cannot read a pro
   const auto odd = plga::lm::ask_yes_no(model(), other, 3);
   REQUIRE_FALSE(odd.answer.has_value());
   REQUIRE(odd.record.failure == "parse: no readable answer in 3 asks");
-  REQUIRE_THAT(odd.record.last_reply, Catch::Matchers::Contains("reads only the paper's preference and abstraction prompts"));
+  REQUIRE_THAT(odd.record.last_reply,
+               Catch::Matchers::Contains("reads only the paper's preference and abstraction prompts"));
 }

@@ -14,6 +14,7 @@
 #include "lm/openai.hpp"
 #include "support.hpp"
 
+using nlohmann::json;
 using plga::lm::OpenAiConfig;
 using plga::lm::OpenAiModel;
 using plga::lm::Outcome;
@@ -21,15 +22,12 @@ using plga::lm::Request;
 using plga::test::HttpRequest;
 using plga::test::HttpResponse;
 using plga::test::HttpServer;
-using nlohmann::json;
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 Request question(const std::string& text) {
   Request r;
@@ -41,14 +39,15 @@ Request question(const std::string& text) {
 
 std::string completion(const std::string& text, const std::string& model = "test-model-0613",
                        const std::string& fingerprint = "fp_abc123") {
-  return json{{"id", "chatcmpl-1"},
-              {"object", "chat.completion"},
-              {"model", model},
-              {"system_fingerprint", fingerprint},
-              {"choices", json::array({{{"index", 0},
-                                        {"message", {{"role", "assistant"}, {"content", text}}},
-                                        {"finish_reason", "stop"}}})},
-              {"usage", {{"prompt_tokens", 12}, {"completion_tokens", 3}, {"total_tokens", 15}}}}
+  return json{
+      {"id", "chatcmpl-1"},
+      {"object", "chat.completion"},
+      {"model", model},
+      {"system_fingerprint", fingerprint},
+      {"choices",
+       json::array(
+           {{{"index", 0}, {"message", {{"role", "assistant"}, {"content", text}}}, {"finish_reason", "stop"}}})},
+      {"usage", {{"prompt_tokens", 12}, {"completion_tokens", 3}, {"total_tokens", 15}}}}
       .dump();
 }
 
@@ -205,7 +204,8 @@ TEST_CASE("openai: client errors fail at once with the status and a short excerp
   CHECK(std::count(unauthorized.failure.message.begin(), unauthorized.failure.message.end(), 'y') <= 200);
   CHECK(server.request_count() == 1);
 
-  const std::vector<std::pair<int, std::string>> others = {{400, "bad request"}, {403, "forbidden"}, {404, "no such model"}};
+  const std::vector<std::pair<int, std::string>> others = {
+      {400, "bad request"}, {403, "forbidden"}, {404, "no such model"}};
   for (const auto& [status, text] : others) {
     const Outcome out = lm.complete(question("q"));
     REQUIRE_FALSE(out.ok());

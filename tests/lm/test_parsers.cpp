@@ -44,7 +44,8 @@ TEST_CASE("preference lists are found in prose and code fences") {
     REQUIRE(p->items[1].second == Approx(0.5));
   }
   SECTION("Python quotes and an apostrophe") {
-    const auto p = parse_preferences("[['User's favourite is green apples', 0.4], ['bananas over apples', 0.4], ['yellow', 0.2]]");
+    const auto p =
+        parse_preferences("[['User's favourite is green apples', 0.4], ['bananas over apples', 0.4], ['yellow', 0.2]]");
     REQUIRE(p);
     REQUIRE(p->items[0].first == "User's favourite is green apples");
     REQUIRE(plga::lm::entropy_bits(p->scores()) == Approx(1.5219).margin(1e-3));
@@ -124,10 +125,9 @@ TEST_CASE("the paper's prompts are filled slot by slot and versioned") {
   const auto lga = t.abstraction_request(q);
   REQUIRE(lga.messages.size() == 2);
   REQUIRE_THAT(lga.messages[0].content, Contains("Object types:\ntomato, star\nObject colors:\nred, green"));
-  REQUIRE_THAT(lga.messages[1].content,
-               Contains("The command is \"bring me a tomato\". In an instantiation") &&
-                   Contains("could the target object have object color \"green\"?") &&
-                   Contains("\"Final answer:\" followed by \"yes\" or \"no\"."));
+  REQUIRE_THAT(lga.messages[1].content, Contains("The command is \"bring me a tomato\". In an instantiation") &&
+                                            Contains("could the target object have object color \"green\"?") &&
+                                            Contains("\"Final answer:\" followed by \"yes\" or \"no\"."));
   q.preference = "the user only wants ripe tomatoes";
   const auto plga_request = t.abstraction_request(q);
   REQUIRE_THAT(plga_request.messages[1].content, Contains("preference: \"the user only wants ripe tomatoes\""));

@@ -29,9 +29,7 @@ Renderer& renderer() {
   return r;
 }
 
-cv::Scalar mean_colour(const plga::render::Frame& f, int id) {
-  return cv::mean(f.rgb, f.segmentation == id);
-}
+cv::Scalar mean_colour(const plga::render::Frame& f, int id) { return cv::mean(f.rgb, f.segmentation == id); }
 
 }  // namespace
 
@@ -71,9 +69,9 @@ TEST_CASE("segmentation ids are exact and objects appear where the camera says")
 TEST_CASE("the textures the scenarios contrast are told apart at 128 x 256") {
   // pairs a person must tell apart: mean colours at least this far apart (0..255 RGB distance)
   const std::vector<std::pair<std::string, std::string>> pairs = {
-      {"red", "dark red"}, {"red", "green"},   {"green", "dark green"}, {"red", "orange"},  {"wooden", "granite"},
-      {"wooden", "carpet"}, {"red", "pink"},   {"blue", "cyan"},        {"glass", "metal"}, {"tiles", "styrofoam"},
-      {"yellow", "olive"}, {"brick", "red"},   {"tiger", "orange"},     {"gray", "metal"}};
+      {"red", "dark red"},  {"red", "green"}, {"green", "dark green"}, {"red", "orange"},  {"wooden", "granite"},
+      {"wooden", "carpet"}, {"red", "pink"},  {"blue", "cyan"},        {"glass", "metal"}, {"tiles", "styrofoam"},
+      {"yellow", "olive"},  {"brick", "red"}, {"tiger", "orange"},     {"gray", "metal"}};
   for (const auto& [a, b] : pairs) {
     Scene scene;
     scene.objects = {object(1, "block", a, 0.4, 0.2), object(2, "block", b, 0.4, -0.2)};

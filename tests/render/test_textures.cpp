@@ -23,18 +23,13 @@ const std::vector<std::string> kPatterns = {"solid", "wooden",  "granite",   "ti
 TextureSpec spec_for(const std::string& pattern, const std::string& name = "") {
   using C = Eigen::Vector3d;
   static const std::map<std::string, std::pair<C, C>> colors = {
-      {"solid", {C(0.2, 0.5, 0.9), C(1.0, 0.0, 0.0)}},
-      {"wooden", {C(0.78, 0.58, 0.36), C(0.45, 0.28, 0.14)}},
-      {"tiles", {C(0.85, 0.88, 0.92), C(0.4, 0.4, 0.4)}},
-      {"brick", {C(0.65, 0.25, 0.18), C(0.8, 0.78, 0.72)}},
-      {"carpet", {C(0.55, 0.12, 0.15), C(0.3, 0.05, 0.1)}},
-      {"tiger", {C(0.95, 0.5, 0.1), C(0.05, 0.04, 0.03)}},
-      {"styrofoam", {C(0.92, 0.92, 0.9), C(0.3, 0.3, 0.3)}},
-      {"plastic", {C(0.2, 0.4, 0.85), C(0.3, 0.3, 0.3)}},
+      {"solid", {C(0.2, 0.5, 0.9), C(1.0, 0.0, 0.0)}},       {"wooden", {C(0.78, 0.58, 0.36), C(0.45, 0.28, 0.14)}},
+      {"tiles", {C(0.85, 0.88, 0.92), C(0.4, 0.4, 0.4)}},    {"brick", {C(0.65, 0.25, 0.18), C(0.8, 0.78, 0.72)}},
+      {"carpet", {C(0.55, 0.12, 0.15), C(0.3, 0.05, 0.1)}},  {"tiger", {C(0.95, 0.5, 0.1), C(0.05, 0.04, 0.03)}},
+      {"styrofoam", {C(0.92, 0.92, 0.9), C(0.3, 0.3, 0.3)}}, {"plastic", {C(0.2, 0.4, 0.85), C(0.3, 0.3, 0.3)}},
       {"glass", {C(0.7, 0.85, 0.92), C(0.3, 0.3, 0.3)}}};
   const auto it = colors.find(pattern);
-  const auto [color, color2] =
-      it != colors.end() ? it->second : std::pair<C, C>(C(0.6, 0.6, 0.6), C(0.3, 0.3, 0.3));
+  const auto [color, color2] = it != colors.end() ? it->second : std::pair<C, C>(C(0.6, 0.6, 0.6), C(0.3, 0.3, 0.3));
   return TextureSpec{name.empty() ? "test_" + pattern : name, pattern, color, color2};
 }
 
@@ -160,9 +155,7 @@ TEST_CASE("an unknown pattern is a user error naming it and the allowed ones", "
 }
 
 TEST_CASE("patterns look like what they are named", "[render][textures]") {
-  const auto image_of = [](const std::string& pattern) {
-    return plga::make_texture_image(spec_for(pattern), 128);
-  };
+  const auto image_of = [](const std::string& pattern) { return plga::make_texture_image(spec_for(pattern), 128); };
 
   SECTION("tiger: bold near-black stripes on orange") {
     const cv::Mat image = image_of("tiger");
@@ -218,8 +211,7 @@ TEST_CASE("patterns look like what they are named", "[render][textures]") {
     CHECK(foam[2] > 200);
     const cv::Mat plastic = image_of("plastic");
     CHECK(near(mean_color(plastic), spec_for("plastic").color, 15.0));
-    CHECK(fraction(plastic, [&](const cv::Vec3d& p) { return near(p, spec_for("plastic").color, 30.0); }) >
-          0.8);
+    CHECK(fraction(plastic, [&](const cv::Vec3d& p) { return near(p, spec_for("plastic").color, 30.0); }) > 0.8);
     const cv::Mat glass = image_of("glass");
     const cv::Vec3d tint = mean_color(glass);
     CHECK(tint[2] > tint[0] + 20);

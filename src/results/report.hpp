@@ -3,11 +3,11 @@
 // inlined), with the paper's numbers beside ours and a verdict per claim.
 #include <filesystem>
 
-namespace plga::harness {
+namespace plga::results {
 
 struct Aggregate;
 
 /// Write OUT/figures/, OUT/report.md and OUT/report.html from `results`.
 void write_report(const std::filesystem::path& out, const Aggregate& results);
 
-}  // namespace plga::harness
+}  // namespace plga::results

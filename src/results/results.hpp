@@ -10,28 +10,32 @@
 
 #include <nlohmann/json.hpp>
 
-#include "harness/experiment.hpp"
-#include "harness/stats.hpp"
+#include "harness/record.hpp"
+#include "results/stats.hpp"
 
-namespace plga::harness {
+namespace plga::results {
 
-/// Version of the record, summary and stats schemas (docs/results.md); bumped on any incompatible change.
-inline constexpr int kRecordSchemaVersion = 1;
+/// The comparisons of built-in methods in stats.csv: per scenario of the kind, a one-sided Welch test that
+/// `a` beats `b`, with Holm's correction within the family. The report finds the paper's by these names.
+inline constexpr const char* kPlgaOverLga = "generic: plga > lga";
+inline constexpr const char* kActiveOverPassive = "personalised: active-plga > plga";
+inline constexpr const char* kActiveOverLga = "personalised: active-plga > lga";
+struct Comparison {
+  const char* family;
+  const char* a;
+  const char* b;
+  bool personal;  ///< on the personalised scenarios, else the generic ones
+};
+inline constexpr Comparison kComparisons[] = {{kPlgaOverLga, "plga", "lga", false},
+                                              {kActiveOverPassive, "active-plga", "plga", true},
+                                              {kActiveOverLga, "active-plga", "lga", true},
+                                              {"personalised: plga > lga", "plga", "lga", true}};
 
-namespace results_layout {
-std::filesystem::path record(const std::filesystem::path& out, const std::string& id);
-std::filesystem::path timing(const std::filesystem::path& out, const std::string& id);
-std::filesystem::path image(const std::filesystem::path& out, const std::string& id, const std::string& what);
-}  // namespace results_layout
+/// The stages of an item's wall time, in timing.jsonl's and the report's order.
+inline constexpr const char* kStages[] = {"demos", "render", "lm", "train", "eval", "total"};
 
 /// The built-in methods each external method is tested against (stats.csv family "external: X > B").
 inline constexpr const char* kExternalComparisons[] = {"gcbc", "lga", "plga", "active-plga"};
-
-/// Whether a record says its item failed (its `error` is not null).
-bool has_error(const nlohmann::json& record);
-
-/// The record of an item that could not run at all (no model, a dead worker): success 0 and why.
-nlohmann::json failed_record(const WorkItem& item, const std::string& error);
 
 /// One scenario x method over its seeds (and participants).
 struct Cell {
@@ -56,12 +60,13 @@ struct TestRow {
 };
 
 struct Aggregate {
-  nlohmann::json experiment;   ///< experiment.json
-  std::vector<nlohmann::json> records, timings;  ///< in item order; a missing timing is null
-  std::vector<Cell> cells;     ///< in run order, methods in the run's order
+  nlohmann::json experiment;                 ///< experiment.json
+  std::vector<harness::ItemRecord> records;  ///< in item order
+  std::vector<nlohmann::json> timings;       ///< in item order; a missing timing is null
+  std::vector<Cell> cells;                   ///< in run order, methods in the run's order
   std::vector<TestRow> tests;
-  nlohmann::json context;      ///< schema, git revisions, build types, renderers, hosts, LM, workers, wall time
-  nlohmann::json timing;       ///< seconds per stage: total and mean per item
+  nlohmann::json context;  ///< schema, git revisions, build types, renderers, hosts, LM, workers, wall time
+  nlohmann::json timing;   ///< seconds per stage: total and mean per item
   const Cell* cell(const std::string& scenario, const std::string& method) const;
 };
 
@@ -85,4 +90,4 @@ std::vector<std::string> check_against(const std::filesystem::path& out, const s
 /// A reference from OUT's summary: every cell's success with `tolerance`.
 nlohmann::json make_reference(const std::filesystem::path& out, double tolerance);
 
-}  // namespace plga::harness
+}  // namespace plga::results

@@ -1,4 +1,4 @@
-#include "harness/results.hpp"
+#include "results/results.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,27 +9,15 @@
 
 #include "core/error.hpp"
 #include "core/io.hpp"
-#include "harness/report.hpp"
+#include "harness/run_dir.hpp"
+#include "results/report.hpp"
 
-namespace plga::harness {
+namespace plga::results {
+using harness::has_error;
+using harness::kRecordSchemaVersion;
+namespace results_layout = harness::results_layout;
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-namespace results_layout {
-fs::path record(const fs::path& out, const std::string& id) { return out / "items" / (id + ".json"); }
-fs::path timing(const fs::path& out, const std::string& id) { return out / "items" / (id + ".timing.json"); }
-fs::path image(const fs::path& out, const std::string& id, const std::string& what) {
-  return out / "images" / (id + "." + what + ".png");
-}
-}  // namespace results_layout
-
-nlohmann::json failed_record(const WorkItem& item, const std::string& error) {
-  return {{"scenario", item.scenario}, {"participant", item.participant}, {"method", item.method},
-          {"seed", item.seed},         {"tests", nlohmann::json::array()}, {"success_rate", 0.0},
-          {"error", error}};
-}
-
-bool has_error(const nlohmann::json& record) { return !record.value("error", nlohmann::json(nullptr)).is_null(); }
 
 const Cell* Aggregate::cell(const std::string& scenario, const std::string& method) const {
   for (const Cell& c : cells)
@@ -93,7 +81,8 @@ struct Shape {
   }
   const json& need(const json& j, const char* key, json::value_t type, const std::string& where = "") const {
     const auto kind = [](json::value_t t) {
-      return t == json::value_t::number_unsigned || t == json::value_t::number_integer ? json::value_t::number_float : t;
+      return t == json::value_t::number_unsigned || t == json::value_t::number_integer ? json::value_t::number_float
+                                                                                       : t;
     };
     if (!j.is_object() || !j.contains(key) || kind(j[key].type()) != kind(type))
       refuse((where.empty() ? "" : where + " ") + "has no " + json(type).type_name() + " '" + key + "'");
@@ -118,10 +107,12 @@ json read_experiment(const fs::path& file) {
     const std::string scenario = shape.need(run, "scenario", T::string, "a run");
     shape.need(run, "family", T::string, "run " + scenario);
     shape.need(run, "personal", T::boolean, "run " + scenario);
-    shape.need(shape.need(shape.need(run, "effective", T::object, "run " + scenario), "counts", T::object, "run " + scenario),
-               "test_states", T::number_integer, "run " + scenario);
+    shape.need(
+        shape.need(shape.need(run, "effective", T::object, "run " + scenario), "counts", T::object, "run " + scenario),
+        "test_states", T::number_integer, "run " + scenario);
     const json& people = shape.need(run, "participants", T::array, "run " + scenario);
-    if (run["personal"].get<bool>() && people.empty()) shape.refuse("personalised run " + scenario + " has no participants");
+    if (run["personal"].get<bool>() && people.empty())
+      shape.refuse("personalised run " + scenario + " has no participants");
     for (const auto& method : shape.need(run, "methods", T::array, "run " + scenario)) {
       if (!method.is_string()) shape.refuse("run " + scenario + " has a method that is not a name");
       cells.emplace(scenario, method.get<std::string>());
@@ -130,8 +121,9 @@ json read_experiment(const fs::path& file) {
   std::set<std::string> ids;
   for (const auto& item : items) {
     const std::string id = shape.need(item, "id", T::string, "an item");
-    const bool safe = !id.empty() && id.size() <= 200 && id[0] != '.' &&
-                      id.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") == std::string::npos;
+    const bool safe =
+        !id.empty() && id.size() <= 200 && id[0] != '.' &&
+        id.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") == std::string::npos;
     if (!safe) shape.refuse("item id '" + id.substr(0, 80) + "' is not a file name plga writes");
     if (!ids.insert(id).second) shape.refuse("item id '" + id + "' is listed twice");
     const std::string scenario = shape.need(item, "scenario", T::string, "item " + id);
@@ -143,27 +135,7 @@ json read_experiment(const fs::path& file) {
   return e;
 }
 
-// a record and its timing, with the fields aggregation and the report read
-json read_record(const fs::path& file) {
-  const json r = read_json(file, "record");
-  const Shape shape{file};
-  using T = json::value_t;
-  if (!r.is_object()) shape.refuse("it is not a JSON object");
-  for (const char* key : {"abstraction", "lm", "constants"})
-    if (r.contains(key) && !r[key].is_object()) shape.refuse(std::string("its '") + key + "' is not an object");
-  if (r.contains("abstraction") && r["abstraction"].contains("inference") && r["abstraction"]["inference"].is_object())
-    shape.need(r["abstraction"]["inference"], "entropy_bits", T::number_float, "abstraction.inference");
-  if (r.contains("constants")) {
-    shape.need(r, "scenario", T::string);
-    for (const auto& name : shape.need(r, "constant_order", T::array)) {
-      if (!name.is_string()) shape.refuse("a constant policy is not named");
-      shape.need(shape.need(r["constants"], name.get<std::string>().c_str(), T::object, "constants"), "success_rate", T::number_float,
-                 "constant " + name.get<std::string>());
-    }
-  }
-  return r;
-}
-
+// a timing file, with the fields the context reads
 json read_timing(const fs::path& file) {
   const json t = read_json(file, "timing");
   const Shape shape{file};
@@ -183,6 +155,8 @@ auto translating_json_errors(const fs::path& dir, const char* what, F&& f) {
   }
 }
 
+// Reads the run back in item order (records, timings, runs.jsonl) and builds the cells, the tests and the
+// context in one pass; long because the cells' sums, the tests' families and the context share the loop.
 Aggregate aggregate_unchecked(const fs::path& out) {
   Aggregate a;
   a.experiment = read_experiment(out / "experiment.json");
@@ -194,7 +168,7 @@ Aggregate aggregate_unchecked(const fs::path& out) {
       missing.push_back(id);
       continue;
     }
-    a.records.push_back(read_record(record));
+    a.records.push_back(harness::ItemRecord::parse(read_json(record, "record"), record));
     const fs::path timing = results_layout::timing(out, id);
     a.timings.push_back(fs::exists(timing) ? read_timing(timing) : nlohmann::json(nullptr));
   }
@@ -217,23 +191,19 @@ Aggregate aggregate_unchecked(const fs::path& out) {
   for (const auto& run : a.experiment["runs"]) test_states[run["scenario"]] = run["effective"]["counts"]["test_states"];
   const auto& items = a.experiment["items"];
   for (std::size_t i = 0; i < a.records.size(); ++i) {
-    const nlohmann::json& r = a.records[i];
+    const harness::ItemRecord& r = a.records[i];
     Cell* c = const_cast<Cell*>(a.cell(items[i]["scenario"], items[i]["method"]));
     if (!c) throw InternalError("item without a cell: " + items[i]["id"].get<std::string>());
-    c->rates.push_back(r.value("success_rate", 0.0));
-    c->errors += has_error(r);
-    const auto tests = r.value("tests", nlohmann::json::array());
-    for (const auto& t : tests) c->successes += t.value("success", false);
+    c->rates.push_back(r.success_rate);
+    c->errors += r.error.has_value();
+    for (bool success : r.tests) c->successes += success;
     // an item that failed before its tests counts all of them as failed trials, as its rate counts 0
-    c->trials += has_error(r) && tests.empty() ? test_states.at(c->scenario) : static_cast<int>(tests.size());
-    if (r.contains("abstraction")) {
-      const auto& ab = r["abstraction"];
-      if (ab.contains("inference") && ab["inference"].is_object()) c->entropies.push_back(ab["inference"]["entropy_bits"]);
-      if (ab.value("asked_human", false)) {
-        ++c->asked;
-        c->words.push_back(ab.value("words_typed", 0));
-        c->ticks.push_back(ab.value("features_ticked", 0));
-      }
+    c->trials += r.error && r.tests.empty() ? test_states.at(c->scenario) : static_cast<int>(r.tests.size());
+    if (r.entropy_bits) c->entropies.push_back(*r.entropy_bits);
+    if (r.asked_human) {
+      ++c->asked;
+      c->words.push_back(r.words_typed);
+      c->ticks.push_back(r.features_ticked);
     }
   }
   for (Cell& c : a.cells) {
@@ -246,12 +216,9 @@ Aggregate aggregate_unchecked(const fs::path& out) {
   std::vector<double> generic_entropy, personal_entropy;
   for (const auto& run : a.experiment["runs"]) {
     const std::string s = run["scenario"];
-    if (!run["personal"]) {
-      if (a.cell(s, "plga") && a.cell(s, "lga")) add_test(a.tests, "generic: plga > lga", s, "plga", "lga", sample(a.cell(s, "plga")), sample(a.cell(s, "lga")));
-    } else {
-      for (auto [x, y] : {std::pair{"active-plga", "plga"}, {"active-plga", "lga"}, {"plga", "lga"}})
-        if (a.cell(s, x) && a.cell(s, y)) add_test(a.tests, std::string("personalised: ") + x + " > " + y, s, x, y, sample(a.cell(s, x)), sample(a.cell(s, y)));
-    }
+    for (const Comparison& c : kComparisons)
+      if (c.personal == run["personal"].get<bool>() && a.cell(s, c.a) && a.cell(s, c.b))
+        add_test(a.tests, c.family, s, c.a, c.b, sample(a.cell(s, c.a)), sample(a.cell(s, c.b)));
     if (const Cell* p = a.cell(s, "plga"); p && !p->entropies.empty())
       (run["personal"] ? personal_entropy : generic_entropy).push_back(stats::mean(p->entropies));
   }
@@ -261,10 +228,12 @@ Aggregate aggregate_unchecked(const fs::path& out) {
       for (const auto& run : a.experiment["runs"]) {
         const std::string s = run["scenario"], x = external["name"];
         if (a.cell(s, x) && a.cell(s, built_in))
-          add_test(a.tests, "external: " + x + " > " + built_in, s, x, built_in, sample(a.cell(s, x)), sample(a.cell(s, built_in)));
+          add_test(a.tests, "external: " + x + " > " + built_in, s, x, built_in, sample(a.cell(s, x)),
+                   sample(a.cell(s, built_in)));
       }
   if (!generic_entropy.empty() || !personal_entropy.empty())
-    add_test(a.tests, "entropy: personalised > generic", "(per-scenario mean, plga)", "personalised", "generic", personal_entropy, generic_entropy);
+    add_test(a.tests, "entropy: personalised > generic", "(per-scenario mean, plga)", "personalised", "generic",
+             personal_entropy, generic_entropy);
   std::map<std::string, std::vector<std::size_t>> families;
   for (std::size_t i = 0; i < a.tests.size(); ++i) families[a.tests[i].family].push_back(i);
   for (const auto& [family, rows] : families) {
@@ -276,7 +245,6 @@ Aggregate aggregate_unchecked(const fs::path& out) {
 
   // context and timing
   std::set<std::string> revisions, builds, renderers, hosts, models;
-  const char* stages[] = {"demos", "render", "lm", "train", "eval", "total"};
   std::map<std::string, double> totals;
   std::size_t timed = 0;
   for (const auto& t : a.timings) {
@@ -286,7 +254,7 @@ Aggregate aggregate_unchecked(const fs::path& out) {
     builds.insert(t["build"].value("build_type", "unknown"));
     if (!t.value("renderer", "").empty()) renderers.insert(t["renderer"]);
     hosts.insert(t.value("host", "unknown"));
-    for (const char* s : stages) totals[s] += t["seconds"].value(s, 0.0);
+    for (const char* s : kStages) totals[s] += t["seconds"].value(s, 0.0);
   }
   std::set<int> workers;
   double wall_seconds = 0;
@@ -302,9 +270,9 @@ Aggregate aggregate_unchecked(const fs::path& out) {
     }
   }
   for (const auto& r : a.records)
-    if (r.contains("lm")) models.insert(r["lm"].value("backend", "") + "/" + r["lm"].value("model", ""));
+    if (r.written.contains("lm")) models.insert(r.backend + "/" + r.model);
   a.timing = {{"items_timed", timed}};
-  for (const char* s : stages)
+  for (const char* s : kStages)
     a.timing[s] = {{"total_s", totals[s]}, {"mean_s", timed ? totals[s] / static_cast<double>(timed) : 0.0}};
   a.context = {{"schema_version", kRecordSchemaVersion},
                {"experiment", a.experiment["name"]},
@@ -330,39 +298,80 @@ Aggregate aggregate(const fs::path& out) {
 }
 
 namespace {
+// One column of summary.csv and summary.json: its name, its CSV text (fixed digits) and its JSON value.
+struct SummaryColumn {
+  const char* name;
+  std::string (*csv)(const Cell&);
+  nlohmann::json (*json)(const Cell&);
+};
+
+double mean_or_nan(const std::vector<double>& v) { return v.empty() ? NAN : stats::mean(v); }
+
+const std::vector<SummaryColumn>& summary_columns() {
+  using J = nlohmann::json;
+  static const std::vector<SummaryColumn> columns = {
+      {"scenario", [](const Cell& c) { return c.scenario; }, [](const Cell& c) { return J(c.scenario); }},
+      {"kind", [](const Cell& c) { return std::string(c.personal ? "personalised" : "generic"); },
+       [](const Cell& c) { return J(c.personal ? "personalised" : "generic"); }},
+      {"family", [](const Cell& c) { return c.family; }, [](const Cell& c) { return J(c.family); }},
+      {"method", [](const Cell& c) { return c.method; }, [](const Cell& c) { return J(c.method); }},
+      {"n", [](const Cell& c) { return std::to_string(c.rates.size()); },
+       [](const Cell& c) { return J(c.rates.size()); }},
+      {"errors", [](const Cell& c) { return std::to_string(c.errors); }, [](const Cell& c) { return J(c.errors); }},
+      {"trials", [](const Cell& c) { return std::to_string(c.trials); }, [](const Cell& c) { return J(c.trials); }},
+      {"successes", [](const Cell& c) { return std::to_string(c.successes); },
+       [](const Cell& c) { return J(c.successes); }},
+      {"mean", [](const Cell& c) { return fixed(c.mean); }, [](const Cell& c) { return J(c.mean); }},
+      {"se", [](const Cell& c) { return fixed(c.se); }, [](const Cell& c) { return J(c.se); }},
+      {"wilson_low", [](const Cell& c) { return fixed(c.wilson.low); }, [](const Cell& c) { return J(c.wilson.low); }},
+      {"wilson_high", [](const Cell& c) { return fixed(c.wilson.high); },
+       [](const Cell& c) { return J(c.wilson.high); }},
+      {"entropy_bits", [](const Cell& c) { return fixed(mean_or_nan(c.entropies)); },
+       [](const Cell& c) { return number(mean_or_nan(c.entropies)); }},
+      {"asked", [](const Cell& c) { return std::to_string(c.asked); }, [](const Cell& c) { return J(c.asked); }},
+      {"words_typed", [](const Cell& c) { return fixed(mean_or_nan(c.words), 2); },
+       [](const Cell& c) { return number(mean_or_nan(c.words)); }},
+      {"features_ticked", [](const Cell& c) { return fixed(mean_or_nan(c.ticks), 2); },
+       [](const Cell& c) { return number(mean_or_nan(c.ticks)); }},
+  };
+  return columns;
+}
+
 void write_results_unchecked(const fs::path& out, const Aggregate& a) {
   std::string records, timings;
-  for (const auto& r : a.records) records += r.dump() + "\n";
+  for (const auto& r : a.records) records += r.written.dump() + "\n";
   for (const auto& t : a.timings) timings += t.dump() + "\n";
   write_file_atomic(out / "records.jsonl", records);
   write_file_atomic(out / "timing.jsonl", timings);
 
+  // summary.csv and summary.json have the same columns (summary.json adds each cell's per-item rates)
   std::ostringstream csv;
-  csv << "scenario,kind,family,method,n,errors,trials,successes,mean,se,wilson_low,wilson_high,entropy_bits,asked,words_typed,features_ticked\n";
+  for (const SummaryColumn& column : summary_columns())
+    csv << (&column == &summary_columns()[0] ? "" : ",") << column.name;
+  csv << "\n";
   nlohmann::json rows = nlohmann::json::array();
   for (const Cell& c : a.cells) {
-    const double entropy = c.entropies.empty() ? NAN : stats::mean(c.entropies);
-    const double words = c.words.empty() ? NAN : stats::mean(c.words), ticks = c.ticks.empty() ? NAN : stats::mean(c.ticks);
-    csv << c.scenario << "," << (c.personal ? "personalised" : "generic") << "," << c.family << "," << c.method << ","
-        << c.rates.size() << "," << c.errors << "," << c.trials << "," << c.successes << "," << fixed(c.mean) << ","
-        << fixed(c.se) << "," << fixed(c.wilson.low) << "," << fixed(c.wilson.high) << "," << fixed(entropy) << ","
-        << c.asked << "," << fixed(words, 2) << "," << fixed(ticks, 2) << "\n";
-    rows.push_back({{"scenario", c.scenario}, {"kind", c.personal ? "personalised" : "generic"}, {"family", c.family},
-                    {"method", c.method}, {"n", c.rates.size()}, {"errors", c.errors}, {"trials", c.trials},
-                    {"successes", c.successes}, {"mean", c.mean}, {"se", c.se}, {"wilson_low", c.wilson.low},
-                    {"wilson_high", c.wilson.high}, {"entropy_bits", number(entropy)}, {"asked", c.asked},
-                    {"words_typed", number(words)}, {"features_ticked", number(ticks)}, {"rates", c.rates}});
+    nlohmann::json row = {{"rates", c.rates}};
+    for (const SummaryColumn& column : summary_columns()) {
+      csv << (&column == &summary_columns()[0] ? "" : ",") << column.csv(c);
+      row[column.name] = column.json(c);
+    }
+    csv << "\n";
+    rows.push_back(row);
   }
   write_file_atomic(out / "summary.csv", csv.str());
-  write_json_atomic(out / "summary.json", {{"schema_version", kRecordSchemaVersion}, {"experiment", a.experiment["name"]},
-                                           {"context", a.context}, {"timing", a.timing}, {"cells", rows}});
+  write_json_atomic(out / "summary.json", {{"schema_version", kRecordSchemaVersion},
+                                           {"experiment", a.experiment["name"]},
+                                           {"context", a.context},
+                                           {"timing", a.timing},
+                                           {"cells", rows}});
 
   std::ostringstream st;
   st << "family,scenario,a,b,n_a,n_b,mean_a,mean_b,t,df,p,p_holm,note\n";
   for (const TestRow& t : a.tests)
-    st << t.family << "," << t.scenario << "," << t.a << "," << t.b << "," << t.n_a << "," << t.n_b << "," << fixed(t.mean_a)
-       << "," << fixed(t.mean_b) << "," << fixed(t.test.t) << "," << fixed(t.test.df, 2) << "," << fixed(t.test.p, 5) << ","
-       << fixed(t.p_holm, 5) << "," << t.test.note << "\n";
+    st << t.family << "," << t.scenario << "," << t.a << "," << t.b << "," << t.n_a << "," << t.n_b << ","
+       << fixed(t.mean_a) << "," << fixed(t.mean_b) << "," << fixed(t.test.t) << "," << fixed(t.test.df, 2) << ","
+       << fixed(t.test.p, 5) << "," << fixed(t.p_holm, 5) << "," << t.test.note << "\n";
   // effort: what each active method asked of the participants (the paper's user study measured NASA-TLX)
   for (const auto& run : a.experiment["runs"]) {
     const Cell* ap = a.cell(run["scenario"], "active-plga");
@@ -392,20 +401,24 @@ std::size_t merge_unchecked(const std::vector<fs::path>& inputs, const fs::path&
   fs::path first;
   for (const fs::path& in : inputs) {
     if (!fs::exists(in / "experiment.json"))
-      throw UserError("merge: " + in.string() + " has no experiment.json; is it a results directory of plga-bench run?");
+      throw UserError("merge: " + in.string() +
+                      " has no experiment.json; is it a results directory of plga-bench run?");
     nlohmann::json e = read_experiment(in / "experiment.json");
     if (experiment.is_null()) {
       experiment = e;
       first = in;
     } else if (const std::string key = first_difference(e, experiment); !key.empty()) {
-      throw UserError("merge: " + in.string() + " holds experiment '" + e.value("name", "?") + "' whose '" + key + "' differs from " +
-                      first.string() + " ('" + experiment.value("name", "?") + "'); only shards of one experiment can be merged");
+      throw UserError("merge: " + in.string() + " holds experiment '" + e.value("name", "?") + "' whose '" + key +
+                      "' differs from " + first.string() + " ('" + experiment.value("name", "?") +
+                      "'); only shards of one experiment can be merged");
     }
   }
   ensure_output_dir(out);
   if (fs::exists(out / "experiment.json"))
-    if (const std::string key = first_difference(read_json(out / "experiment.json", "experiment"), experiment); !key.empty())
-      throw UserError("merge: " + out.string() + " holds a different experiment (its '" + key + "' differs); give another --out");
+    if (const std::string key = first_difference(read_json(out / "experiment.json", "experiment"), experiment);
+        !key.empty())
+      throw UserError("merge: " + out.string() + " holds a different experiment (its '" + key +
+                      "' differs); give another --out");
   ensure_output_dir(out / "items");
   ensure_output_dir(out / "images");
   write_json_atomic(out / "experiment.json", experiment);
@@ -417,9 +430,10 @@ std::size_t merge_unchecked(const std::vector<fs::path>& inputs, const fs::path&
     for (const fs::path& in : inputs) {
       const fs::path record = results_layout::record(in, id);
       if (!fs::exists(record)) continue;
-      nlohmann::json r = read_record(record);
+      nlohmann::json r = harness::ItemRecord::parse(read_json(record, "record"), record).written;
       if (chosen && r != *chosen)
-        throw UserError("merge: " + id + " has two different records (" + record.string() + " and another input); rerun that item in one place");
+        throw UserError("merge: " + id + " has two different records (" + record.string() +
+                        " and another input); rerun that item in one place");
       if (!chosen) {
         chosen = r;
         if (fs::equivalent(in, out)) continue;
@@ -428,7 +442,8 @@ std::size_t merge_unchecked(const std::vector<fs::path>& inputs, const fs::path&
           write_json_atomic(results_layout::timing(out, id), read_timing(results_layout::timing(in, id)));
         for (const char* what : {"obs", "input", "action"})
           if (fs::exists(results_layout::image(in, id, what)))
-            fs::copy_file(results_layout::image(in, id, what), results_layout::image(out, id, what), fs::copy_options::overwrite_existing);
+            fs::copy_file(results_layout::image(in, id, what), results_layout::image(out, id, what),
+                          fs::copy_options::overwrite_existing);
       }
     }
     have += chosen.has_value();
@@ -449,7 +464,8 @@ std::size_t merge_unchecked(const std::vector<fs::path>& inputs, const fs::path&
 }  // namespace
 
 std::size_t merge_results(const std::vector<fs::path>& inputs, const fs::path& out) {
-  return translating_json_errors(inputs.empty() ? out : inputs.front(), "merge", [&] { return merge_unchecked(inputs, out); });
+  return translating_json_errors(inputs.empty() ? out : inputs.front(), "merge",
+                                 [&] { return merge_unchecked(inputs, out); });
 }
 
 namespace {
@@ -468,28 +484,35 @@ nlohmann::json make_reference_unchecked(const fs::path& out, double tolerance) {
           {"tolerance", tolerance},
           // one flipped trial per cell passes the per-cell tolerance; a broad slide shows in the mean of all cells
           {"overall", {{"success", overall}, {"tolerance", std::min(tolerance, 0.05)}}},
-          {"made_from", {{"git_revisions", summary["context"]["git_revisions"]}, {"hosts", summary["context"]["hosts"]},
-                         {"language_models", summary["context"]["language_models"]}}},
+          {"made_from",
+           {{"git_revisions", summary["context"]["git_revisions"]},
+            {"hosts", summary["context"]["hosts"]},
+            {"language_models", summary["context"]["language_models"]}}},
           {"cells", cells}};
 }
 }  // namespace
 
 nlohmann::json make_reference(const fs::path& out, double tolerance) {
-  return translating_json_errors(out, "check --write-reference", [&] { return make_reference_unchecked(out, tolerance); });
+  return translating_json_errors(out, "check --write-reference",
+                                 [&] { return make_reference_unchecked(out, tolerance); });
 }
 
 namespace {
 std::vector<std::string> check_summary(const fs::path& out, const fs::path& reference) {
   if (!fs::exists(out / "summary.json"))
-    throw UserError("check: " + (out / "summary.json").string() + " does not exist; is " + out.string() + " a finished run?");
+    throw UserError("check: " + (out / "summary.json").string() + " does not exist; is " + out.string() +
+                    " a finished run?");
   // not const: a missing field reads as null and fails as a type error, which check_against reports
   nlohmann::json summary = read_json(out / "summary.json", "summary");
   nlohmann::json ref = read_json(reference, "reference");
   for (const char* key : {"experiment", "tolerance", "cells"})
-    if (!ref.contains(key)) throw UserError("check: " + reference.string() + " has no field '" + key + "'; is it a reference written by plga-bench check --write-reference?");
+    if (!ref.contains(key))
+      throw UserError("check: " + reference.string() + " has no field '" + key +
+                      "'; is it a reference written by plga-bench check --write-reference?");
   if (ref["experiment"] != summary["experiment"])
-    throw UserError("check: " + reference.string() + " is a reference for experiment '" + ref["experiment"].get<std::string>() +
-                    "', but " + out.string() + " ran '" + summary["experiment"].get<std::string>() + "'");
+    throw UserError("check: " + reference.string() + " is a reference for experiment '" +
+                    ref["experiment"].get<std::string>() + "', but " + out.string() + " ran '" +
+                    summary["experiment"].get<std::string>() + "'");
   const double default_tolerance = ref.at("tolerance");
   std::vector<std::string> problems;
   for (const auto& want : ref["cells"]) {
@@ -499,24 +522,29 @@ std::vector<std::string> check_summary(const fs::path& out, const fs::path& refe
     for (const auto& c : summary["cells"])
       if (c["scenario"] == s && c["method"] == m) got = &c;
     if (!got) {
-      problems.push_back(s + " " + m + ": missing from the run (the reference expects success " + fixed(expected, 2) + ")");
+      problems.push_back(s + " " + m + ": missing from the run (the reference expects success " + fixed(expected, 2) +
+                         ")");
       continue;
     }
     const double actual = (*got)["mean"];
     if (std::abs(actual - expected) > tolerance + 1e-9)
       problems.push_back(s + " " + m + ": success " + fixed(actual, 2) + ", reference " + fixed(expected, 2) + " +- " +
-                         fixed(tolerance, 2) + (actual < expected ? " (regression)" : " (better: update the reference)"));
+                         fixed(tolerance, 2) +
+                         (actual < expected ? " (regression)" : " (better: update the reference)"));
     if ((*got).value("errors", 0) > 0)
-      problems.push_back(s + " " + m + ": " + std::to_string((*got)["errors"].get<int>()) + " item(s) failed with an error (see records.jsonl)");
+      problems.push_back(s + " " + m + ": " + std::to_string((*got)["errors"].get<int>()) +
+                         " item(s) failed with an error (see records.jsonl)");
   }
   if (ref.contains("overall") && !summary["cells"].empty()) {
     double total = 0;
     for (const auto& c : summary["cells"]) total += c["mean"].get<double>();
-    const double actual = total / static_cast<double>(summary["cells"].size()), expected = ref.at("overall").at("success");
+    const double actual = total / static_cast<double>(summary["cells"].size()),
+                 expected = ref.at("overall").at("success");
     const double tolerance = ref.at("overall").at("tolerance");
     if (std::abs(actual - expected) > tolerance + 1e-9)
-      problems.push_back("overall: mean success over all cells " + fixed(actual, 3) + ", reference " + fixed(expected, 3) +
-                         " +- " + fixed(tolerance, 3) + (actual < expected ? " (regression)" : " (better: update the reference)"));
+      problems.push_back("overall: mean success over all cells " + fixed(actual, 3) + ", reference " +
+                         fixed(expected, 3) + " +- " + fixed(tolerance, 3) +
+                         (actual < expected ? " (regression)" : " (better: update the reference)"));
   }
   return problems;
 }
@@ -532,4 +560,4 @@ std::vector<std::string> check_against(const fs::path& out, const fs::path& refe
   }
 }
 
-}  // namespace plga::harness
+}  // namespace plga::results

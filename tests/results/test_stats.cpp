@@ -8,9 +8,9 @@
 #include <utility>
 #include <vector>
 
-#include "harness/stats.hpp"
+#include "results/stats.hpp"
 
-namespace stats = plga::harness::stats;
+namespace stats = plga::results::stats;
 using Catch::Detail::Approx;
 
 namespace {

@@ -7,11 +7,11 @@
 
 #include <opencv2/core.hpp>
 
-namespace plga::harness::figures {
+namespace plga::results::figures {
 
 /// Colours are (r, g, b) in 0..255; every image here is CV_8UC3 in R, G, B channel order.
 inline const cv::Scalar kWhite{255, 255, 255};
-inline const cv::Scalar kErrorColor{40, 40, 40};    ///< error bars and their caps
+inline const cv::Scalar kErrorColor{40, 40, 40};  ///< error bars and their caps
 inline const cv::Scalar kTextColor{25, 25, 25};
 inline const cv::Scalar kAxisColor{60, 60, 60};
 inline const cv::Scalar kGridColor{228, 228, 228};
@@ -46,29 +46,29 @@ struct BarChart {
   std::string footnote;                  ///< one line under the chart
 };
 
-/// A piece of text (ASCII, Hershey fonts) at a pixel position: `origin` is the left end of the baseline, or for vertical text
-/// (reading bottom to top) the top-left corner of its rotated box.
+/// A piece of text (ASCII, Hershey fonts) at a pixel position: `origin` is the left end of the baseline, or for
+/// vertical text (reading bottom to top) the top-left corner of its rotated box.
 struct TextItem {
   std::string text;
   cv::Point origin;
-  double scale = 0.5;   ///< Hershey font scale
-  bool bold = false;    ///< the double-stroke duplex face instead of simplex
+  double scale = 0.5;  ///< Hershey font scale
+  bool bold = false;   ///< the double-stroke duplex face instead of simplex
   bool vertical = false;
 };
 
 /// Where one bar is drawn, in pixels. All rectangles are half-open, like cv::Rect.
 struct BarGeometry {
-  cv::Rect bar;        ///< filled with the series colour; empty for an absent bar
-  cv::Rect whisker;    ///< the vertical error line, top of the high cap to bottom of the low; empty if no error
-  cv::Rect cap_high;   ///< horizontal caps at value + error and value - error
+  cv::Rect bar;       ///< filled with the series colour; empty for an absent bar
+  cv::Rect whisker;   ///< the vertical error line, top of the high cap to bottom of the low; empty if no error
+  cv::Rect cap_high;  ///< horizontal caps at value + error and value - error
   cv::Rect cap_low;
-  TextItem mark;       ///< empty text without a mark
+  TextItem mark;  ///< empty text without a mark
 };
 
 struct GroupGeometry {
-  cv::Rect slot;                   ///< the group's share of the plot width, full plot height
-  std::vector<BarGeometry> bars;   ///< one per series
-  std::vector<TextItem> label;     ///< one item per line, or one vertical item
+  cv::Rect slot;                  ///< the group's share of the plot width, full plot height
+  std::vector<BarGeometry> bars;  ///< one per series
+  std::vector<TextItem> label;    ///< one item per line, or one vertical item
 };
 
 struct Tick {
@@ -120,10 +120,10 @@ struct Tile {
 struct PanelLayout {
   cv::Size size;
   std::optional<TextItem> title;
-  std::vector<cv::Rect> cells;      ///< per tile: caption strip and image area, full panel height below the title
-  std::vector<cv::Rect> images;     ///< per tile: where its scaled pixels land
-  std::vector<int> factors;         ///< per tile: integer nearest-neighbour magnification
-  std::vector<TextItem> captions;   ///< per tile, empty text for an empty caption
+  std::vector<cv::Rect> cells;     ///< per tile: caption strip and image area, full panel height below the title
+  std::vector<cv::Rect> images;    ///< per tile: where its scaled pixels land
+  std::vector<int> factors;        ///< per tile: integer nearest-neighbour magnification
+  std::vector<TextItem> captions;  ///< per tile, empty text for an empty caption
 };
 
 /// Validates the tiles and computes where they go. Each tile is magnified by the largest whole factor that
@@ -135,4 +135,4 @@ PanelLayout panel_layout(const std::string& title, const std::vector<Tile>& tile
 /// One row of tiles, each under its caption strip, with a title strip on top, on white. CV_8UC3, RGB.
 cv::Mat draw_panel(const std::string& title, const std::vector<Tile>& tiles, int scale);
 
-}  // namespace plga::harness::figures
+}  // namespace plga::results::figures

@@ -1,4 +1,4 @@
-#include "harness/figures.hpp"
+#include "results/figures.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,20 +8,20 @@
 
 #include <opencv2/imgproc.hpp>
 
-namespace plga::harness::figures {
+namespace plga::results::figures {
 
 namespace {
 
-constexpr int kPad = 12;           // outer margin of a chart
+constexpr int kPad = 12;  // outer margin of a chart
 constexpr int kTickLength = 5;
-constexpr int kHeadroom = 30;      // above the plot, room for marks on full-height bars
-constexpr int kLabelGap = 8;       // x axis to group labels
+constexpr int kHeadroom = 30;  // above the plot, room for marks on full-height bars
+constexpr int kLabelGap = 8;   // x axis to group labels
 constexpr int kSwatch = 14;
 constexpr int kLegendRow = 22;
 constexpr int kLegendSpacing = 26;
-constexpr int kBarGap = 2;         // between bars of one group
+constexpr int kBarGap = 2;  // between bars of one group
 constexpr int kMaxBarWidth = 56;
-constexpr int kLineWidth = 2;      // error bars, caps and reference dashes
+constexpr int kLineWidth = 2;  // error bars, caps and reference dashes
 constexpr int kDash = 9, kDashGap = 6;
 constexpr int kMaxTicks = 200;
 constexpr int kPanelPad = 8, kPanelGap = 10;
@@ -111,8 +111,8 @@ void validate(const BarChart& chart) {
     for (std::size_t s = 0; s < group.bars.size(); ++s) {
       const Bar& bar = group.bars[s];
       if (!bar.present) continue;
-      const std::string where = "bar chart: group " + quoted(group.label) + ", series " +
-                                quoted(chart.series[s].name) + ": ";
+      const std::string where =
+          "bar chart: group " + quoted(group.label) + ", series " + quoted(chart.series[s].name) + ": ";
       if (!std::isfinite(bar.value)) throw std::invalid_argument(where + "value must be finite");
       if (!std::isfinite(bar.error) || bar.error < 0)
         throw std::invalid_argument(where + "error must be finite and >= 0, got " + number(bar.error));
@@ -173,8 +173,7 @@ struct LabelStyle {
 
 // the first style, in order of preference, at which every group label fits its slot
 LabelStyle fit_labels(const std::vector<BarGroup>& groups, int width) {
-  static constexpr std::pair<double, int> kTries[] = {{0.5, 1},  {0.45, 1}, {0.5, 2},
-                                                       {0.45, 2}, {0.4, 2},  {0.35, 2}};
+  static constexpr std::pair<double, int> kTries[] = {{0.5, 1}, {0.45, 1}, {0.5, 2}, {0.45, 2}, {0.4, 2}, {0.35, 2}};
   for (const auto& [scale, max_lines] : kTries) {
     LabelStyle style{scale, false, {}};
     bool fits = true;
@@ -213,6 +212,192 @@ int ChartLayout::row_of(double value) const {
   return plot.y + plot.height - static_cast<int>(std::lround(fraction * plot.height));
 }
 
+namespace {
+
+constexpr double kTickScale = 0.45;
+constexpr double kLegendScale = 0.5;
+constexpr double kReferenceScale = 0.45;
+
+// the y axis's ticks from y_min to y_max, their texts with the tick step's decimals (rows set later)
+std::vector<Tick> tick_marks(const BarChart& chart) {
+  std::vector<Tick> ticks;
+  const int decimals = decimals_for(chart.y_tick);
+  const auto first = static_cast<long>(std::ceil(chart.y_min / chart.y_tick - 1e-9));
+  const auto last = static_cast<long>(std::floor(chart.y_max / chart.y_tick + 1e-9));
+  for (long k = first; k <= last; ++k) {
+    double value = static_cast<double>(k) * chart.y_tick;
+    if (k == 0) value = 0;  // no "-0.0"
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+    ticks.push_back({value, 0, {buffer, {}, kTickScale, false, false}});
+  }
+  return ticks;
+}
+
+// the legend's series per row, wrapped to the image's width; `widths` gets each row's width
+std::vector<std::vector<int>> legend_rows(const BarChart& chart, int width, std::vector<int>& widths) {
+  std::vector<std::vector<int>> rows;
+  for (int s = 0; s < static_cast<int>(chart.series.size()); ++s) {
+    const int entry = kSwatch + 6 + measure(chart.series[s].name, kLegendScale).width;
+    if (rows.empty() || widths.back() + kLegendSpacing + entry > width - 2 * kPad) {
+      rows.emplace_back();
+      widths.push_back(-kLegendSpacing);
+    }
+    rows.back().push_back(s);
+    widths.back() += kLegendSpacing + entry;
+  }
+  return rows;
+}
+
+// one bar at column x of the plot `out` (its rows known): the bar, its whisker and caps, its mark
+BarGeometry bar_geometry(const ChartLayout& out, const BarChart& chart, const Bar& bar, int x, int bar_width) {
+  BarGeometry geometry;
+  if (!bar.present) return geometry;
+  const double base = std::clamp(0.0, chart.y_min, chart.y_max);
+  const int base_row = out.row_of(base);
+  const int value_row = out.row_of(bar.value);
+  // at least 2 px, so a present zero differs from an absent bar, and inside the plot when clamped onto
+  // the end of the axis it grows from
+  const bool rises = base <= chart.y_min || (base < chart.y_max && bar.value >= base);
+  if (rises) {
+    const int bar_top = std::min(value_row, base_row - 2);
+    geometry.bar = {x, bar_top, bar_width, base_row - bar_top};
+  } else {
+    geometry.bar = {x, base_row + 1, bar_width, std::max(2, value_row - base_row)};
+  }
+  int mark_top = geometry.bar.y;
+  if (bar.error > 0) {
+    const int high = out.row_of(bar.value + bar.error), low = out.row_of(bar.value - bar.error);
+    const int cap_width = bar_width >= 12 ? (bar_width / 2) & ~1 : std::min(bar_width + 2, 6);
+    const int cap_x = x + (bar_width - cap_width) / 2;
+    geometry.whisker = {x + (bar_width - kLineWidth) / 2, high - kLineWidth / 2, kLineWidth, low - high + kLineWidth};
+    geometry.cap_high = {cap_x, high - kLineWidth / 2, cap_width, kLineWidth};
+    geometry.cap_low = {cap_x, low - kLineWidth / 2, cap_width, kLineWidth};
+    mark_top = std::min(mark_top, geometry.whisker.y);
+  }
+  if (!bar.mark.empty()) {
+    const double scale = fit_scale(bar.mark, 0.7, 0.4, bar_width + kBarGap + 4);
+    geometry.mark = centred(bar.mark, scale, x + bar_width / 2, mark_top - 3);
+  }
+  return geometry;
+}
+
+// group g's label under the axis, centred on `centre`: turned, or on its lines
+std::vector<TextItem> group_label(const std::string& text, const LabelStyle& labels, std::size_t g, int centre,
+                                  int label_top) {
+  std::vector<TextItem> out;
+  if (labels.vertical) {
+    TextItem item{text, {}, labels.scale, false, true};
+    const cv::Size box = box_of(item);
+    item.origin = {centre - box.width / 2, label_top};
+    if (!item.text.empty()) out.push_back(item);
+    return out;
+  }
+  const Extent extent = measure("Ag", labels.scale);
+  const int line = extent.height + extent.baseline + 5;
+  for (std::size_t i = 0; i < labels.lines[g].size(); ++i)
+    out.push_back(
+        centred(labels.lines[g][i], labels.scale, centre, label_top + extent.height + static_cast<int>(i) * line));
+  return out;
+}
+
+}  // namespace
+
+// the title over the plot and the legend under it, from the top of the image; returns the row below them
+int place_title_and_legend(ChartLayout& out, const BarChart& chart, int width, int plot_centre_x) {
+  std::vector<int> row_widths;
+  const std::vector<std::vector<int>> rows = legend_rows(chart, width, row_widths);
+  int top = kPad;
+  if (!chart.title.empty()) {
+    const double scale = fit_scale(chart.title, 0.75, 0.45, width - 2 * kPad, true);
+    const Extent e = measure(chart.title, scale, true);
+    // over the plot, unless that would push a long title off the image
+    const int centre = std::min(std::max(plot_centre_x, kPad + e.width / 2), width - kPad - e.width / 2);
+    out.title = centred(chart.title, scale, centre, top + e.height, true);
+    top += e.height + e.baseline + 12;
+  }
+  const Extent legend_extent = measure("Ag", kLegendScale);
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    int x = std::max(kPad, plot_centre_x - row_widths[r] / 2);
+    if (x + row_widths[r] > width - kPad) x = std::max(kPad, width - kPad - row_widths[r]);
+    const int swatch_y = top + static_cast<int>(r) * kLegendRow + (kLegendRow - kSwatch) / 2;
+    for (const int s : rows[r]) {
+      const cv::Rect swatch(x, swatch_y, kSwatch, kSwatch);
+      const TextItem name{chart.series[s].name,
+                          {x + kSwatch + 6, swatch_y + kSwatch / 2 + legend_extent.height / 2},
+                          kLegendScale,
+                          false,
+                          false};
+      out.legend.push_back({swatch, name});
+      x += kSwatch + 6 + measure(name.text, kLegendScale).width + kLegendSpacing;
+    }
+  }
+  top += static_cast<int>(rows.size()) * kLegendRow;
+  return top;
+}
+
+// ticks, gridlines and axes around the plot `out.plot`, the y label, the footnote and the reference line
+void place_axes(ChartLayout& out, const BarChart& chart, std::optional<TextItem> y_label, double footnote_scale) {
+  const int left = out.plot.x, plot_top = out.plot.y, plot_width = out.plot.width, plot_height = out.plot.height;
+  const int axis_row = plot_top + plot_height, height = out.size.height;
+  const bool has_reference =
+      chart.reference_line && *chart.reference_line >= chart.y_min && *chart.reference_line <= chart.y_max;
+  for (Tick& tick : out.ticks) {
+    tick.row = out.row_of(tick.value);
+    const Extent e = measure(tick.text.text, kTickScale);
+    tick.text.origin = {left - kTickLength - 4 - e.width, tick.row + e.height / 2};
+    if (tick.row < axis_row) out.gridlines.emplace_back(left, tick.row, plot_width, 1);
+    out.axes.emplace_back(left - 1 - kTickLength, tick.row, kTickLength, 1);
+  }
+  // the axes frame the plot's left and bottom edges, just outside it
+  out.axes.emplace_back(left - 1, plot_top, 1, plot_height + 1);
+  out.axes.emplace_back(left - 1, axis_row, plot_width + 1, 1);
+  if (chart.y_min < 0 && chart.y_max > 0) out.axes.emplace_back(left, out.row_of(0.0), plot_width, 1);
+  if (y_label) {
+    const cv::Size box = box_of(*y_label);
+    y_label->origin = {kPad, plot_top + (plot_height - box.height) / 2};
+    out.y_label = y_label;
+  }
+  if (!chart.footnote.empty()) {
+    const Extent e = measure(chart.footnote, footnote_scale);
+    out.footnote = TextItem{chart.footnote, {left, height - kPad - e.baseline}, footnote_scale, false, false};
+  }
+  if (has_reference) {
+    const int row = out.row_of(*chart.reference_line);
+    for (int x = left; x < left + plot_width; x += kDash + kDashGap)
+      out.reference_dashes.emplace_back(x, row - kLineWidth / 2, std::min(kDash, left + plot_width - x), kLineWidth);
+    if (!chart.reference_label.empty()) {
+      const Extent e = measure(chart.reference_label, kReferenceScale);
+      out.reference_label =
+          TextItem{chart.reference_label, {left + plot_width + 6, row + e.height / 2}, kReferenceScale, false, false};
+    }
+  }
+}
+
+// each group's bars and label in its slot of the plot `out.plot`
+void place_groups(ChartLayout& out, const BarChart& chart, const LabelStyle& labels, int slot_width) {
+  const int n_series = static_cast<int>(chart.series.size()), n_groups = static_cast<int>(chart.groups.size());
+  const int left = out.plot.x, plot_top = out.plot.y, plot_height = out.plot.height;
+  const int axis_row = plot_top + plot_height;
+  // bars: an even width so whiskers and caps sit exactly in the middle
+  for (int g = 0; g < n_groups; ++g) {
+    GroupGeometry group;
+    const int slot_x = left + g * slot_width;
+    group.slot = {slot_x, plot_top, slot_width, plot_height};
+    const int inner = slot_width - std::max(6, slot_width / 5);
+    int bar_width = n_series > 0 ? (inner - (n_series - 1) * kBarGap) / n_series : 0;
+    bar_width = std::max(2, std::min(kMaxBarWidth, bar_width) & ~1);
+    const int block = n_series * bar_width + (n_series - 1) * kBarGap;
+    const int x0 = slot_x + (slot_width - block) / 2;
+    for (int s = 0; s < n_series; ++s)
+      group.bars.push_back(
+          bar_geometry(out, chart, chart.groups[g].bars[s], x0 + s * (bar_width + kBarGap), bar_width));
+    group.label = group_label(chart.groups[g].label, labels, static_cast<std::size_t>(g), slot_x + slot_width / 2,
+                              axis_row + 1 + kLabelGap);
+    out.groups.push_back(std::move(group));
+  }
+}
+
 ChartLayout layout(const BarChart& chart) {
   validate(chart);
   ChartLayout out;
@@ -222,27 +407,16 @@ ChartLayout layout(const BarChart& chart) {
   const int n_groups = static_cast<int>(chart.groups.size());
 
   // tick values and texts first: their width sets the left margin
-  constexpr double kTickScale = 0.45;
-  const int decimals = decimals_for(chart.y_tick);
-  const auto first = static_cast<long>(std::ceil(chart.y_min / chart.y_tick - 1e-9));
-  const auto last = static_cast<long>(std::floor(chart.y_max / chart.y_tick + 1e-9));
+  out.ticks = tick_marks(chart);
   int tick_width = 0;
-  for (long k = first; k <= last; ++k) {
-    double value = static_cast<double>(k) * chart.y_tick;
-    if (k == 0) value = 0;  // no "-0.0"
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-    out.ticks.push_back({value, 0, {buffer, {}, kTickScale, false, false}});
-    tick_width = std::max(tick_width, measure(buffer, kTickScale).width);
-  }
+  for (const Tick& tick : out.ticks) tick_width = std::max(tick_width, measure(tick.text.text, kTickScale).width);
 
   std::optional<TextItem> y_label;
   if (!chart.y_label.empty())
     y_label = TextItem{chart.y_label, {}, fit_scale(chart.y_label, 0.5, 0.35, 280), false, true};
   const int left = kPad + (y_label ? box_of(*y_label).width + 10 : 0) + tick_width + 4 + kTickLength;
-  const bool has_reference = chart.reference_line && *chart.reference_line >= chart.y_min &&
-                             *chart.reference_line <= chart.y_max;
-  constexpr double kReferenceScale = 0.45;
+  const bool has_reference =
+      chart.reference_line && *chart.reference_line >= chart.y_min && *chart.reference_line <= chart.y_max;
   int right = 24;
   if (has_reference && !chart.reference_label.empty())
     right = std::max(right, measure(chart.reference_label, kReferenceScale).width + 16);
@@ -274,45 +448,8 @@ ChartLayout layout(const BarChart& chart) {
     }
   }
 
-  // legend rows, wrapped to the width
-  constexpr double kLegendScale = 0.5;
-  std::vector<std::vector<int>> rows;
-  std::vector<int> row_widths;
-  for (int s = 0; s < n_series; ++s) {
-    const int entry = kSwatch + 6 + measure(chart.series[s].name, kLegendScale).width;
-    if (rows.empty() || row_widths.back() + kLegendSpacing + entry > width - 2 * kPad) {
-      rows.emplace_back();
-      row_widths.push_back(-kLegendSpacing);
-    }
-    rows.back().push_back(s);
-    row_widths.back() += kLegendSpacing + entry;
-  }
-
   // rows from the top: title, legend, headroom, plot
-  int top = kPad;
-  const int plot_centre_x = left + plot_width / 2;
-  if (!chart.title.empty()) {
-    const double scale = fit_scale(chart.title, 0.75, 0.45, width - 2 * kPad, true);
-    const Extent e = measure(chart.title, scale, true);
-    // over the plot, unless that would push a long title off the image
-    const int centre = std::min(std::max(plot_centre_x, kPad + e.width / 2), width - kPad - e.width / 2);
-    out.title = centred(chart.title, scale, centre, top + e.height, true);
-    top += e.height + e.baseline + 12;
-  }
-  const Extent legend_extent = measure("Ag", kLegendScale);
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    int x = std::max(kPad, plot_centre_x - row_widths[r] / 2);
-    if (x + row_widths[r] > width - kPad) x = std::max(kPad, width - kPad - row_widths[r]);
-    const int swatch_y = top + static_cast<int>(r) * kLegendRow + (kLegendRow - kSwatch) / 2;
-    for (const int s : rows[r]) {
-      const cv::Rect swatch(x, swatch_y, kSwatch, kSwatch);
-      const TextItem name{chart.series[s].name, {x + kSwatch + 6, swatch_y + kSwatch / 2 + legend_extent.height / 2},
-                          kLegendScale, false, false};
-      out.legend.push_back({swatch, name});
-      x += kSwatch + 6 + measure(name.text, kLegendScale).width + kLegendSpacing;
-    }
-  }
-  top += static_cast<int>(rows.size()) * kLegendRow;
+  const int top = place_title_and_legend(out, chart, width, left + plot_width / 2);
   const int plot_top = top + kHeadroom;
 
   // rows from the bottom: footnote, labels; the plot takes what is left of a 500-550 px image
@@ -329,99 +466,9 @@ ChartLayout layout(const BarChart& chart) {
   const int plot_height = height - plot_top - below;
   out.size = {width, height};
   out.plot = {left, plot_top, plot_width, plot_height};
-  const int axis_row = plot_top + plot_height;
+  place_axes(out, chart, y_label, footnote_scale);
 
-  for (Tick& tick : out.ticks) {
-    tick.row = out.row_of(tick.value);
-    const Extent e = measure(tick.text.text, kTickScale);
-    tick.text.origin = {left - kTickLength - 4 - e.width, tick.row + e.height / 2};
-    if (tick.row < axis_row) out.gridlines.emplace_back(left, tick.row, plot_width, 1);
-    out.axes.emplace_back(left - 1 - kTickLength, tick.row, kTickLength, 1);
-  }
-  // the axes frame the plot's left and bottom edges, just outside it
-  out.axes.emplace_back(left - 1, plot_top, 1, plot_height + 1);
-  out.axes.emplace_back(left - 1, axis_row, plot_width + 1, 1);
-  if (chart.y_min < 0 && chart.y_max > 0) out.axes.emplace_back(left, out.row_of(0.0), plot_width, 1);
-  if (y_label) {
-    const cv::Size box = box_of(*y_label);
-    y_label->origin = {kPad, plot_top + (plot_height - box.height) / 2};
-    out.y_label = y_label;
-  }
-  if (!chart.footnote.empty()) {
-    const Extent e = measure(chart.footnote, footnote_scale);
-    out.footnote = TextItem{chart.footnote, {left, height - kPad - e.baseline}, footnote_scale, false, false};
-  }
-  if (has_reference) {
-    const int row = out.row_of(*chart.reference_line);
-    for (int x = left; x < left + plot_width; x += kDash + kDashGap)
-      out.reference_dashes.emplace_back(x, row - kLineWidth / 2, std::min(kDash, left + plot_width - x), kLineWidth);
-    if (!chart.reference_label.empty()) {
-      const Extent e = measure(chart.reference_label, kReferenceScale);
-      out.reference_label = TextItem{chart.reference_label, {left + plot_width + 6, row + e.height / 2},
-                                     kReferenceScale, false, false};
-    }
-  }
-
-  // bars: an even width so whiskers and caps sit exactly in the middle
-  const double base = std::clamp(0.0, chart.y_min, chart.y_max);
-  const int base_row = out.row_of(base);
-  for (int g = 0; g < n_groups; ++g) {
-    GroupGeometry group;
-    const int slot_x = left + g * slot_width;
-    group.slot = {slot_x, plot_top, slot_width, plot_height};
-    const int inner = slot_width - std::max(6, slot_width / 5);
-    int bar_width = n_series > 0 ? (inner - (n_series - 1) * kBarGap) / n_series : 0;
-    bar_width = std::max(2, std::min(kMaxBarWidth, bar_width) & ~1);
-    const int block = n_series * bar_width + (n_series - 1) * kBarGap;
-    const int x0 = slot_x + (slot_width - block) / 2;
-    for (int s = 0; s < n_series; ++s) {
-      const Bar& bar = chart.groups[g].bars[s];
-      BarGeometry geometry;
-      const int x = x0 + s * (bar_width + kBarGap);
-      if (bar.present) {
-        const int value_row = out.row_of(bar.value);
-        // at least 2 px, so a present zero differs from an absent bar, and inside the plot when clamped onto
-        // the end of the axis it grows from
-        const bool rises = base <= chart.y_min || (base < chart.y_max && bar.value >= base);
-        if (rises) {
-          const int bar_top = std::min(value_row, base_row - 2);
-          geometry.bar = {x, bar_top, bar_width, base_row - bar_top};
-        } else {
-          geometry.bar = {x, base_row + 1, bar_width, std::max(2, value_row - base_row)};
-        }
-        int mark_top = geometry.bar.y;
-        if (bar.error > 0) {
-          const int high = out.row_of(bar.value + bar.error), low = out.row_of(bar.value - bar.error);
-          const int cap_width = bar_width >= 12 ? (bar_width / 2) & ~1 : std::min(bar_width + 2, 6);
-          const int cap_x = x + (bar_width - cap_width) / 2;
-          geometry.whisker = {x + (bar_width - kLineWidth) / 2, high - kLineWidth / 2, kLineWidth,
-                              low - high + kLineWidth};
-          geometry.cap_high = {cap_x, high - kLineWidth / 2, cap_width, kLineWidth};
-          geometry.cap_low = {cap_x, low - kLineWidth / 2, cap_width, kLineWidth};
-          mark_top = std::min(mark_top, geometry.whisker.y);
-        }
-        if (!bar.mark.empty()) {
-          const double scale = fit_scale(bar.mark, 0.7, 0.4, bar_width + kBarGap + 4);
-          geometry.mark = centred(bar.mark, scale, x + bar_width / 2, mark_top - 3);
-        }
-      }
-      group.bars.push_back(geometry);
-    }
-    const int centre = slot_x + slot_width / 2;
-    const int label_top = axis_row + 1 + kLabelGap;
-    if (labels.vertical) {
-      TextItem item{chart.groups[g].label, {}, labels.scale, false, true};
-      const cv::Size box = box_of(item);
-      item.origin = {centre - box.width / 2, label_top};
-      if (!item.text.empty()) group.label.push_back(item);
-    } else {
-      const auto& lines = labels.lines[g];
-      for (std::size_t i = 0; i < lines.size(); ++i)
-        group.label.push_back(centred(lines[i], labels.scale, centre,
-                                      label_top + label_extent.height + static_cast<int>(i) * label_line));
-    }
-    out.groups.push_back(std::move(group));
-  }
+  place_groups(out, chart, labels, slot_width);
   return out;
 }
 
@@ -531,4 +578,4 @@ cv::Mat draw_panel(const std::string& title, const std::vector<Tile>& tiles, int
   return panel;
 }
 
-}  // namespace plga::harness::figures
+}  // namespace plga::results::figures

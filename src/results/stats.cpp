@@ -1,4 +1,4 @@
-#include "harness/stats.hpp"
+#include "results/stats.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include <boost/math/distributions/students_t.hpp>
 #include <boost/math/special_functions/beta.hpp>
 
-namespace plga::harness::stats {
+namespace plga::results::stats {
 
 namespace {
 
@@ -104,7 +104,9 @@ TTest welch_greater(const std::vector<double>& a, const std::vector<double>& b) 
   const double df = se2 * se2 / (sa * sa / (na - 1.0) + sb * sb / (nb - 1.0));
   // upper tail by symmetry, so small p-values are not lost to 1 - (value near 1)
   const double p = student_t_cdf(-t, df);
-  if (std::isnan(p)) return {t, df, kNaN, false, "the t distribution's CDF did not converge (t " + std::to_string(t) + ", df " + std::to_string(df) + ")"};
+  if (std::isnan(p))
+    return {t, df, kNaN, false,
+            "the t distribution's CDF did not converge (t " + std::to_string(t) + ", df " + std::to_string(df) + ")"};
   return {t, df, p, true, ""};
 }
 
@@ -125,4 +127,4 @@ std::vector<double> holm(const std::vector<double>& p) {
   return adjusted;
 }
 
-}  // namespace plga::harness::stats
+}  // namespace plga::results::stats

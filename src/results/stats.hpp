@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace plga::harness::stats {
+namespace plga::results::stats {
 
 /// Arithmetic mean; 0 for an empty sample.
 double mean(const std::vector<double>& x);
@@ -57,4 +57,4 @@ TTest welch_greater(const std::vector<double>& a, const std::vector<double>& b);
 /// NaN and do not count towards the number of hypotheses.
 std::vector<double> holm(const std::vector<double>& p);
 
-}  // namespace plga::harness::stats
+}  // namespace plga::results::stats

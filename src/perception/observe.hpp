@@ -9,22 +9,18 @@
 #include "perception/captioner.hpp"
 #include "render/renderer.hpp"
 
-namespace plga::harness {
+namespace plga::perception {
 
 struct Observation {
   cv::Mat rgb;           ///< CV_8UC3, camera size
   cv::Mat segmentation;  ///< object ids
-  perception::SceneCaption caption;
+  SceneCaption caption;
   std::vector<std::string> phrases;
 };
 
 Observation observe(render::Renderer& renderer, const Scene& scene, const Workspace& workspace);
 
-/// The candidates a method asks about: the types and textures seen in any of the observations (the
-/// demonstrations, and the test states at test time).
-std::pair<std::vector<std::string>, std::vector<std::string>> seen_candidates(const std::vector<Observation>& seen);
-
 /// Where each thing of a scene lies, by its feature: what the caption's centroids say, in table metres.
 std::vector<std::pair<Feature, PlanarPose>> things_of(const Scene& scene);
 
-}  // namespace plga::harness
+}  // namespace plga::perception

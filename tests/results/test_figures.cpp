@@ -8,9 +8,9 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "harness/figures.hpp"
+#include "results/figures.hpp"
 
-namespace fig = plga::harness::figures;
+namespace fig = plga::results::figures;
 
 namespace {
 
@@ -369,7 +369,8 @@ TEST_CASE("a chart with nothing in it still draws its axes", "[figures]") {
 TEST_CASE("panel tiles are magnified and placed where the layout says", "[figures]") {
   cv::Mat rgb(6, 8, CV_8UC3);
   for (int y = 0; y < rgb.rows; ++y)
-    for (int x = 0; x < rgb.cols; ++x) rgb.at<cv::Vec3b>(y, x) = cv::Vec3b(static_cast<std::uint8_t>(30 * x), static_cast<std::uint8_t>(40 * y), 7);
+    for (int x = 0; x < rgb.cols; ++x)
+      rgb.at<cv::Vec3b>(y, x) = cv::Vec3b(static_cast<std::uint8_t>(30 * x), static_cast<std::uint8_t>(40 * y), 7);
   cv::Mat grey(3, 5, CV_8UC1, cv::Scalar(77));
   grey.at<uchar>(1, 2) = 200;
   const std::vector<fig::Tile> tiles = {{rgb, "observation"}, {grey, "mask"}};

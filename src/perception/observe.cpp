@@ -1,23 +1,15 @@
-#include "harness/observe.hpp"
+#include "perception/observe.hpp"
 
-#include "abstraction/relevance.hpp"
-
-namespace plga::harness {
+namespace plga::perception {
 
 Observation observe(render::Renderer& renderer, const Scene& scene, const Workspace& workspace) {
   const render::Frame frame = renderer.render(scene);
   Observation o;
   o.rgb = frame.rgb;
   o.segmentation = frame.segmentation;
-  o.caption = perception::caption(frame.segmentation, scene, renderer.camera());
-  o.phrases = perception::phrases(o.caption, workspace);
+  o.caption = caption(frame.segmentation, scene, renderer.camera());
+  o.phrases = phrases(o.caption, workspace);
   return o;
-}
-
-std::pair<std::vector<std::string>, std::vector<std::string>> seen_candidates(const std::vector<Observation>& seen) {
-  std::vector<FeatureSet> sets;
-  for (const auto& o : seen) sets.push_back(o.caption.features());
-  return abstraction::candidates(sets);
 }
 
 std::vector<std::pair<Feature, PlanarPose>> things_of(const Scene& scene) {
@@ -27,4 +19,4 @@ std::vector<std::pair<Feature, PlanarPose>> things_of(const Scene& scene) {
   return out;
 }
 
-}  // namespace plga::harness
+}  // namespace plga::perception
