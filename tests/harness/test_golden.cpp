@@ -17,7 +17,8 @@
 
 namespace {
 
-// the architecture and the widest vector unit: libtorch's oneDNN picks its kernels by the second
+// the architecture, the widest vector unit (libtorch's oneDNN picks its kernels by it) and the compiler
+// (the suite's own floating-point code is compiled by it; the sanitizer build is clang's)
 std::string cpu_family() {
   utsname u{};
   ::uname(&u);
@@ -25,6 +26,11 @@ std::string cpu_family() {
 #if defined(__x86_64__)
   __builtin_cpu_init();
   family += __builtin_cpu_supports("avx512f") ? "-avx512" : __builtin_cpu_supports("avx2") ? "-avx2" : "-sse";
+#endif
+#if defined(__clang__)
+  family += "-clang";
+#elif defined(__GNUC__)
+  family += "-gcc";
 #endif
   return family;
 }
