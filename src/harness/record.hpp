@@ -14,6 +14,17 @@
 
 namespace plga::harness {
 
+/// The fields a reader of a run directory uses, checked where a file is read: nlohmann's const operator[] on a
+/// missing key is undefined behaviour, so a file plga did not write (or an edited one) is refused, naming the
+/// file and the field. Numbers of any kind count as one type.
+struct FileShape {
+  const std::filesystem::path& file;
+  [[noreturn]] void refuse(const std::string& why) const;
+  /// `j`'s field `key` of `type`; `where` names `j` in the message ("run ripe has no string 'family'").
+  const nlohmann::json& need(const nlohmann::json& j, const char* key, nlohmann::json::value_t type,
+                             const std::string& where = "") const;
+};
+
 /// What the item is, first in every record.
 struct RecordHead {
   std::string scenario, participant, family, method;

@@ -72,27 +72,9 @@ std::string first_difference(const json& a, const json& b) {
   return "";
 }
 
-// The fields aggregation and the report read, checked where a file is read: nlohmann's const operator[]
-// on a missing key is undefined behaviour, so a file plga did not write (or an edited one) is refused here.
-struct Shape {
-  const fs::path& file;
-  [[noreturn]] void refuse(const std::string& why) const {
-    throw UserError(file.string() + " is not a file written by plga-bench run: " + why);
-  }
-  const json& need(const json& j, const char* key, json::value_t type, const std::string& where = "") const {
-    const auto kind = [](json::value_t t) {
-      return t == json::value_t::number_unsigned || t == json::value_t::number_integer ? json::value_t::number_float
-                                                                                       : t;
-    };
-    if (!j.is_object() || !j.contains(key) || kind(j[key].type()) != kind(type))
-      refuse((where.empty() ? "" : where + " ") + "has no " + json(type).type_name() + " '" + key + "'");
-    return j[key];
-  }
-};
-
 json read_experiment(const fs::path& file) {
   const json e = read_json(file, "experiment");
-  const Shape shape{file};
+  const harness::FileShape shape{file};
   using T = json::value_t;
   if (!e.is_object()) shape.refuse("it is not a JSON object");
   shape.need(e, "name", T::string);
@@ -138,7 +120,7 @@ json read_experiment(const fs::path& file) {
 // a timing file, with the fields the context reads
 json read_timing(const fs::path& file) {
   const json t = read_json(file, "timing");
-  const Shape shape{file};
+  const harness::FileShape shape{file};
   shape.need(t, "build", json::value_t::object);
   shape.need(t, "seconds", json::value_t::object);
   return t;
