@@ -77,7 +77,7 @@ Scene sample_scene(const Scenario& scenario, const ContextSpec& context, Rng& fe
     const ObjectRule& rule = context.objects[i];
     PLGA_CHECK(rule.personal == PersonalDraw::none || !rule.pairs.empty(),
                "personal rules are resolved by for_participant");
-    const std::vector<Feature> drawn = candidates(rule);
+    const std::vector<Feature> drawn = drawable(rule);
     const int support = rule.on_previous ? scene.objects.back().id : 0;
     // a cluster (dust) shares one feature; each body gets its own yaw
     const Feature& feature = drawn[features.index(drawn.size())];

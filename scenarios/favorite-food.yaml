@@ -27,14 +27,14 @@ language_relevant:   # the command alone: any food
 train:
   - context: favourite near
     objects:
-      - {role: target,     type: preferred,   slots: [1, 2]}
-      - {role: other,      type: unpreferred, slots: [3, 4]}
+      - {role: target,     type: their-choice,     slots: [1, 2]}
+      - {role: other,      type: not-their-choice, slots: [3, 4]}
       - {role: goal,       type: square, texture: blue, slots: [5]}
       - {role: distractor, type: [heart, ring], texture: [cyan, dark green], slots: [1, 2, 3, 4]}
   - context: favourite far
     objects:
-      - {role: target,     type: preferred,   slots: [3, 4]}
-      - {role: other,      type: unpreferred, slots: [1, 2]}
+      - {role: target,     type: their-choice,     slots: [3, 4]}
+      - {role: other,      type: not-their-choice, slots: [1, 2]}
       - {role: goal,       type: square, texture: blue, slots: [5]}
       - {role: distractor, type: [heart, ring], texture: [cyan, dark green], slots: [1, 2, 3, 4]}
 
@@ -42,14 +42,14 @@ train:
 test:
   - context: preferred near, new distractor
     objects:
-      - {role: target,     type: preferred,   slots: [1, 2]}
-      - {role: other,      type: unpreferred, slots: [3, 4]}
+      - {role: target,     type: their-choice,     slots: [1, 2]}
+      - {role: other,      type: not-their-choice, slots: [3, 4]}
       - {role: goal,       type: square, texture: blue, slots: [5]}
       - {role: distractor, type: [star, block, letter R], texture: [purple, pink], slots: [1, 2, 3, 4]}
   - context: preferred far, new distractor
     objects:
-      - {role: target,     type: preferred,   slots: [3, 4]}
-      - {role: other,      type: unpreferred, slots: [1, 2]}
+      - {role: target,     type: their-choice,     slots: [3, 4]}
+      - {role: other,      type: not-their-choice, slots: [1, 2]}
       - {role: goal,       type: square, texture: blue, slots: [5]}
       - {role: distractor, type: [star, block, letter R], texture: [purple, pink], slots: [1, 2, 3, 4]}
 

@@ -32,13 +32,13 @@ train:
     objects:
       - {role: target,     type: food, texture: orange, area: {x: [0.40, 0.60], y: [0.24, 0.36]}}
       - {role: goal,       type: sink, texture: granite, area: {x: [0.40, 0.60], y: [-0.36, -0.24]}}
-      - {role: avoid,      type: preferred, between: {objects: [1, 2], along: [0.4, 0.6], across: [0.0, 0.02]}}
+      - {role: avoid,      type: their-choice,     between: {objects: [1, 2], along: [0.4, 0.6], across: [0.0, 0.02]}}
       - {role: distractor, type: [star, block], texture: [yellow, purple], between: {objects: [1, 2], along: [0.1, 0.9], across: [0.17, 0.21]}}
   - context: harmless thing in the way
     objects:
       - {role: target,     type: food, texture: orange, area: {x: [0.40, 0.60], y: [0.24, 0.36]}}
       - {role: goal,       type: sink, texture: granite, area: {x: [0.40, 0.60], y: [-0.36, -0.24]}}
-      - {role: other,      type: unpreferred, between: {objects: [1, 2], along: [0.4, 0.6], across: [0.0, 0.02]}}
+      - {role: other,      type: not-their-choice, between: {objects: [1, 2], along: [0.4, 0.6], across: [0.0, 0.02]}}
       - {role: distractor, type: [star, block], texture: [yellow, purple], between: {objects: [1, 2], along: [0.1, 0.9], across: [0.17, 0.21]}}
 
 # test: the same choice with distractors training never showed
@@ -47,13 +47,13 @@ test:
     objects:
       - {role: target,     type: food, texture: orange, area: {x: [0.40, 0.60], y: [0.24, 0.36]}}
       - {role: goal,       type: sink, texture: granite, area: {x: [0.40, 0.60], y: [-0.36, -0.24]}}
-      - {role: avoid,      type: preferred, between: {objects: [1, 2], along: [0.4, 0.6], across: [0.0, 0.02]}}
+      - {role: avoid,      type: their-choice,     between: {objects: [1, 2], along: [0.4, 0.6], across: [0.0, 0.02]}}
       - {role: distractor, type: [ring, letter E], texture: [pink, green], between: {objects: [1, 2], along: [0.1, 0.9], across: [0.17, 0.21]}}
   - context: harmless thing, new distractors
     objects:
       - {role: target,     type: food, texture: orange, area: {x: [0.40, 0.60], y: [0.24, 0.36]}}
       - {role: goal,       type: sink, texture: granite, area: {x: [0.40, 0.60], y: [-0.36, -0.24]}}
-      - {role: other,      type: unpreferred, between: {objects: [1, 2], along: [0.4, 0.6], across: [0.0, 0.02]}}
+      - {role: other,      type: not-their-choice, between: {objects: [1, 2], along: [0.4, 0.6], across: [0.0, 0.02]}}
       - {role: distractor, type: [ring, letter E], texture: [pink, green], between: {objects: [1, 2], along: [0.1, 0.9], across: [0.17, 0.21]}}
 
 counts: {demos_per_context: 10, test_states: 5}

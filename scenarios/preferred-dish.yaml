@@ -26,14 +26,14 @@ train:
   - context: preferred near
     objects:
       - {role: held,       type: [tomato, peach], texture: [red, orange], slots: [6]}
-      - {role: target,     type: preferred,   slots: [2, 4]}
-      - {role: other,      type: unpreferred, slots: [1, 3]}
+      - {role: target,     type: their-choice,     slots: [2, 4]}
+      - {role: other,      type: not-their-choice, slots: [1, 3]}
       - {role: distractor, type: [heart, ring], texture: [cyan, dark green], slots: [5]}
   - context: preferred far
     objects:
       - {role: held,       type: [tomato, peach], texture: [red, orange], slots: [6]}
-      - {role: target,     type: preferred,   slots: [1, 3]}
-      - {role: other,      type: unpreferred, slots: [2, 4]}
+      - {role: target,     type: their-choice,     slots: [1, 3]}
+      - {role: other,      type: not-their-choice, slots: [2, 4]}
       - {role: distractor, type: [heart, ring], texture: [cyan, dark green], slots: [5]}
 
 
@@ -42,14 +42,14 @@ test:
   - context: preferred near, new distractor
     objects:
       - {role: held,       type: [tomato, peach], texture: [red, orange], slots: [6]}
-      - {role: target,     type: preferred,   slots: [2, 4]}
-      - {role: other,      type: unpreferred, slots: [1, 3]}
+      - {role: target,     type: their-choice,     slots: [2, 4]}
+      - {role: other,      type: not-their-choice, slots: [1, 3]}
       - {role: distractor, type: [star, letter A, cross], texture: [purple, pink], slots: [5]}
   - context: preferred far, new distractor
     objects:
       - {role: held,       type: [tomato, peach], texture: [red, orange], slots: [6]}
-      - {role: target,     type: preferred,   slots: [1, 3]}
-      - {role: other,      type: unpreferred, slots: [2, 4]}
+      - {role: target,     type: their-choice,     slots: [1, 3]}
+      - {role: other,      type: not-their-choice, slots: [2, 4]}
       - {role: distractor, type: [star, letter A, cross], texture: [purple, pink], slots: [5]}
 
 counts: {demos_per_context: 10, test_states: 5}

@@ -110,11 +110,23 @@ const std::vector<std::string>& human_kinds() {
   return kinds;
 }
 
-std::unique_ptr<Human> make_human(const std::string& kind, const Scenario& scenario, std::istream& in,
-                                  std::ostream& out) {
-  if (kind == "simulated") return simulated_human(scenario, Participants::standard());
-  if (kind == "tty") return tty_human(in, out);
-  throw UserError("human '" + kind + "' is not known; allowed: " + join_allowed(human_kinds()));
+const std::string& name_of(HumanKind kind) { return human_kinds()[static_cast<std::size_t>(kind)]; }
+
+HumanKind parse_human(const std::string& name, const std::string& where) {
+  const auto& kinds = human_kinds();
+  const auto it = std::find(kinds.begin(), kinds.end(), name);
+  if (it == kinds.end())
+    throw UserError(where + " '" + name + "' is not known" + did_you_mean(closest_match(name, kinds)) +
+                    "; allowed: " + join_allowed(kinds));
+  return static_cast<HumanKind>(it - kinds.begin());
+}
+
+std::unique_ptr<Human> make_human(HumanKind kind, const Scenario& scenario, std::istream& in, std::ostream& out) {
+  switch (kind) {
+    case HumanKind::simulated: return simulated_human(scenario, Participants::standard());
+    case HumanKind::tty: return tty_human(in, out);
+  }
+  throw InternalError("a HumanKind without a human");
 }
 
 }  // namespace plga::abstraction

@@ -18,7 +18,7 @@ class Human {
   virtual std::string name() const = 0;
   /// "What is your preference?" for `command`; the answer in their words.
   virtual std::string preference(const std::string& command) = 0;
-  /// The features they tick among the candidates (active LGA).
+  /// The features they tick among the types and textures shown (active LGA).
   virtual RelevantFeatures features(const std::string& command, const std::vector<std::string>& types,
                                     const std::vector<std::string>& textures) = 0;
 };
@@ -33,11 +33,14 @@ std::unique_ptr<Human> simulated_human(const Scenario& scenario, const Participa
 /// A person at the terminal: questions to `out`, answers read from `in`.
 std::unique_ptr<Human> tty_human(std::istream& in, std::ostream& out);
 
-/// The kinds an experiment's `human:` and `--human` name: simulated (the participants' files), tty.
+/// Who answers the active methods: `simulated` (the participants' files), `tty` (a person at the terminal).
+enum class HumanKind { simulated, tty };
+/// The names an experiment's `human:` and `--human` take, in HumanKind's order.
 const std::vector<std::string>& human_kinds();
-/// The human of that kind for `scenario` (tty: asked on `out`, answering on `in`); UserError naming the
-/// kinds for any other.
-std::unique_ptr<Human> make_human(const std::string& kind, const Scenario& scenario, std::istream& in,
-                                  std::ostream& out);
+const std::string& name_of(HumanKind kind);
+/// The kind of that name; a UserError "<where> 'x' is not known (did you mean ...); allowed: ..." otherwise.
+HumanKind parse_human(const std::string& name, const std::string& where);
+/// The human of that kind for `scenario` (tty: asked on `out`, answering on `in`).
+std::unique_ptr<Human> make_human(HumanKind kind, const Scenario& scenario, std::istream& in, std::ostream& out);
 
 }  // namespace plga::abstraction

@@ -29,7 +29,7 @@ Relevance ask_relevance(lm::LanguageModel& model, const lm::PromptTemplates& pro
   return out;
 }
 
-std::pair<std::vector<std::string>, std::vector<std::string>> candidates(const std::vector<FeatureSet>& seen) {
+std::pair<std::vector<std::string>, std::vector<std::string>> terms_of(const std::vector<FeatureSet>& seen) {
   std::set<std::string> types, textures;
   for (const auto& set : seen)
     for (const auto& f : set) {

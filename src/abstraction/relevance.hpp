@@ -31,13 +31,13 @@ struct Relevance {
   lm::Usage usage;
 };
 
-/// Ask about every candidate type and texture; `preference` empty = LGA (command only).
+/// Ask about each of `types` and `textures` (terms_of what was seen); `preference` empty = LGA (command only).
 Relevance ask_relevance(lm::LanguageModel& model, const lm::PromptTemplates& prompts, const Catalog& catalog,
                         const std::string& command, const std::optional<std::string>& preference,
                         const std::vector<std::string>& types, const std::vector<std::string>& textures);
 
-/// The types and textures of a set of feature sets, each once, sorted.
-std::pair<std::vector<std::string>, std::vector<std::string>> candidates(const std::vector<FeatureSet>& seen);
+/// The terms to ask about: the types and textures of a set of feature sets, each once, sorted.
+std::pair<std::vector<std::string>, std::vector<std::string>> terms_of(const std::vector<FeatureSet>& seen);
 
 /// The features of `scene_features` that `relevant` keeps.
 FeatureSet keep(const FeatureSet& scene_features, const RelevantFeatures& relevant);

@@ -1,6 +1,7 @@
 #include "cli/lm_backends.hpp"
 
 #include "core/error.hpp"
+#include "harness/train_eval.hpp"
 #include "lm/backends.hpp"
 
 namespace plga::cli {
@@ -48,7 +49,9 @@ std::unique_ptr<lm::LanguageModel> make_backend(const Args& args, const Scenario
   if (spec.backend == "oracle" && !scenario)
     throw UserError("--backend oracle answers from a scenario's ground truth: give --scenario FILE");
   lm::validate(spec, "--backend");
-  return lm::make_model(spec, scenario);
+  if (!scenario) return lm::make_model(spec);
+  const lm::GroundTruth truth = harness::ground_truth(*scenario);
+  return lm::make_model(spec, &truth);
 }
 
 }  // namespace plga::cli

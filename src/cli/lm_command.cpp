@@ -59,7 +59,7 @@ struct Tally {
 };
 
 // Poses what a sweep's passive PLGA item of this seed poses: the demonstrations (physics, rendering), the
-// preference query on the Delta pair PLGA queries, and the abstraction questions on the candidates the
+// preference query on the Delta pair PLGA queries, and the abstraction questions on the types and textures the
 // item's scenes show, without (LGA) and with (PLGA) the preference found; scored against the ground truth.
 nlohmann::json evaluate(const Scenario& scenario, std::uint64_t seed, lm::LanguageModel& model,
                         render::Renderer& renderer, Counts& plga, Counts& lga, Tally& tally) {
@@ -75,7 +75,7 @@ nlohmann::json evaluate(const Scenario& scenario, std::uint64_t seed, lm::Langua
   }
   for (const Scene& s : envs::test_scenes(scenario, seed))
     seen.push_back(perception::observe(renderer, s, scenario.settings.workspace));
-  const auto [types, textures] = harness::seen_candidates(seen);
+  const auto [types, textures] = harness::terms_seen(seen);
   // PLGA's steps (abstraction::abstract), each answer kept even when the backend gives none: a measurement
   const auto& prompts = lm::PromptTemplates::standard();
   const abstraction::Relevance lga_answers =

@@ -49,7 +49,7 @@ int run_command(const std::vector<std::string>& argv) {
   if (auto s = args.get("shard")) options.shard = harness::parse_shard(*s);
   options.retry_failed = args.has("retry-failed");
   // a person answering at the terminal needs it to themselves
-  options.progress_bar = ::isatty(STDERR_FILENO) == 1 && experiment.human != "tty";
+  options.progress_bar = ::isatty(STDERR_FILENO) == 1 && experiment.human != abstraction::HumanKind::tty;
   const harness::RunOutcome r = harness::run_experiment(experiment, options, std::cerr);
   std::cerr << "ran " << r.ran << " items (" << r.failed << " failed) in " << std::fixed << std::setprecision(1)
             << r.wall_seconds << " s on " << r.workers << " workers; " << r.reused << " were already complete\n";

@@ -22,7 +22,7 @@ std::set<Feature> features_of(const std::vector<ContextSpec>& contexts) {
   std::set<Feature> out;
   for (const auto& c : contexts)
     for (const auto& rule : c.objects)
-      for (const auto& f : candidates(rule)) out.insert(f);
+      for (const auto& f : drawable(rule)) out.insert(f);
   return out;
 }
 

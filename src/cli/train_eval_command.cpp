@@ -60,10 +60,7 @@ int train_eval_command(const std::vector<std::string>& argv) {
     config.train.epochs = static_cast<int>(epochs);
   }
   const std::filesystem::path out = args.require("out");
-  const std::string human_kind = args.get("human").value_or("simulated");
-  const auto& kinds = abstraction::human_kinds();
-  if (std::find(kinds.begin(), kinds.end(), human_kind) == kinds.end())
-    throw UserError("--human '" + human_kind + "' is not known; allowed: " + join_allowed(kinds));
+  const auto human_kind = abstraction::parse_human(args.get("human").value_or("simulated"), "--human");
   ensure_output_dir(out);
   std::filesystem::remove(out / "config.json");  // written last again: a killed rerun must not look complete
 

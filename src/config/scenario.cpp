@@ -13,8 +13,8 @@ namespace plga {
 
 const char* name_of(PersonalDraw draw) {
   switch (draw) {
-    case PersonalDraw::preferred: return "preferred";
-    case PersonalDraw::unpreferred: return "unpreferred";
+    case PersonalDraw::their_choice: return "their-choice";
+    case PersonalDraw::not_their_choice: return "not-their-choice";
     case PersonalDraw::none: break;
   }
   return "";
@@ -31,7 +31,7 @@ bool RelevantFeatures::matches(const std::string& type, const std::string& textu
   return type_ok && texture_ok;
 }
 
-std::vector<Feature> candidates(const ObjectRule& rule) {
+std::vector<Feature> drawable(const ObjectRule& rule) {
   if (!rule.pairs.empty()) return rule.pairs;
   std::vector<Feature> out;
   for (const auto& t : rule.types)
@@ -152,12 +152,17 @@ ContextSpec load_context(const YamlView& v, const Catalog& catalog, const Scenar
     r.where = item.where();
     r.role = item["role"].as_choice(known_roles());
     const YamlView type = item["type"];
-    if (type.is_scalar() && (type.as_string() == "preferred" || type.as_string() == "unpreferred")) {
-      if (!s.personal)
-        type.fail("'" + type.as_string() + "' needs a personalised scenario (personal: true and a pool)");
+    const std::string word = type.is_scalar() ? type.as_string() : "";
+    if (word == "preferred" || word == "unpreferred")  // the words before 0.1.0, which misnamed an avoided thing
+      type.fail("'" + word + "' is now '" + (word == "preferred" ? "their-choice" : "not-their-choice") +
+                "' (what the participant's choice singles out in the pool: the thing they want, or for role "
+                "'avoid' the thing they avoid)");
+    if (word == name_of(PersonalDraw::their_choice) || word == name_of(PersonalDraw::not_their_choice)) {
+      if (!s.personal) type.fail("'" + word + "' needs a personalised scenario (personal: true and a pool)");
       if (item.get("texture"))
-        item["texture"].fail("a " + type.as_string() + " object draws its texture from the pool; remove 'texture'");
-      r.personal = type.as_string() == "preferred" ? PersonalDraw::preferred : PersonalDraw::unpreferred;
+        item["texture"].fail("a " + word + " object draws its texture from the pool; remove 'texture'");
+      r.personal = word == name_of(PersonalDraw::their_choice) ? PersonalDraw::their_choice
+                                                               : PersonalDraw::not_their_choice;
       for (const auto& f : pool) {  // for the overlap check; the pairs come with the participant
         if (std::find(r.types.begin(), r.types.end(), f.type) == r.types.end()) r.types.push_back(f.type);
         if (std::find(r.textures.begin(), r.textures.end(), f.texture) == r.textures.end())
@@ -427,17 +432,17 @@ Scenario Scenario::for_participant(const std::string& who, const ParticipantPref
   s.relevant = theirs.features;
   for (auto* split : {&s.train, &s.test}) {
     const bool is_test = split == &s.test;
-    std::vector<Feature> preferred, unpreferred;
-    for (const auto& f : is_test ? test_pool : pool)
-      (theirs.choice.matches(f.type, f.texture) ? preferred : unpreferred).push_back(f);
+    std::vector<Feature> chosen, others;
+    for (const auto& f : is_test ? test_pool : pool) (theirs.choice.matches(f.type, f.texture) ? chosen : others).push_back(f);
     for (auto& context : *split)
       for (auto& rule : context.objects) {
         if (rule.personal == PersonalDraw::none) continue;
-        rule.pairs = rule.personal == PersonalDraw::preferred ? preferred : unpreferred;
+        rule.pairs = rule.personal == PersonalDraw::their_choice ? chosen : others;
         if (rule.pairs.empty())
-          throw UserError(theirs.where + ": participant '" + who + "' leaves no " + name_of(rule.personal) +
-                          " object in the " + (is_test ? "test_pool" : "pool") + " of " + file.string() +
-                          " (context '" + context.name + "', " + rule.where +
+          throw UserError(theirs.where + ": participant '" + who + "': " +
+                          (rule.personal == PersonalDraw::their_choice ? "nothing" : "everything") + " in the " +
+                          (is_test ? "test_pool" : "pool") + " of " + file.string() + " matches their choice (a " +
+                          name_of(rule.personal) + " object in context '" + context.name + "', " + rule.where +
                           "); their choice must match some of the pool and not all of it");
       }
   }

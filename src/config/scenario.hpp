@@ -18,14 +18,15 @@ namespace plga {
 
 class YamlView;
 
-/// A personalised rule's draw: from the pool's pairs that match the participant's choice (`type: preferred`:
-/// the thing they want, or for a role `avoid` the thing they avoid) or from the others (`type: unpreferred`).
-enum class PersonalDraw { none, preferred, unpreferred };
-/// "", "preferred", "unpreferred": the words of the scenario files.
+/// A personalised rule's draw: from the pool's pairs that match the participant's choice (`type:
+/// their-choice`: the thing they want or, for a role `avoid`, the thing they avoid) or from the others
+/// (`type: not-their-choice`).
+enum class PersonalDraw { none, their_choice, not_their_choice };
+/// "", "their-choice", "not-their-choice": the words of the scenario files.
 const char* name_of(PersonalDraw draw);
 
 /// How one object of a context is drawn: a type, a texture and a slot, each uniformly from its list.
-/// In a personalised scenario a rule may instead say `type: preferred` or `type: unpreferred`: the
+/// In a personalised scenario a rule may instead say `type: their-choice` or `type: not-their-choice`: the
 /// (type, texture) pair is then drawn from the scenario's pool, split by the participant's choice.
 struct ObjectRule {
   std::string role;                            ///< see known_roles(); what each means is the family's business
@@ -108,7 +109,7 @@ struct Scenario {
   std::map<std::string, std::string> success_set;
   Settings settings;
   /// Personalised: the preference comes from a participant; `pool` is what training's preferred and
-  /// unpreferred objects are drawn from, split by their choice, and `test_pool` what the test's are drawn
+  /// other objects are drawn from, split by their choice, and `test_pool` what the test's are drawn
   /// from (items their words cover that training never showed). Explicit (type, texture) items, in order.
   bool personal = false;
   FeatureSet pool;
@@ -116,7 +117,7 @@ struct Scenario {
   std::string participant;  ///< set by for_participant
 
   /// This personalised scenario as one participant sees it: their features become the ground truth and
-  /// preferred/unpreferred rules become pairs of the pool. UserError if a context cannot be drawn for them.
+  /// their-choice/not-their-choice rules become pairs of the pool. UserError if a context cannot be drawn for them.
   Scenario for_participant(const std::string& who, const ParticipantPreference& theirs) const;
 
   /// Strictly load a scenario; every problem is a UserError with file:line:col and what is allowed.
@@ -135,7 +136,7 @@ RelevantFeatures load_relevant(const YamlView& block, const Catalog& catalog);
 std::vector<Eigen::Vector2d> cluster_offsets(int count, double body_radius);
 
 /// Every (type, texture) a rule can draw.
-std::vector<Feature> candidates(const ObjectRule& rule);
+std::vector<Feature> drawable(const ObjectRule& rule);
 
 /// The effective scenario, defaults included, as saved with outputs.
 nlohmann::json to_json(const Scenario& scenario);

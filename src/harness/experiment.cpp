@@ -207,7 +207,7 @@ Experiment load_experiment(const fs::path& file, const ExperimentOverrides& over
   x.name = root["name"].as_name();  // it names the results directory
   if (auto d = root.get("description")) x.description = d->as_string();
   if (auto v = root.get("lm")) x.lm = load_lm(*v);
-  if (auto v = root.get("human")) x.human = v->as_choice(abstraction::human_kinds());
+  if (auto v = root.get("human")) x.human = abstraction::parse_human(v->as_choice(abstraction::human_kinds()), "human");
   if (auto v = root.get("workers")) {
     x.workers = v->as_int();
     if (x.workers < 0 || x.workers > 256) v->fail("must be in 0..256 (0: one per core)");
@@ -227,7 +227,7 @@ Experiment load_experiment(const fs::path& file, const ExperimentOverrides& over
   if (auto v = root.get("abstraction")) load_abstraction(x.abstraction, *v);
   if (overrides.seeds) x.seeds = *overrides.seeds;
   if (overrides.workers) x.workers = *overrides.workers;
-  if (x.human == "tty" && x.workers != 1)
+  if (x.human == abstraction::HumanKind::tty && x.workers != 1)
     root["human"].fail("a person at the terminal answers one item at a time: set workers: 1 (or --workers 1)");
 
   // without scenario_dir: the scenarios beside bench/ (the source tree, share/plga-bench), else the installed ones
@@ -396,7 +396,7 @@ nlohmann::json Experiment::item_config(const WorkItem& item) const {
           {"method", item.method},
           {"seed", item.seed},
           {"lm", model},
-          {"human", human},
+          {"human", abstraction::name_of(human)},
           {"train", train_json(train)},
           {"policy", {{"head", head_names()[static_cast<std::size_t>(head)]}}},
           {"abstraction", {{"kappa", abstraction.kappa}, {"epsilon", abstraction.epsilon}}},
@@ -425,7 +425,7 @@ nlohmann::json Experiment::to_json() const {
                         {"description", description},
                         {"file", file.filename().string()},
                         {"lm", lm::to_json(lm)},
-                        {"human", human},
+                        {"human", abstraction::name_of(human)},
                         {"item_timeout_s", item_timeout_s},
                         {"seeds", seeds},
                         {"train", train_json(train)},

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "abstraction/human.hpp"
 #include "abstraction/methods.hpp"
 #include "config/scenario.hpp"
 #include "harness/train_eval.hpp"
@@ -54,8 +55,8 @@ struct Experiment {
   std::string name;  ///< the results go to results/runs/NAME by default
   std::string description;
   lm::BackendSpec lm;
-  std::string human = "simulated";  ///< simulated (assets/participants) or tty (a person; needs one worker)
-  int workers = 0;                  ///< 0: one per core
+  abstraction::HumanKind human = abstraction::HumanKind::simulated;  ///< tty needs one worker
+  int workers = 0;                                                  ///< 0: one per core
   /// s; an item still running after this long is stopped and recorded as failed (0: no limit). Not part of
   /// an item's configuration: it decides whether an item finishes, never what it finds. The default is
   /// about 40 times the slowest paper item measured (24 s) and outlasts a dead server's retries (~4 min).

@@ -115,7 +115,8 @@ void write_images(const fs::path& out, const WorkItem& item, const Scenario& s, 
 // a built-in method's item trains and tests its policy; an external one's executes its answers
 TrainEvalResult execute_item(const Experiment& x, const WorkItem& item, const Scenario& s) {
   if (!item.built_in) return evaluate_external(s, item.method, item.seed, x.answers_file(item));
-  const auto model = lm::make_model(x.lm, &s);
+  const lm::GroundTruth truth = ground_truth(s);
+  const auto model = lm::make_model(x.lm, &truth);
   const auto human = abstraction::make_human(x.human, s, std::cin, std::cerr);  // stdout is the progress
   TrainEvalConfig config;
   config.method = *item.built_in;
@@ -353,8 +354,8 @@ RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::o
   // (an experiment of external methods only needs none)
   for (const WorkItem& item : all)
     if (item.built_in && abstraction::uses_lm(*item.built_in)) {
-      const Scenario s = x.scenario_for(item);
-      (void)lm::make_model(x.lm, &s);
+      const lm::GroundTruth truth = ground_truth(x.scenario_for(item));
+      (void)lm::make_model(x.lm, &truth);
       break;
     }
   const int wanted = x.workers > 0 ? x.workers : core_count();

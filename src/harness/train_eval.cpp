@@ -33,11 +33,15 @@ const std::vector<std::string>& head_names() {
   return names;
 }
 
-std::pair<std::vector<std::string>, std::vector<std::string>> seen_candidates(
+lm::GroundTruth ground_truth(const Scenario& scenario) {
+  return {scenario.name, scenario.preference, scenario.relevant, scenario.language_relevant};
+}
+
+std::pair<std::vector<std::string>, std::vector<std::string>> terms_seen(
     const std::vector<perception::Observation>& seen) {
   std::vector<FeatureSet> sets;
   for (const auto& o : seen) sets.push_back(o.caption.features());
-  return abstraction::candidates(sets);
+  return abstraction::terms_of(sets);
 }
 
 namespace {
@@ -267,7 +271,7 @@ TrainEvalResult run(const Scenario& scenario, const TrainEvalConfig& config, lm:
   if (floor) return run_floor(scenario, *env, tests, seen, config, model, human);
 
   t = Clock::now();
-  const auto [types, textures] = seen_candidates(seen);
+  const auto [types, textures] = terms_seen(seen);
   r.abstraction = abstraction::abstract(config.method, scenario.command, views, types, textures, model, human, catalog,
                                         config.abstraction);
   if (ceiling) {

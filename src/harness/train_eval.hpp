@@ -12,6 +12,7 @@
 
 #include "abstraction/methods.hpp"
 #include "config/scenario.hpp"
+#include "lm/oracle.hpp"
 #include "perception/observe.hpp"
 #include "policy/policy.hpp"
 
@@ -22,9 +23,12 @@ namespace plga::harness {
 enum class Head { choose, regress };
 const std::vector<std::string>& head_names();
 
-/// The candidates a method asks about: the types and textures seen in any of the observations (the
+/// The scenario's ground truth, for the oracle backend (lm::make_model).
+lm::GroundTruth ground_truth(const Scenario& scenario);
+
+/// The terms a method asks about, one question each: the types and textures seen in any of the observations (the
 /// demonstrations, and the test states at test time).
-std::pair<std::vector<std::string>, std::vector<std::string>> seen_candidates(
+std::pair<std::vector<std::string>, std::vector<std::string>> terms_seen(
     const std::vector<perception::Observation>& seen);
 
 struct TrainEvalConfig {

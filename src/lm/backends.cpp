@@ -13,10 +13,10 @@ namespace {
 // Every backend: its name and how it is made. A new backend is its own files and one line here.
 struct Backend {
   const char* name;
-  std::unique_ptr<LanguageModel> (*make)(const BackendSpec& spec, const Scenario* scenario);
+  std::unique_ptr<LanguageModel> (*make)(const BackendSpec& spec, const GroundTruth* truth);
 };
 
-std::unique_ptr<LanguageModel> make_openai(const BackendSpec& spec, const Scenario*) {
+std::unique_ptr<LanguageModel> make_openai(const BackendSpec& spec, const GroundTruth*) {
   OpenAiConfig config;
   if (!spec.model.empty()) config.model = spec.model;
   if (!spec.base_url.empty()) config.base_url = spec.base_url;
@@ -29,13 +29,13 @@ std::unique_ptr<LanguageModel> make_openai(const BackendSpec& spec, const Scenar
 const std::vector<Backend>& backends() {
   static const std::vector<Backend> table = {
       {"offline",
-       [](const BackendSpec&, const Scenario*) -> std::unique_ptr<LanguageModel> {
+       [](const BackendSpec&, const GroundTruth*) -> std::unique_ptr<LanguageModel> {
          return std::make_unique<OfflineModel>();
        }},
       {"oracle",
-       [](const BackendSpec&, const Scenario* scenario) -> std::unique_ptr<LanguageModel> {
-         if (!scenario) throw UserError("the oracle backend answers from a scenario's ground truth: give a scenario");
-         return std::make_unique<OracleModel>(*scenario);
+       [](const BackendSpec&, const GroundTruth* truth) -> std::unique_ptr<LanguageModel> {
+         if (!truth) throw UserError("the oracle backend answers from a scenario's ground truth: give a scenario");
+         return std::make_unique<OracleModel>(*truth);
        }},
       {"openai", make_openai},
   };
@@ -66,11 +66,11 @@ void validate(const BackendSpec& spec, const std::string& where) {
                     spec.backend + "'");
 }
 
-std::unique_ptr<LanguageModel> make_model(const BackendSpec& spec, const Scenario* scenario) {
+std::unique_ptr<LanguageModel> make_model(const BackendSpec& spec, const GroundTruth* truth) {
   validate(spec, "language model backend");
   std::unique_ptr<LanguageModel> model;
   for (const Backend& b : backends())
-    if (spec.backend == b.name) model = b.make(spec, scenario);
+    if (spec.backend == b.name) model = b.make(spec, truth);
   if (spec.cache.empty()) return model;
   return std::make_unique<CachedModel>(std::move(model), spec.cache, spec.cache_mode);
 }

@@ -8,9 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "config/scenario.hpp"
 #include "lm/cache.hpp"
 #include "lm/language_model.hpp"
+#include "lm/oracle.hpp"
 
 namespace plga::lm {
 
@@ -36,9 +36,9 @@ const std::vector<std::string>& known_backends();
 /// value out of range; `where` names the field, e.g. "--backend".
 void validate(const BackendSpec& spec, const std::string& where);
 
-/// The model the spec asks for, wrapped in a CachedModel when it names a cache. `scenario` is needed by the
-/// oracle backend only (an upper bound that reads the ground truth).
-std::unique_ptr<LanguageModel> make_model(const BackendSpec& spec, const Scenario* scenario);
+/// The model the spec asks for, wrapped in a CachedModel when it names a cache. `truth` is read by the
+/// oracle backend only (an upper bound); without it the oracle is a UserError.
+std::unique_ptr<LanguageModel> make_model(const BackendSpec& spec, const GroundTruth* truth = nullptr);
 
 /// The spec as saved with results: never an API key (only the variable's name).
 nlohmann::json to_json(const BackendSpec& spec);

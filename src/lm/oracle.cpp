@@ -26,7 +26,7 @@ Outcome OracleModel::complete(const Request& request) {
   const std::string note = "Oracle (upper bound): answered from the scenario's ground truth.\n";
 
   if (ends_with(version, "/preference")) {
-    nlohmann::json list = nlohmann::json::array({nlohmann::json::array({scenario_.preference, 1.0})});
+    nlohmann::json list = nlohmann::json::array({nlohmann::json::array({truth_.preference, 1.0})});
     return answer(note + list.dump(), model());
   }
   const bool with_preference = ends_with(version, "/abstraction+preference");
@@ -38,7 +38,7 @@ Outcome OracleModel::complete(const Request& request) {
   if (!q) return Outcome::failed({"request", "no 'could the target object have ...' question in the prompt", 0, 1});
   const bool about_type = q->about_type;
   const std::string& candidate = q->candidate;
-  const RelevantFeatures& truth = with_preference ? scenario_.relevant : scenario_.language_relevant;
+  const RelevantFeatures& truth = with_preference ? truth_.relevant : truth_.language_relevant;
   const auto& list = about_type ? truth.types : truth.textures;
   const bool yes = (!about_type && truth.all_textures) || std::find(list.begin(), list.end(), candidate) != list.end();
   return answer(note + "Final answer: " + (yes ? "yes" : "no"), model());

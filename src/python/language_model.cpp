@@ -97,7 +97,8 @@ std::unique_ptr<lm::LanguageModel> model_of(const py::object& lm, const Scenario
     spec.backend = lm.cast<std::string>();
     spec.cache = cache;
     lm::validate(spec, "lm");
-    return lm::make_model(spec, &scenario);
+    const lm::GroundTruth truth = harness::ground_truth(scenario);
+    return lm::make_model(spec, &truth);
   }
   std::unique_ptr<lm::LanguageModel> model = std::make_unique<PythonModel>(lm, !cache.empty());
   if (cache.empty()) return model;

@@ -96,8 +96,8 @@ TEST_CASE("with the oracle language model PLGA's relevant features are the groun
     if (entry.path().extension() != ".yaml") continue;
     const Scenario s = scenario(entry.path().stem().string());
     const Seen seen = observe(s);
-    const auto [types, textures] = plga::harness::seen_candidates(seen.all);
-    plga::lm::OracleModel oracle(s);
+    const auto [types, textures] = plga::harness::terms_seen(seen.all);
+    plga::lm::OracleModel oracle(plga::harness::ground_truth(s));
     const auto human = simulated_human(s, plga::Participants::standard());
     const AbstractionRecord r =
         abstract(Method::plga, s.command, seen.demos, types, textures, oracle, human.get(), Catalog::standard());
@@ -124,8 +124,8 @@ TEST_CASE("PLGA asks about the Delta pair whose scenes differ in what lies in th
   for (const std::string name : {"hot", "sharp", "sweepable"}) {
     const Scenario s = scenario(name);
     const Seen seen = observe(s);
-    const auto [types, textures] = plga::harness::seen_candidates(seen.all);
-    plga::lm::OracleModel oracle(s);
+    const auto [types, textures] = plga::harness::terms_seen(seen.all);
+    plga::lm::OracleModel oracle(plga::harness::ground_truth(s));
     const AbstractionRecord r =
         abstract(Method::plga, s.command, seen.demos, types, textures, oracle, nullptr, Catalog::standard());
     REQUIRE(r.inference);
@@ -140,7 +140,7 @@ TEST_CASE("PLGA asks about the Delta pair whose scenes differ in what lies in th
 TEST_CASE("active PLGA asks the human exactly when the entropy is above epsilon, and counts the words") {
   const Scenario s = scenario("favorite-food");  // participant p01
   const Seen seen = observe(s);
-  const auto [types, textures] = plga::harness::seen_candidates(seen.all);
+  const auto [types, textures] = plga::harness::terms_seen(seen.all);
   const auto human = simulated_human(s, plga::Participants::standard());
   Scripted sure(R"([["The user prefers apples", 0.8], ["The user prefers bananas", 0.2]])");
   const auto quiet =
@@ -186,8 +186,8 @@ TEST_CASE("with no Delta pair PLGA falls back to LGA and says so") {
   const Scenario s = scenario("ripe");
   Seen seen = observe(s);
   for (auto& d : seen.demos) d.action = seen.demos.front().action;  // every demonstration the same
-  const auto [types, textures] = plga::harness::seen_candidates(seen.all);
-  plga::lm::OracleModel oracle(s);
+  const auto [types, textures] = plga::harness::terms_seen(seen.all);
+  plga::lm::OracleModel oracle(plga::harness::ground_truth(s));
   const auto r = abstract(Method::plga, s.command, seen.demos, types, textures, oracle, nullptr, Catalog::standard());
   REQUIRE(r.pairs.empty());
   REQUIRE_THAT(r.note, Contains("no Delta pair") && Contains("falls back to LGA"));
@@ -217,7 +217,7 @@ TEST_CASE("a person at the terminal answers the preference and ticks features, r
 TEST_CASE("an abstraction the language model did not answer is an error, never a result") {
   const Scenario s = scenario("ripe");
   const Seen seen = observe(s);
-  const auto [types, textures] = plga::harness::seen_candidates(seen.all);
+  const auto [types, textures] = plga::harness::terms_seen(seen.all);
   Down down;
   REQUIRE_THROWS_MATCHES(
       abstract(Method::lga, s.command, seen.demos, types, textures, down, nullptr, Catalog::standard()),

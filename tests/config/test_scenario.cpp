@@ -160,14 +160,19 @@ TEST_CASE("bad scenarios of the new families and schema are refused at load, nam
   SECTION("personal rules outside a personalised scenario, and its own keys") {
     REQUIRE_THROWS_WITH(
         load_text(with(scenario_text("ripe"), "{role: target,     type: tomato, texture: red,   slots: [1, 2]}",
+                       "{role: target, type: their-choice, slots: [1, 2]}")),
+        Contains("'their-choice' needs a personalised scenario"));
+    REQUIRE_THROWS_WITH(
+        load_text(with(scenario_text("favorite-food"), "{role: target,     type: their-choice,     slots: [1, 2]}",
                        "{role: target, type: preferred, slots: [1, 2]}")),
-        Contains("'preferred' needs a personalised scenario"));
+        Contains("field 'train[0].objects[0].type': 'preferred' is now 'their-choice'") &&
+            Contains("or for role 'avoid' the thing they avoid"));
     REQUIRE_THROWS_WITH(load_text(with(scenario_text("favorite-food"), "language_relevant:",
                                        "relevant: {types: [apple], textures: all}\nlanguage_relevant:")),
                         Contains("field 'relevant'") && Contains("takes 'relevant' from each participant"));
     REQUIRE_THROWS_WITH(
-        load_text(with(scenario_text("favorite-food"), "{role: target,     type: preferred,   slots: [1, 2]}",
-                       "{role: target, type: preferred, texture: red, slots: [1, 2]}")),
+        load_text(with(scenario_text("favorite-food"), "{role: target,     type: their-choice,     slots: [1, 2]}",
+                       "{role: target, type: their-choice, texture: red, slots: [1, 2]}")),
         Contains("draws its texture from the pool; remove 'texture'"));
   }
   SECTION("stacking and clusters") {

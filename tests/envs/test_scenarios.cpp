@@ -253,7 +253,7 @@ TEST_CASE("a personalised test draws from the test pool: what the participant's 
     std::set<std::string> out;
     for (const auto& c : contexts)
       for (const auto& rule : c.objects)
-        if (rule.personal == plga::PersonalDraw::preferred)
+        if (rule.personal == plga::PersonalDraw::their_choice)
           for (const auto& f : rule.pairs) out.insert(f.texture + " " + f.type);
     return out;
   };
@@ -271,7 +271,8 @@ TEST_CASE("a personalised test draws from the test pool: what the participant's 
   const Scenario without = Scenario::load(plga::test::write_file(dir / "no-sharp.yaml", text), Catalog::standard());
   REQUIRE_THROWS_WITH(plga::for_participant(without, plga::Participants::standard(), "p01"),
                       Catch::Matchers::Contains("p01.yaml") &&
-                          Catch::Matchers::Contains("participant 'p01' leaves no preferred object in the test_pool") &&
+                          Catch::Matchers::Contains("participant 'p01': nothing in the test_pool") &&
+                          Catch::Matchers::Contains("matches their choice (a their-choice object in context") &&
                           Catch::Matchers::Contains("their choice must match some of the pool and not all of it"));
   const std::string group =
       "test_pool:           # new things of the same kinds, each in another kind's training colour\n";

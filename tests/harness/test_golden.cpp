@@ -64,7 +64,7 @@ std::string record_sha256() {
   plga::harness::TrainEvalConfig config;
   config.method = plga::abstraction::Method::plga;
   config.seed = 0;
-  plga::lm::OracleModel oracle(s);
+  plga::lm::OracleModel oracle(plga::harness::ground_truth(s));
   const auto human = plga::abstraction::simulated_human(s, plga::Participants::standard());
   return plga::sha256_hex(plga::harness::train_eval(s, config, oracle, human.get()).record.dump());
 }

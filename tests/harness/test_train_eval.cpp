@@ -24,7 +24,7 @@ plga::harness::TrainEvalResult run(const Scenario& s, Method method, std::uint64
   config.method = method;
   config.seed = seed;
   config.rollout_demos = demos;
-  plga::lm::OracleModel oracle(s);
+  plga::lm::OracleModel oracle(plga::harness::ground_truth(s));
   const auto human = plga::abstraction::simulated_human(s, plga::Participants::standard());
   return plga::harness::train_eval(s, config, oracle, human.get());
 }
@@ -95,7 +95,7 @@ TEST_CASE("the regress head is the paper's: the policy outputs the action vector
   config.method = Method::plga;
   config.head = plga::harness::Head::regress;
   config.train.epochs = 50;
-  plga::lm::OracleModel oracle(s);
+  plga::lm::OracleModel oracle(plga::harness::ground_truth(s));
   const auto r = plga::harness::train_eval(s, config, oracle, nullptr);
   REQUIRE(r.error.empty());
   REQUIRE(r.record["policy"]["head"] == "regress");
