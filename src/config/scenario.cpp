@@ -161,8 +161,8 @@ ContextSpec load_context(const YamlView& v, const Catalog& catalog, const Scenar
       if (!s.personal) type.fail("'" + word + "' needs a personalised scenario (personal: true and a pool)");
       if (item.get("texture"))
         item["texture"].fail("a " + word + " object draws its texture from the pool; remove 'texture'");
-      r.personal = word == name_of(PersonalDraw::their_choice) ? PersonalDraw::their_choice
-                                                               : PersonalDraw::not_their_choice;
+      r.personal =
+          word == name_of(PersonalDraw::their_choice) ? PersonalDraw::their_choice : PersonalDraw::not_their_choice;
       for (const auto& f : pool) {  // for the overlap check; the pairs come with the participant
         if (std::find(r.types.begin(), r.types.end(), f.type) == r.types.end()) r.types.push_back(f.type);
         if (std::find(r.textures.begin(), r.textures.end(), f.texture) == r.textures.end())
@@ -433,17 +433,18 @@ Scenario Scenario::for_participant(const std::string& who, const ParticipantPref
   for (auto* split : {&s.train, &s.test}) {
     const bool is_test = split == &s.test;
     std::vector<Feature> chosen, others;
-    for (const auto& f : is_test ? test_pool : pool) (theirs.choice.matches(f.type, f.texture) ? chosen : others).push_back(f);
+    for (const auto& f : is_test ? test_pool : pool)
+      (theirs.choice.matches(f.type, f.texture) ? chosen : others).push_back(f);
     for (auto& context : *split)
       for (auto& rule : context.objects) {
         if (rule.personal == PersonalDraw::none) continue;
         rule.pairs = rule.personal == PersonalDraw::their_choice ? chosen : others;
         if (rule.pairs.empty())
-          throw UserError(theirs.where + ": participant '" + who + "': " +
-                          (rule.personal == PersonalDraw::their_choice ? "nothing" : "everything") + " in the " +
-                          (is_test ? "test_pool" : "pool") + " of " + file.string() + " matches their choice (a " +
-                          name_of(rule.personal) + " object in context '" + context.name + "', " + rule.where +
-                          "); their choice must match some of the pool and not all of it");
+          throw UserError(theirs.where + ": participant '" + who +
+                          "': " + (rule.personal == PersonalDraw::their_choice ? "nothing" : "everything") +
+                          " in the " + (is_test ? "test_pool" : "pool") + " of " + file.string() +
+                          " matches their choice (a " + name_of(rule.personal) + " object in context '" + context.name +
+                          "', " + rule.where + "); their choice must match some of the pool and not all of it");
       }
   }
   return s;

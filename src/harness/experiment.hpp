@@ -56,7 +56,7 @@ struct Experiment {
   std::string description;
   lm::BackendSpec lm;
   abstraction::HumanKind human = abstraction::HumanKind::simulated;  ///< tty needs one worker
-  int workers = 0;                                                  ///< 0: one per core
+  int workers = 0;                                                   ///< 0: one per core
   /// s; an item still running after this long is stopped and recorded as failed (0: no limit). Not part of
   /// an item's configuration: it decides whether an item finishes, never what it finds. The default is
   /// about 40 times the slowest paper item measured (24 s) and outlasts a dead server's retries (~4 min).
