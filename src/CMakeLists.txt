@@ -4,7 +4,7 @@ target_compile_definitions(plga_core PRIVATE
   PLGA_BUILD_TYPE="${CMAKE_BUILD_TYPE}" PLGA_INSTALL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}/plga-bench" PLGA_VERSION="${PROJECT_VERSION}")
 target_include_directories(plga_core PRIVATE ${PLGA_GENERATED_DIR})
 add_dependencies(plga_core plga_build_info)
-plga_module(config SOURCES config/yaml_reader.cpp config/catalog.cpp config/scenario.cpp config/settings.cpp config/participants.cpp
+plga_module(config SOURCES config/yaml_reader.cpp config/catalog.cpp config/scenario.cpp config/settings.cpp config/range.cpp config/participants.cpp
             DEPS plga::core yaml-cpp)
 plga_module(sim SOURCES sim/world.cpp sim/shapes.cpp sim/suction.cpp sim/spatula.cpp
             DEPS plga::config)

@@ -16,7 +16,7 @@ function(plga_test name)
 endfunction()
 
 plga_test(test_core SOURCES core/test_rng.cpp DEPS plga::core)
-plga_test(test_config SOURCES config/test_catalog.cpp config/test_scenario.cpp DEPS plga::config)
+plga_test(test_config SOURCES config/test_catalog.cpp config/test_fields.cpp config/test_scenario.cpp DEPS plga::config)
 plga_test(test_sim SOURCES sim/test_suction.cpp DEPS plga::sim)
 plga_test(test_render SOURCES render/test_textures.cpp render/test_renderer.cpp DEPS plga::render)
 plga_test(test_perception SOURCES perception/test_captioner.cpp DEPS plga::perception plga::envs)

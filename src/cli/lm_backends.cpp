@@ -1,5 +1,9 @@
 #include "cli/lm_backends.hpp"
 
+#include <optional>
+#include <type_traits>
+
+#include "config/range.hpp"
 #include "core/error.hpp"
 #include "harness/train_eval.hpp"
 #include "lm/backends.hpp"
@@ -14,18 +18,15 @@ std::vector<std::string> backend_flags(std::vector<std::string> own) {
 }
 
 namespace {
-double positive_number(const Args& args, const std::string& flag, double fallback) {
-  const auto v = args.get(flag);
-  if (!v) return fallback;
-  try {
-    std::size_t used = 0;
-    const double x = std::stod(*v, &used);
-    if (used == v->size() && x > 0 && x <= lm::kMaxTimeoutS) return x;
-  } catch (const std::exception&) {
+// the backend's bounded options as flags of the same names, with the experiment file's bounds
+struct FlagReader {
+  const Args& args;
+  template <class T>
+  void operator()(const char* key, std::optional<T>& field, const Range& range) {
+    if (auto text = args.get(key))
+      field = static_cast<T>(parse_number(*text, range, std::is_integral_v<T>, std::string("--") + key));
   }
-  throw UserError("--" + flag + " must be a number of seconds in (0, " + std::to_string(int(lm::kMaxTimeoutS)) +
-                  "], got '" + *v + "'");
-}
+};
 }  // namespace
 
 std::unique_ptr<lm::LanguageModel> make_backend(const Args& args, const Scenario* scenario) {
@@ -36,13 +37,7 @@ std::unique_ptr<lm::LanguageModel> make_backend(const Args& args, const Scenario
   spec.model = args.get("model").value_or("");
   spec.base_url = args.get("base-url").value_or("");
   spec.api_key_env = args.get("api-key-env").value_or("");
-  if (args.get("timeout")) spec.timeout_s = positive_number(args, "timeout", 0);
-  if (args.get("retries")) {
-    const std::uint64_t n = args.get_u64("retries", 0);
-    if (n > std::uint64_t(lm::kMaxRetries))
-      throw UserError("--retries must be in 0.." + std::to_string(lm::kMaxRetries) + ", got " + std::to_string(n));
-    spec.retries = static_cast<int>(n);
-  }
+  visit(spec, FlagReader{args});  // --timeout, --retries
   spec.cache = args.get("cache").value_or("");
   if (spec.cache.empty() && args.get("cache-mode")) throw UserError("--cache-mode needs --cache PATH");
   if (auto mode = args.get("cache-mode")) spec.cache_mode = lm::parse_cache_mode(*mode);

@@ -7,7 +7,7 @@
 #include <numbers>
 #include <tuple>
 
-#include "config/yaml_reader.hpp"
+#include "config/fields.hpp"
 
 namespace plga {
 
@@ -315,49 +315,45 @@ bool same_objects(const ContextSpec& a, const ContextSpec& b) {
   return true;
 }
 
-// the fields an experiment may override too: counts, jitter, success and settings
+// the fields an experiment may override too: counts, jitter and success (config/fields.hpp), and settings
+struct Counts {
+  Scenario& s;
+};
+template <class V>
+void visit(Counts& c, V&& v) {
+  v("demos_per_context", c.s.demos_per_context, {1, 10000});
+  v("test_states", c.s.test_states, {1, 10000});
+}
+
+struct Jitter {
+  Scenario& s;
+};
+template <class V>
+void visit(Jitter& j, V&& v) {
+  v("position", j.s.position_jitter, {0.0, 0.1, "m"});
+  v("yaw_deg", Degrees{j.s.yaw_jitter}, {0.0, 180.0, "degrees"});
+}
+
+struct Success {
+  Scenario& s;
+};
+template <class V>
+void visit(Success& x, V&& v) {
+  v("radius", x.s.success_radius, {0.0, 0.5, "m", true});
+  v("path_ratio", x.s.path_ratio, {1.0, 10.0});
+  v("straight_deviation", x.s.straight_deviation, {0.0, 0.5, "m", true});
+}
+
 void apply_tunables(Scenario& s, const YamlView& root) {
   if (auto block = root.get("settings")) apply_settings(s.settings, *block);
-  if (auto counts = root.get("counts")) {
-    counts->expect_keys({"demos_per_context", "test_states"});
-    if (auto d = counts->get("demos_per_context")) {
-      s.demos_per_context = d->as_int();
-      if (s.demos_per_context < 1 || s.demos_per_context > 10000) d->fail("must be in 1..10000");
-    }
-    if (auto t = counts->get("test_states")) {
-      s.test_states = t->as_int();
-      if (s.test_states < 1 || s.test_states > 10000) t->fail("must be in 1..10000");
-    }
-  }
-  if (auto jitter = root.get("jitter")) {
-    jitter->expect_keys({"position", "yaw_deg"});
-    if (auto p = jitter->get("position")) {
-      s.position_jitter = p->as_double();
-      if (s.position_jitter < 0.0 || s.position_jitter > 0.1) p->fail("must be in [0, 0.1] m");
-    }
-    if (auto y = jitter->get("yaw_deg")) {
-      const double deg = y->as_double();
-      if (deg < 0.0 || deg > 180.0) y->fail("must be in [0, 180] degrees");
-      s.yaw_jitter = deg * std::numbers::pi / 180.0;
-    }
-  }
-  if (auto success = root.get("success")) {
-    success->expect_keys({"radius", "path_ratio", "straight_deviation"});
-    if (auto r = success->get("radius")) {
-      s.success_radius = r->as_double();
-      if (s.success_radius <= 0.0 || s.success_radius > 0.5) r->fail("must be in (0, 0.5] m");
-      s.success_set["radius"] = r->where();
-    }
-    if (auto r = success->get("path_ratio")) {
-      s.path_ratio = r->as_double();
-      if (s.path_ratio < 1.0 || s.path_ratio > 10.0) r->fail("must be in [1, 10]");
-      s.success_set["path_ratio"] = r->where();
-    }
-    if (auto r = success->get("straight_deviation")) {
-      s.straight_deviation = r->as_double();
-      if (s.straight_deviation <= 0.0 || s.straight_deviation > 0.5) r->fail("must be in (0, 0.5] m");
-      s.success_set["straight_deviation"] = r->where();
-    }
+  Counts counts{s};
+  Jitter jitter{s};
+  Success success{s};
+  if (auto block = root.get("counts")) load_fields(counts, *block);
+  if (auto block = root.get("jitter")) load_fields(jitter, *block);
+  if (auto block = root.get("success")) {
+    load_fields(success, *block);
+    for (const auto& [key, value] : block->entries()) s.success_set[key] = value.where();  // families check them
   }
 }
 
@@ -462,7 +458,12 @@ const ContextSpec& Scenario::context(const std::string& wanted) const {
                   "; contexts: " + join_allowed(names));
 }
 
-nlohmann::json to_json(const Scenario& s) {
+nlohmann::json to_json(const Scenario& scenario) {
+  // save_fields only reads; the visitors take the scenario by reference because reading a file writes it
+  Scenario& s = const_cast<Scenario&>(scenario);
+  Counts counts{s};
+  Jitter jitter{s};
+  Success success{s};
   auto contexts = [](const std::vector<ContextSpec>& list) {
     nlohmann::json out = nlohmann::json::array();
     for (const auto& c : list) {
@@ -492,21 +493,19 @@ nlohmann::json to_json(const Scenario& s) {
     return nlohmann::json{{"types", r.types},
                           {"textures", r.all_textures ? nlohmann::json("all") : nlohmann::json(r.textures)}};
   };
-  nlohmann::json out = {
-      {"file", s.file.filename().string()},
-      {"name", s.name},
-      {"family", s.family},
-      {"command", s.command},
-      {"preference", s.preference},
-      {"relevant", relevant_json(s.relevant)},
-      {"language_relevant", relevant_json(s.language_relevant)},
-      {"train", contexts(s.train)},
-      {"test", contexts(s.test)},
-      {"counts", {{"demos_per_context", s.demos_per_context}, {"test_states", s.test_states}}},
-      {"jitter", {{"position", s.position_jitter}, {"yaw_deg", s.yaw_jitter * 180.0 / std::numbers::pi}}},
-      {"success",
-       {{"radius", s.success_radius}, {"path_ratio", s.path_ratio}, {"straight_deviation", s.straight_deviation}}},
-      {"settings", to_json(s.settings)}};
+  nlohmann::json out = {{"file", s.file.filename().string()},
+                        {"name", s.name},
+                        {"family", s.family},
+                        {"command", s.command},
+                        {"preference", s.preference},
+                        {"relevant", relevant_json(s.relevant)},
+                        {"language_relevant", relevant_json(s.language_relevant)},
+                        {"train", contexts(s.train)},
+                        {"test", contexts(s.test)},
+                        {"counts", save_fields(counts)},
+                        {"jitter", save_fields(jitter)},
+                        {"success", save_fields(success)},
+                        {"settings", to_json(s.settings)}};
   if (s.personal) {
     out["personal"] = true;
     auto items = [](const FeatureSet& pool) {

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <set>
 
+#include "config/fields.hpp"
 #include "config/participants.hpp"
-#include "config/yaml_reader.hpp"
 #include "core/error.hpp"
 #include "core/hash.hpp"
 #include "core/io.hpp"
@@ -71,16 +71,7 @@ lm::BackendSpec load_lm(const YamlView& v) {
       if (spec.backend != "openai") x->fail("belongs to the openai backend, not '" + spec.backend + "'");
       *field = x->as_string();
     }
-  if (auto x = v.get("timeout")) {
-    spec.timeout_s = x->as_double();
-    if (!(*spec.timeout_s > 0 && *spec.timeout_s <= lm::kMaxTimeoutS))
-      x->fail("must be a number of seconds in (0, " + std::to_string(int(lm::kMaxTimeoutS)) + "]");
-  }
-  if (auto x = v.get("retries")) {
-    spec.retries = x->as_int();
-    if (*spec.retries < 0 || *spec.retries > lm::kMaxRetries)
-      x->fail("must be in 0.." + std::to_string(lm::kMaxRetries));
-  }
+  read_fields(spec, v);  // timeout, retries
   if (auto x = v.get("cache"))
     spec.cache = (fs::path(v.file()).parent_path() / x->as_string()).lexically_normal().string();
   if (auto x = v.get("cache_mode")) {
@@ -103,16 +94,23 @@ void load_train(policy::TrainSettings& t, const YamlView& v) {
   }
 }
 
-void load_abstraction(abstraction::AbstractionSettings& a, const YamlView& v) {
-  v.expect_keys({"kappa", "epsilon"});
-  if (auto x = v.get("kappa")) {
-    a.kappa = x->as_double();
-    if (!(a.kappa >= 0 && a.kappa <= 10)) x->fail("must be in [0, 10] m");
-  }
-  if (auto x = v.get("epsilon")) {
-    a.epsilon = x->as_double();
-    if (!(a.epsilon >= 0 && a.epsilon <= 64)) x->fail("must be in [0, 64] bits");
-  }
+// the bounded fields of an experiment file (config/fields.hpp)
+struct Abstraction {
+  abstraction::AbstractionSettings& a;
+};
+template <class V>
+void visit(Abstraction& x, V&& v) {
+  v("kappa", x.a.kappa, {0.0, 10.0, "m"});
+  v("epsilon", x.a.epsilon, {0.0, 64.0, "bits"});
+}
+
+struct Limits {
+  Experiment& x;
+};
+template <class V>
+void visit(Limits& l, V&& v) {
+  v("workers", l.x.workers, {0, 256});                     // 0: one per core
+  v("item_timeout", l.x.item_timeout_s, {0.0, 1e6, "s"});  // 0: no limit
 }
 
 // a name from scenario_dir (ripe -> DIR/ripe.yaml) or a path relative to the experiment file
@@ -208,14 +206,8 @@ Experiment load_experiment(const fs::path& file, const ExperimentOverrides& over
   if (auto d = root.get("description")) x.description = d->as_string();
   if (auto v = root.get("lm")) x.lm = load_lm(*v);
   if (auto v = root.get("human")) x.human = abstraction::parse_human(v->as_choice(abstraction::human_kinds()), "human");
-  if (auto v = root.get("workers")) {
-    x.workers = v->as_int();
-    if (x.workers < 0 || x.workers > 256) v->fail("must be in 0..256 (0: one per core)");
-  }
-  if (auto v = root.get("item_timeout")) {
-    x.item_timeout_s = v->as_double();
-    if (!(x.item_timeout_s >= 0 && x.item_timeout_s <= 1e6)) v->fail("must be in [0, 1e6] s (0: no limit)");
-  }
+  Limits limits{x};
+  read_fields(limits, root);  // workers, item_timeout
   x.seeds = load_seeds(root["seeds"]);
   if (auto v = root.get("train")) load_train(x.train, *v);
   if (auto v = root.get("policy")) {
@@ -224,7 +216,10 @@ Experiment load_experiment(const fs::path& file, const ExperimentOverrides& over
       x.head = static_cast<Head>(std::find(head_names().begin(), head_names().end(), h->as_choice(head_names())) -
                                  head_names().begin());
   }
-  if (auto v = root.get("abstraction")) load_abstraction(x.abstraction, *v);
+  if (auto v = root.get("abstraction")) {
+    Abstraction fields{x.abstraction};
+    load_fields(fields, *v);
+  }
   if (overrides.seeds) x.seeds = *overrides.seeds;
   if (overrides.workers) x.workers = *overrides.workers;
   if (x.human == abstraction::HumanKind::tty && x.workers != 1)

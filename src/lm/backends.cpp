@@ -1,6 +1,7 @@
 #include "lm/backends.hpp"
 
 #include <algorithm>
+#include <type_traits>
 
 #include "core/error.hpp"
 #include "lm/offline.hpp"
@@ -57,10 +58,12 @@ void validate(const BackendSpec& spec, const std::string& where) {
   if (std::find(names.begin(), names.end(), spec.backend) == names.end())
     throw UserError(where + " '" + spec.backend + "' is not known" + did_you_mean(closest_match(spec.backend, names)) +
                     "; allowed: " + join_allowed(names));
-  if (spec.timeout_s && !(*spec.timeout_s > 0 && *spec.timeout_s <= kMaxTimeoutS))
-    throw UserError(where + ": timeout must be a number of seconds in (0, " + std::to_string(int(kMaxTimeoutS)) + "]");
-  if (spec.retries && (*spec.retries < 0 || *spec.retries > kMaxRetries))
-    throw UserError(where + ": retries must be in 0.." + std::to_string(kMaxRetries));
+  BackendSpec copy = spec;  // the visitor takes the spec by reference, as the readers fill it
+  visit(copy, [&](const char* key, const auto& field, const Range& range) {
+    if (field && !range.contains(*field))
+      throw UserError(where + ": " + key + " " +
+                      out_of_range(range, std::is_integral_v<std::decay_t<decltype(*field)>>, number_text(*field)));
+  });
   if (spec.backend != "openai" && (!spec.model.empty() || !spec.base_url.empty() || !spec.api_key_env.empty()))
     throw UserError(where + ": model, base URL and API key variable belong to the openai backend, not '" +
                     spec.backend + "'");

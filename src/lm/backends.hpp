@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "config/range.hpp"
 #include "lm/cache.hpp"
 #include "lm/language_model.hpp"
 #include "lm/oracle.hpp"
@@ -29,6 +30,13 @@ struct BackendSpec {
   std::string cache;                ///< a response cache file or directory; "" = none
   CacheMode cache_mode = CacheMode::read_write;
 };
+
+/// The bounded options, listed once for the experiment file and the command line (config/fields.hpp).
+template <class V>
+void visit(BackendSpec& spec, V&& v) {
+  v("timeout", spec.timeout_s, {0.0, kMaxTimeoutS, "s", true});
+  v("retries", spec.retries, {0, kMaxRetries});
+}
 
 const std::vector<std::string>& known_backends();
 

@@ -86,10 +86,10 @@ TEST_CASE("bad input: scenario files, flags and numbers end with one clear line 
     const Run retries =
         run_cli("lm ask --backend openai --base-url http://127.0.0.1:9/v1 --retries 99999999999 --user hi");
     one_line(retries);
-    REQUIRE_THAT(retries.output, Contains("--retries must be in 0..100, got 99999999999"));
+    REQUIRE_THAT(retries.output, Contains("--retries must be in 0..100, got '99999999999'"));
     const Run timeout = run_cli("lm ask --backend openai --base-url http://127.0.0.1:9/v1 --timeout 1e9 --user hi");
     one_line(timeout);
-    REQUIRE_THAT(timeout.output, Contains("--timeout must be a number of seconds in (0, 3600], got '1e9'"));
+    REQUIRE_THAT(timeout.output, Contains("--timeout must be in (0, 3600] s, got '1e9'"));
     for (const std::string bad : {"0.2abc", "nan", "-0.1", "2"}) {
       const Run t = run_cli("check " + dir.string() + " --write-reference " + (dir / "ref.json").string() +
                             " --tolerance " + bad);

@@ -92,7 +92,7 @@ TEST_CASE("scenario errors name file, line, column, field and what is allowed") 
     REQUIRE_THROWS_WITH(load_text(ripe_with("success:", "settings: {sim: {timestep: 0.004, gravty: 9}}\nsuccess:")),
                         Contains("field 'settings.sim.gravty': unknown key 'gravty' (did you mean 'gravity'?)"));
     REQUIRE_THROWS_WITH(load_text(ripe_with("success:", "settings: {render: {width: 0}}\nsuccess:")),
-                        Contains("field 'settings.render.width': value 0") && Contains("outside [16"));
+                        Contains("field 'settings.render.width': must be in 16..4096, got 0"));
   }
 }
 
