@@ -51,11 +51,12 @@ foreach(dir ${PLGA_SHARE_DIRS})
   file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${dir} ${PROJECT_BINARY_DIR}/share/plga-bench/${dir} SYMBOLIC)
 endforeach()
 
-# plga_module(name [DIR dir] SOURCES... DEPS...): one static library per module, aliased plga::name. Its
+# plga_module(name [DIR dir] SOURCES... DEPS... [INTERNAL headers...]): one static library per module, aliased
+# plga::name; its headers are installed, but for the INTERNAL ones (the module's own, for its tests). Its
 # include path is build/include/<name>, which holds only the link <name> -> its sources, and the paths of the
 # modules it links: a module that includes a header of one above it does not compile.
 function(plga_module name)
-  cmake_parse_arguments(M "" "DIR" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(M "" "DIR" "SOURCES;DEPS;INTERNAL" ${ARGN})
   if(NOT M_DIR)
     set(M_DIR ${CMAKE_CURRENT_SOURCE_DIR}/${name})
   endif()
@@ -68,7 +69,12 @@ function(plga_module name)
   target_include_directories(plga_${name} PUBLIC $<BUILD_INTERFACE:${view}>
                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/plga-bench>)
   target_link_libraries(plga_${name} PUBLIC ${M_DEPS} PRIVATE plga_options)
-  install(DIRECTORY ${M_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/plga-bench/${name} FILES_MATCHING PATTERN "*.hpp")
+  set(internal)
+  foreach(header ${M_INTERNAL})
+    list(APPEND internal PATTERN ${header} EXCLUDE)
+  endforeach()
+  install(DIRECTORY ${M_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/plga-bench/${name} FILES_MATCHING PATTERN "*.hpp"
+          ${internal})
   set_property(GLOBAL APPEND PROPERTY PLGA_MODULES plga_${name})
 endfunction()
 

@@ -20,7 +20,8 @@ plga_module(lm SOURCES ${PLGA_LM_SOURCES} DEPS plga::config CURL::libcurl)
 # the policy CNNs: libtorch (oneDNN convolutions) is private to this module and stays in torch_conv.cpp
 plga_module(policy SOURCES policy/policy.cpp policy/policy_file.cpp policy/network.cpp policy/parameters.cpp
             policy/torch_conv.cpp
-            DEPS plga::core plga::lm)
+            DEPS plga::core plga::lm
+            INTERNAL impl.hpp network.hpp)  # the network behind the pimpl, and the reference its tests compare
 target_link_libraries(plga_policy PRIVATE ${TORCH_LIBRARIES})
 if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   # libtorch 1.13's headers do not compile as C++20 with clang 14 (constexpr vector of an incomplete IValue)

@@ -74,7 +74,6 @@ class OpenAiModel : public LanguageModel {
   std::string model() const override { return config_.model; }
   const OpenAiConfig& config() const { return config_; }
   /// Whether an API key was found (the key itself is never exposed).
-  bool has_api_key() const { return !api_key_.empty(); }
 
   /// complete_all({request})[0].
   Outcome complete(const Request& request) override;

@@ -8,7 +8,6 @@
 #include <stdexcept>
 
 #include <boost/math/distributions/students_t.hpp>
-#include <boost/math/special_functions/beta.hpp>
 
 namespace plga::results::stats {
 
@@ -71,15 +70,6 @@ Interval wilson(int successes, int trials, double z) {
   if (successes == 0) out.low = 0.0;
   if (successes == trials) out.high = 1.0;
   return out;
-}
-
-double incomplete_beta(double a, double b, double x) {
-  if (std::isnan(a) || std::isnan(b) || std::isnan(x) || a <= 0.0 || b <= 0.0 || x < 0.0 || x > 1.0) return kNaN;
-  try {
-    return boost::math::ibeta(a, b, x, Policy());
-  } catch (const std::exception&) {
-    return kNaN;
-  }
 }
 
 double student_t_cdf(double t, double df) {

@@ -1,7 +1,7 @@
 #pragma once
 // Summary statistics and significance tests for the benchmark's reported numbers: means, standard errors,
 // Wilson intervals for success rates, one-sided Welch t-tests and Holm's correction. The t distribution
-// and the incomplete beta function are Boost.Math's (libboost-math-dev, header-only).
+// is Boost.Math's (libboost-math-dev, header-only).
 #include <string>
 #include <vector>
 
@@ -30,10 +30,6 @@ struct Interval {
 /// trials == 0 gives {0, 1}; the bounds are clamped to [0, 1]. Throws std::invalid_argument unless
 /// 0 <= successes <= trials.
 Interval wilson(int successes, int trials, double z = 1.959963984540054);
-
-/// Regularized incomplete beta function I_x(a, b) for a, b > 0 and x in [0, 1]; NaN outside that domain or
-/// when Boost.Math's evaluation fails.
-double incomplete_beta(double a, double b, double x);
 
 /// Cumulative distribution function of Student's t with df > 0 degrees of freedom (df need not be an integer).
 /// t = -inf gives 0, t = +inf gives 1; NaN for NaN arguments, df <= 0, or an evaluation that fails.

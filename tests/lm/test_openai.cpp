@@ -80,7 +80,6 @@ TEST_CASE("openai: a normal reply is parsed and the request carries the question
   OpenAiModel lm(local_config(server));
   REQUIRE(lm.backend() == "openai");
   REQUIRE(lm.model() == "test-model");
-  REQUIRE_FALSE(lm.has_api_key());
 
   Request seeded = question("bring me a tomato");
   seeded.seed = 5;
@@ -327,8 +326,7 @@ TEST_CASE("openai: the API key goes only into the Authorization header") {
   auto c = local_config(server);
   c.api_key_env = "PLGA_TEST_OPENAI_KEY";
   OpenAiModel lm(c);
-  ::unsetenv("PLGA_TEST_OPENAI_KEY");  // read at construction, not later
-  REQUIRE(lm.has_api_key());
+  ::unsetenv("PLGA_TEST_OPENAI_KEY");  // read at construction, not later: both requests below carry it
 
   const Outcome denied = lm.complete(question("q"));
   REQUIRE_FALSE(denied.ok());

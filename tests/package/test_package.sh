@@ -24,6 +24,10 @@ fail() { echo "test_package: $*" >&2; exit 1; }
 
 # a relocated install (cmake --install --prefix), started through PATH, finds its data beside itself
 cmake --install "$build" --prefix "$work/prefix" >/dev/null
+[ -e "$work/prefix/include/plga-bench/policy/policy.hpp" ] || fail "the policy module's header is not installed"
+for internal in policy/impl.hpp policy/network.hpp; do  # behind the pimpl: not part of the interface
+  [ ! -e "$work/prefix/include/plga-bench/$internal" ] || fail "the internal header $internal is installed"
+done
 if [ ! -e /usr/share/plga-bench ]; then  # else a wrong lookup could still find the installed data
   (cd / && PATH="$work/prefix/bin:$PATH" plga-bench render "$work/prefix/share/plga-bench/scenarios/ripe.yaml" \
      --out "$work/render" >/dev/null) || fail "plga-bench installed under $work/prefix does not find its data"

@@ -89,31 +89,6 @@ TEST_CASE("wilson score interval", "[stats]") {
   }
 }
 
-TEST_CASE("regularized incomplete beta", "[stats]") {
-  // integer a, b: exact binomial sums
-  CHECK(stats::incomplete_beta(3, 5, 0.4) == Approx(0.580096).epsilon(1e-12));
-  CHECK(stats::incomplete_beta(10, 2, 0.9) == Approx(0.6973568802).epsilon(1e-12));
-  CHECK(stats::incomplete_beta(7, 7, 0.5) == Approx(0.5).epsilon(1e-12));
-  CHECK(stats::incomplete_beta(2, 30, 0.05) == Approx(0.4634030901426561).epsilon(1e-12));
-  // closed forms: I_x(1, b) = 1 - (1-x)^b, I_x(a, 1) = x^a, I_x(1/2, 1/2) = 2 asin(sqrt x) / pi
-  CHECK(stats::incomplete_beta(1, 3.5, 0.2) == Approx(1 - std::pow(0.8, 3.5)).epsilon(1e-12));
-  CHECK(stats::incomplete_beta(2.7, 1, 0.35) == Approx(std::pow(0.35, 2.7)).epsilon(1e-12));
-  CHECK(stats::incomplete_beta(0.5, 0.5, 0.3) == Approx(0.36901011956554536).epsilon(1e-12));
-  // non-integer a, b: Simpson's rule on the beta density after u = s^2, which removes the u^(a-1) kink at 0
-  CHECK(stats::incomplete_beta(2.5, 3.5, 0.3) == Approx(0.29675298929566485).epsilon(1e-12));
-  CHECK(stats::incomplete_beta(1.5, 4.2, 0.6) == Approx(0.9559952993157504).epsilon(1e-12));
-  // symmetry I_x(a, b) = 1 - I_{1-x}(b, a), across the continued-fraction switch
-  CHECK(stats::incomplete_beta(4.3, 2.1, 0.8) == Approx(1 - stats::incomplete_beta(2.1, 4.3, 0.2)).epsilon(1e-12));
-
-  CHECK(stats::incomplete_beta(2, 3, 0.0) == 0.0);
-  CHECK(stats::incomplete_beta(2, 3, 1.0) == 1.0);
-  CHECK(std::isnan(stats::incomplete_beta(0, 3, 0.5)));
-  CHECK(std::isnan(stats::incomplete_beta(2, -1, 0.5)));
-  CHECK(std::isnan(stats::incomplete_beta(2, 3, 1.5)));
-  CHECK(std::isnan(stats::incomplete_beta(2, 3, -0.1)));
-  CHECK(std::isnan(stats::incomplete_beta(2, 3, kNaN)));
-}
-
 TEST_CASE("student t cdf", "[stats]") {
   SECTION("closed forms for df = 1 and df = 2") {
     for (const double t : {-50.0, -3.0, -1.0, -0.2, 0.0, 0.4, 1.3, 7.0, 1e3}) {
