@@ -181,6 +181,12 @@ types:
     parts:
       - {prism: {points: [[0.06, 0.0], [0.0, 0.01], [0.0, -0.008]], height: 0.006}, at: [0.0, 0.0]}
       - {box: [0.045, 0.02, 0.016], at: [-0.0225, 0.0]}
+  # as long and thin as the knife, and blunt: what a thing is, not its outline
+  spoon:
+    mass: 0.05
+    parts:
+      - {box: [0.062, 0.012, 0.01], at: [-0.019, 0.0]}
+      - {cylinder: [0.02, 0.008], at: [0.032, 0.0]}
 
   # electronics and household
   book:   {mass: 0.30, parts: [{box: [0.10, 0.07, 0.025]}]}
