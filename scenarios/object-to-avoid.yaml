@@ -19,8 +19,8 @@ pool:                # training's things on the way; each participant's words pi
   - {types: [book], textures: [blue]}
 test_pool:           # new things of the same kinds, each in another kind's training colour
   - {types: [sharp block], textures: [blue]}
-  - {types: [pan], textures: [red]}
-  - {types: [dish towel], textures: [gray]}
+  - {types: [pan], textures: [blue]}          # not red: that was the stove's, the same kind's colour
+  - {types: [dish towel], textures: [red]}
   - {types: [laptop], textures: [metal]}
   - {types: [iPad], textures: [carpet]}
 language_relevant:   # the command alone: the food and the sink
