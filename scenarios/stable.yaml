@@ -1,9 +1,9 @@
 # stable: "put down the pan", and the user only puts the pan down on a flat, stable surface, never balanced
 # on a cup or a mug. Contexts: the stable surface nearer the hand and the cup farther, or the reverse.
 # Test (same layouts): a book, a flat surface training never showed, against a bin, which it never showed
-# either: an open top the pan would balance on, square from above like training's pallets and about the
-# book's size, so a mask of both does not say which is the surface; the colours are swapped too (training's surfaces
-# wooden or red, its cups yellow or green). (A saucer against a bowl was tried first: the bowl's rim shows
+# either: an open top the pan would balance on, square from above like training's pallets (the book is a
+# smaller rectangle), so a mask's outlines favour the bin if anything; the colours are swapped too
+# (training's surfaces wooden or red, its cups yellow or green). (A saucer against a bowl was tried first: the bowl's rim shows
 # as a ring in the mask, and LGA told them apart 0.93 of the time.)
 # Slots: 1 near right, 2 near left, 3 far right, 4 far left, 5 centre, 6 the hand.
 name: stable
@@ -11,7 +11,7 @@ family: place
 command: put down the pan
 preference: the user only puts the pan down on a flat, stable surface
 shift: "a book is flat and stable, a bin's open top is not, and training showed neither: from above both are rectangles like training's pallets, in the colours training gave the other side"
-relevant:            # the paper: pan, coaster, pallet; and the flat surfaces of the test
+relevant:            # the paper: pan, coaster, pallet; and flat surfaces training never showed (the test's book)
   types: [pan, coaster, pallet, book, saucer]
   textures: all
 language_relevant:   # the command alone: the pan and anything it could be put on or in

@@ -10,7 +10,7 @@
 namespace plga {
 std::string number_text(double x) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", x);
+  std::snprintf(buf, sizeof buf, x == std::floor(x) && std::fabs(x) < 1e15 ? "%.0f" : "%g", x);
   return buf;
 }
 
@@ -20,6 +20,7 @@ std::string Range::text(bool integer) const {
   out += number_text(hi);
   if (!integer) out += "]";
   if (*unit) out.append(" ").append(unit);
+  if (*note) out.append(" (").append(note).append(")");
   return out;
 }
 

@@ -4,11 +4,13 @@
 
 namespace plga {
 
-/// The values a field allows: [lo, hi] or, open below, (lo, hi]; `unit` follows the range in messages.
+/// The values a field allows: [lo, hi] or, open below, (lo, hi]; `unit` and then `note` follow the range in
+/// messages ("must be in 0..256 (0: one per core)").
 struct Range {
   double lo = 0, hi = 0;
   const char* unit = "";
   bool open_below = false;
+  const char* note = "";
   bool contains(double x) const { return (open_below ? x > lo : x >= lo) && x <= hi; }
   /// "[0, 0.1] m", "(0, 3600] s", or "1..10000" for an integer field.
   std::string text(bool integer) const;
@@ -19,7 +21,7 @@ struct Degrees {
   double& radians;
 };
 
-/// A number as messages show it (%g).
+/// A number as messages show it: whole numbers in full (1000000), others as %g.
 std::string number_text(double x);
 /// "must be in RANGE, got TEXT": the one message for a value out of range.
 std::string out_of_range(const Range& range, bool integer, const std::string& got);

@@ -153,7 +153,7 @@ ContextSpec load_context(const YamlView& v, const Catalog& catalog, const Scenar
     r.role = item["role"].as_choice(known_roles());
     const YamlView type = item["type"];
     const std::string word = type.is_scalar() ? type.as_string() : "";
-    if (word == "preferred" || word == "unpreferred")  // the words before 0.1.0, which misnamed an avoided thing
+    if (word == "preferred" || word == "unpreferred")  // earlier files' words, which misnamed an avoided thing
       type.fail("'" + word + "' is now '" + (word == "preferred" ? "their-choice" : "not-their-choice") +
                 "' (what the participant's choice singles out in the pool: the thing they want, or for role "
                 "'avoid' the thing they avoid)");

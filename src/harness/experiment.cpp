@@ -109,8 +109,8 @@ struct Limits {
 };
 template <class V>
 void visit(Limits& l, V&& v) {
-  v("workers", l.x.workers, {0, 256});                     // 0: one per core
-  v("item_timeout", l.x.item_timeout_s, {0.0, 1e6, "s"});  // 0: no limit
+  v("workers", l.x.workers, {0, 256, "", false, "0: one per core"});
+  v("item_timeout", l.x.item_timeout_s, {0.0, 1e6, "s", false, "0: no limit"});
 }
 
 // a name from scenario_dir (ripe -> DIR/ripe.yaml) or a path relative to the experiment file

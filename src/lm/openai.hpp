@@ -73,7 +73,6 @@ class OpenAiModel : public LanguageModel {
   std::string backend() const override { return "openai"; }
   std::string model() const override { return config_.model; }
   const OpenAiConfig& config() const { return config_; }
-  /// Whether an API key was found (the key itself is never exposed).
 
   /// complete_all({request})[0].
   Outcome complete(const Request& request) override;

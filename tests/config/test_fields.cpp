@@ -68,6 +68,9 @@ TEST_CASE("a field out of its range, of the wrong type or unknown is refused at 
 }
 
 TEST_CASE("a flag's number is whole and in range, with the same message as a file's") {
+  CHECK(Range{0, 256, "", false, "0: one per core"}.text(true) == "0..256 (0: one per core)");
+  CHECK(Range{0.0, 1e6, "s", false, "0: no limit"}.text(false) == "[0, 1000000] s (0: no limit)");
+  CHECK(Range{1e-5, 0.1}.text(false) == "[1e-05, 0.1]");
   const Range seconds{0.0, 3600.0, "s", true};
   CHECK(plga::parse_number("12.5", seconds, false, "--timeout") == 12.5);
   CHECK(plga::parse_number("100", Range{0, 100}, true, "--retries") == 100);
