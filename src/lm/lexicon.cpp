@@ -40,6 +40,9 @@ std::string definition(const std::string& gloss) {
 constexpr double kLemma = 1.0, kHypernym = 0.9, kGloss = 0.6;
 // hypernyms with fewer ancestors are too general to be a preference ("artifact", "instrumentality")
 constexpr std::size_t kMinAncestors = 6;
+// a kind shared with the context picks a sense only when it is narrower than what half a tabletop shares
+// ("device", "container", "substance" have 6 ancestors; "vessel" and "tableware" 7, "dish" 11)
+constexpr std::size_t kFitAncestors = 7;
 // how far down the GloVe frequency list neighbours and qualities are looked for
 constexpr std::size_t kVocabulary = 30000;
 
@@ -102,7 +105,7 @@ struct Lexicon::Cache {
   std::map<std::string, Profile> lent;                   // what an unknown word's GloVe neighbours share
   std::map<std::string, std::set<std::uint32_t>> kinds;  // a word's specific kinds, for picking senses
   std::vector<std::string> background;
-  std::vector<std::uint32_t> inanimate, not_things;
+  std::vector<std::uint32_t> inanimate, not_things, figures;
 };
 
 Lexicon::Lexicon(const WordNet& wordnet, const Embeddings& embeddings)
@@ -129,8 +132,14 @@ Lexicon::Lexicon(const WordNet& wordnet, const Embeddings& embeddings)
   // what a thing on a table can be: a physical entity, but not a living being, a place or a part of a body
   for (const char* w : {"physical entity"})
     for (auto s : wn_.senses(w, WordNet::Pos::noun)) cache_->inanimate.push_back(s);
-  for (const char* w : {"organism", "causal agent", "location", "body part", "geological formation"})
+  for (const char* w : {"organism", "causal agent", "location", "body part", "geological formation", "celestial body"})
     if (const auto& s = wn_.senses(w, WordNet::Pos::noun); !s.empty()) cache_->not_things.push_back(s.front());
+  // what a toy on a table is shaped as: a shape (the kind "plane figure" is of) or a written character
+  if (const auto& s = wn_.senses("plane figure", WordNet::Pos::noun); !s.empty())
+    for (auto a : wn_.ancestors(s.front()))
+      if (wn_.synset(a).words.front() == "shape") cache_->figures.push_back(a);
+  if (const auto& s = wn_.senses("written symbol", WordNet::Pos::noun); !s.empty())
+    cache_->figures.push_back(s.front());
 }
 
 Lexicon::~Lexicon() = default;
@@ -190,17 +199,29 @@ double Lexicon::related(const std::string& a, const std::string& b) const {
 }
 
 bool Lexicon::kind_of(const std::string& candidate, const std::vector<std::string>& nouns) const {
-  const auto cw = words_of(candidate);
-  const std::string head = cw.empty() ? candidate : cw.back();
+  const std::string head = head_noun(candidate);
   for (const auto& n : nouns) {
     if (candidate == n || head == n) return true;
-    if (wn_.is_a(candidate, n) || wn_.is_a(head, n)) return true;
+    if (reads_as_kind(candidate, n) || reads_as_kind(head, n)) return true;
     const auto& senses = wn_.senses(candidate, WordNet::Pos::noun).empty() ? wn_.senses(head, WordNet::Pos::noun)
                                                                            : wn_.senses(candidate, WordNet::Pos::noun);
     for (std::size_t i = 0; i < senses.size() && i < 2; ++i) {
       const auto genus = genus_of(wn_.synset(senses[i]).gloss);
       if (std::find(genus.begin(), genus.end(), n) != genus.end()) return true;
     }
+  }
+  return false;
+}
+
+// is the thing's first reading a kind of the noun? ("round" is not beef, nor "letter E" a vitamin)
+bool Lexicon::reads_as_kind(const std::string& thing, const std::string& noun) const {
+  const auto& targets = wn_.senses(noun, WordNet::Pos::noun);
+  const auto senses = readings(thing);
+  for (std::size_t r = 0; r < senses.size() && r < 1; ++r) {
+    auto up = wn_.ancestors(senses[r]);
+    up.push_back(senses[r]);
+    for (auto a : up)
+      if (std::find(targets.begin(), targets.end(), a) != targets.end()) return true;
   }
   return false;
 }
@@ -228,6 +249,29 @@ std::vector<std::uint32_t> Lexicon::physical_senses(const std::string& lemma) co
     if (under(cache_->inanimate) && !under(cache_->not_things)) out.push_back(s);
   }
   return out;
+}
+
+bool Lexicon::is_figure(std::uint32_t sense) const {
+  const auto up = wn_.ancestors(sense);
+  return std::any_of(cache_->figures.begin(), cache_->figures.end(),
+                     [&](std::uint32_t f) { return std::find(up.begin(), up.end(), f) != up.end(); });
+}
+
+// A thing on a table is a physical thing, or a toy shaped as a figure: a star beside a ring is a star shape,
+// not a celestial body, and "letter A" is the letter. It is read as a figure when its name says so ("letter"
+// and a single letter) or when WordNet ranks a figure sense before every physical one.
+std::vector<std::uint32_t> Lexicon::readings(const std::string& lemma) const {
+  const auto w = words_of(lemma);
+  const bool letter_named = w.size() == 2 && w.back().size() == 1;
+  const auto& all = wn_.senses(letter_named ? w.front() : lemma, WordNet::Pos::noun);
+  std::vector<std::uint32_t> physical = physical_senses(letter_named ? w.front() : lemma), figures;
+  for (auto s : all)
+    if (is_figure(s)) figures.push_back(s);
+  if (figures.empty()) return physical;
+  const auto rank = [&](std::uint32_t s) { return std::find(all.begin(), all.end(), s) - all.begin(); };
+  if (!letter_named && !physical.empty() && rank(physical.front()) < rank(figures.front())) return physical;
+  figures.insert(figures.end(), physical.begin(), physical.end());
+  return figures;
 }
 
 void Lexicon::add_sense(Profile& p, std::uint32_t sense, double weight) const {
@@ -274,7 +318,7 @@ std::set<std::uint32_t> Lexicon::specific_ancestors(std::uint32_t sense) const {
 const std::set<std::uint32_t>& Lexicon::kinds_of(const std::string& word) const {
   if (auto it = cache_->kinds.find(word); it != cache_->kinds.end()) return it->second;
   std::set<std::uint32_t>& kinds = cache_->kinds[word];
-  const auto senses = physical_senses(word);
+  const auto senses = readings(word);
   for (std::size_t r = 0; r < senses.size() && r < 3; ++r)
     for (auto a : specific_ancestors(senses[r])) kinds.insert(a);
   return kinds;
@@ -286,9 +330,9 @@ const Lexicon::Profile& Lexicon::type_profile(const std::string& type, const std
   Profile p;
   const auto words = words_of(type);
   for (const auto& w : words) p[stem(w)] = 1.0;  // "drying rack" is about drying
-  std::vector<std::uint32_t> senses = physical_senses(type);
+  std::vector<std::uint32_t> senses = readings(type);
   const std::string head = head_noun(type);
-  if (senses.empty()) senses = physical_senses(head);
+  if (senses.empty()) senses = readings(head);
   if (senses.empty()) senses = wn_.senses(type, WordNet::Pos::noun);  // a shape ("hexagon") is a figure
   if (senses.empty()) senses = wn_.senses(head, WordNet::Pos::noun);
   // the senses that share a specific kind with the context's things come first, in WordNet's order (a
@@ -298,10 +342,12 @@ const Lexicon::Profile& Lexicon::type_profile(const std::string& type, const std
     if (w != head && !is_function_word(w)) around.insert(kinds_of(w).begin(), kinds_of(w).end());
   auto fits = [&](std::uint32_t sense) {
     const auto up = specific_ancestors(sense);
-    return std::any_of(up.begin(), up.end(), [&](std::uint32_t a) { return around.count(a) > 0; });
+    return std::any_of(up.begin(), up.end(), [&](std::uint32_t a) {
+      return around.count(a) > 0 && wn_.ancestors(a).size() >= kFitAncestors;
+    });
   };
   if (senses.size() > 4) senses.resize(4);
-  std::stable_partition(senses.begin(), senses.end(), fits);
+  if (!senses.empty() && !is_figure(senses.front())) std::stable_partition(senses.begin(), senses.end(), fits);
   for (std::size_t r = 0; r < senses.size(); ++r) {
     // WordNet orders senses by how often they are meant: the first dominates
     add_sense(p, senses[r], 1.0 / double((r + 1) * (r + 1)));

@@ -88,6 +88,9 @@ class Lexicon {
 
   double hubness(const std::string& word) const;
   std::vector<std::uint32_t> physical_senses(const std::string& lemma) const;
+  std::vector<std::uint32_t> readings(const std::string& lemma) const;
+  bool is_figure(std::uint32_t sense) const;
+  bool reads_as_kind(const std::string& thing, const std::string& noun) const;
   void add_sense(Profile& p, std::uint32_t sense, double weight) const;
   std::set<std::uint32_t> specific_ancestors(std::uint32_t sense) const;
   const std::set<std::uint32_t>& kinds_of(const std::string& word) const;
