@@ -206,7 +206,7 @@ class Reasoner {
     auto add = [&](const std::string& idea, double separation) {
       // what the command already says is not what the user adds to it
       if (separation < kSeparates || is_function_word(idea) || idea.size() < 3 || contains(command.words, idea)) return;
-      Hypothesis h{idea, avoids(command.task), x, y, 0.0};
+      Hypothesis h{idea, avoids(command.task, idea), x, y, 0.0};
       h.evidence = separation * plausibility(command, h);
       if (h.evidence > 0) found.push_back(h);
     };
@@ -408,8 +408,12 @@ class Reasoner {
   }
 
   // which side of a contrast the preference is about: picking seeks what carries the concept, a path keeps
-  // away from it, and a place avoids the odd surface out (the command allows every surface)
-  static bool avoids(Task task) { return task != Task::pick; }
+  // away from it, and a place avoids the odd one out (the command allows every surface) unless the concept
+  // is what things are put on: a kind of surface is sought
+  bool avoids(Task task, const std::string& idea) const {
+    if (task == Task::place) return !lex_.kind_of(idea, {"surface"});
+    return task != Task::pick;
+  }
 
   // how plausible the concept is as the reason: what it has to do with the command and the thing it
   // describes; a bare name or colour says which thing, not why
