@@ -251,6 +251,21 @@ std::vector<std::uint32_t> Lexicon::physical_senses(const std::string& lemma) co
   return out;
 }
 
+// a toy named by an adjective of shape ("round": having a circular shape) is a thing of that shape
+bool Lexicon::shape_word(const std::string& word) const {
+  const auto& adj = wn_.senses(word, WordNet::Pos::adjective);
+  if (adj.empty() || word.find(' ') != std::string::npos) return false;
+  const auto g = words_of(definition(wn_.synset(adj.front()).gloss));
+  return std::find(g.begin(), g.end(), "shape") != g.end();
+}
+
+bool Lexicon::is_shaped_toy(const std::string& type) const {
+  if (shape_word(type) && readings(type).empty()) return true;
+  auto senses = readings(type);
+  if (senses.empty()) senses = readings(head_noun(type));
+  return !senses.empty() && is_figure(senses.front());
+}
+
 bool Lexicon::is_figure(std::uint32_t sense) const {
   const auto up = wn_.ancestors(sense);
   return std::any_of(cache_->figures.begin(), cache_->figures.end(),
@@ -267,6 +282,7 @@ std::vector<std::uint32_t> Lexicon::readings(const std::string& lemma) const {
   std::vector<std::uint32_t> physical = physical_senses(letter_named ? w.front() : lemma), figures;
   for (auto s : all)
     if (is_figure(s)) figures.push_back(s);
+  if (figures.empty() && shape_word(lemma)) return {};
   if (figures.empty()) return physical;
   const auto rank = [&](std::uint32_t s) { return std::find(all.begin(), all.end(), s) - all.begin(); };
   if (!letter_named && !physical.empty() && rank(physical.front()) < rank(figures.front())) return physical;
@@ -330,6 +346,11 @@ const Lexicon::Profile& Lexicon::type_profile(const std::string& type, const std
   Profile p;
   const auto words = words_of(type);
   for (const auto& w : words) p[stem(w)] = 1.0;  // "drying rack" is about drying
+  if (shape_word(type) && readings(type).empty()) {
+    for (const auto& x : words_of(definition(wn_.synset(wn_.senses(type, WordNet::Pos::adjective).front()).gloss)))
+      if (!is_function_word(x) && x.size() >= 3 && (is_noun(x) || is_adjective(x))) p[stem(x)] = kGloss;
+    return cache_->types[key] = p;
+  }
   std::vector<std::uint32_t> senses = readings(type);
   const std::string head = head_noun(type);
   if (senses.empty()) senses = readings(head);

@@ -70,6 +70,8 @@ class Lexicon {
   /// definition (hot: heat), in [0, 1].
   double bears(const Profile& profile, const std::string& idea) const;
 
+  /// Is the thing a toy shaped as a figure: a star, a hexagon, "letter A", a round (read as in readings())?
+  bool is_shaped_toy(const std::string& type) const;
   /// An adjective with an opposite (sharp: dull, hot: cold): a quality a preference can be about.
   bool is_quality(const std::string& word) const;
   /// Qualities that are the opposite of an adjective sense of the word: "green" -> {"ripe"}.
@@ -90,6 +92,7 @@ class Lexicon {
   std::vector<std::uint32_t> physical_senses(const std::string& lemma) const;
   std::vector<std::uint32_t> readings(const std::string& lemma) const;
   bool is_figure(std::uint32_t sense) const;
+  bool shape_word(const std::string& word) const;
   bool reads_as_kind(const std::string& thing, const std::string& noun) const;
   void add_sense(Profile& p, std::uint32_t sense, double weight) const;
   std::set<std::uint32_t> specific_ancestors(std::uint32_t sense) const;

@@ -416,7 +416,7 @@ class Reasoner {
   }
 
   // how plausible the concept is as the reason: what it has to do with the command and the thing it
-  // describes; a bare name or colour says which thing, not why
+  // describes; a bare name, a colour or a toy's shape says which thing, not why
   double plausibility(const Command& command, const Hypothesis& h) const {
     const bool own_name = lex_.names(h.example.type, h.idea);
     double about = 0.0;  // a preference is about what the command asks for, then about the thing
@@ -424,7 +424,7 @@ class Reasoner {
     if (!own_name) about = std::max(about, 0.5 * lex_.related(h.idea, h.example.head()));
     const bool quality = !lex_.opposites(h.idea).empty();  // an opposite one can name: a quality
     double p = 0.5 + std::max(0.0, about) + (quality ? 0.25 : 0.0);
-    if (own_name || lex_.is_colour(h.idea)) p *= 0.5;
+    if (own_name || lex_.is_colour(h.idea) || lex_.is_shaped_toy(h.example.type)) p *= 0.5;
     if (command.task == Task::place) {
       // the surface the user avoids is the one least like what the command puts down
       double like = 0.0;
