@@ -188,3 +188,33 @@ TEST_CASE("the lexicon reads names, stems and profiles from WordNet and GloVe al
   REQUIRE(lex.is_colour("green"));
   REQUIRE_FALSE(lex.is_colour("dry"));
 }
+
+TEST_CASE("a thing on a table is a physical thing or a toy shaped as a figure, read by its first reading") {
+  const plga::lm::Lexicon lex(WordNet::standard(), Embeddings::standard());
+  const std::string scene = "sweep the food into the sink metal knife pepper round triangle star";
+  // a star is a plane figure with points, not a celestial body of hot gases
+  const auto& star = lex.type_profile("star", scene);
+  REQUIRE(star.count("figure"));
+  REQUIRE_FALSE(star.count("hot"));
+  REQUIRE(lex.is_shaped_toy("star"));
+  // a triangle is a polygon before it is a drafting instrument (a kind shared with a knife's "device" is
+  // too broad to pick a sense)
+  REQUIRE(lex.bears(lex.type_profile("triangle", scene), "polygon") >= 0.9);
+  REQUIRE(lex.bears(lex.type_profile("triangle", scene), "device") < 0.3);
+  // "letter A" is the character, not a missive
+  REQUIRE(lex.bears(lex.type_profile("letter A"), "alphabet") >= 0.9);
+  REQUIRE(lex.bears(lex.type_profile("letter A"), "document") < 0.3);
+  // a round is a thing of circular shape, not a round of ammunition
+  REQUIRE(lex.bears(lex.type_profile("round"), "circular") >= 0.5);
+  REQUIRE_FALSE(lex.type_profile("round").count("ammunition"));
+  REQUIRE(lex.is_shaped_toy("round"));
+  // what a thing is a kind of follows its first reading: a round is not a cut of beef nor "letter E"
+  // vitamin E, so neither is food; a tomato is a fruit by its definition's genus
+  REQUIRE_FALSE(lex.kind_of("round", {"food"}));
+  REQUIRE_FALSE(lex.kind_of("letter E", {"food"}));
+  REQUIRE(lex.kind_of("tomato", {"fruit"}));
+  REQUIRE(lex.kind_of("apple", {"food"}));
+  // physical things stay physical: a bowl is a vessel, not a concave shape
+  REQUIRE_FALSE(lex.is_shaped_toy("bowl"));
+  REQUIRE(lex.bears(lex.type_profile("bowl"), "vessel") >= 0.9);
+}

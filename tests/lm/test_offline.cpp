@@ -107,6 +107,16 @@ TEST_CASE("offline preferences: the concept that separates the scenes, on the si
   REQUIRE(ask("bring me a cereal bowl", dry, true, "drying rack") == true);
   REQUIRE(ask("bring me a cereal bowl", dry, true, "bowl") == true);
   REQUIRE(ask("bring me a cereal bowl", dry, true, "sink") == false);
+  // a place: a concept that is a kind of surface is what the user seeks, not the odd one out to avoid
+  const std::string stable =
+      top({"put down the pan",
+           {"dark blue pan (middle left)"},
+           {"green mug (near right)", "pink star (middle centre)", "red pallet (far centre)"},
+           {"green cup (near centre)", "pink letter E (middle centre)", "red coaster (near right)"}});
+  REQUIRE_THAT(stable, Catch::Matchers::StartsWith("The user puts the pan only on surface"));
+  REQUIRE(ask("put down the pan", stable, true, "pallet") == true);
+  REQUIRE(ask("put down the pan", stable, true, "mug") == false);
+  REQUIRE(ask("put down the pan", stable, true, "star") == false);
 }
 
 TEST_CASE("offline answers come from reading the prompt, so a reworded prompt gets the same answers") {
