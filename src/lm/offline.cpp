@@ -64,9 +64,13 @@ struct Thing {
 // purpose ("something to put food in": food) and its words.
 struct Command {
   Task task = Task::pick;
+  bool stores = false;  // "put away", "store", "stow": the thing goes into something that holds it
   std::vector<std::string> words, nouns, purpose;
   Command(const Lexicon& lex, const std::string& text) : task(task_of(text)), words(lex.content(text)) {
     const auto all = words_of(text);
+    stores =
+        task == Task::place && !all.empty() &&
+        (all.front() == "store" || all.front() == "stow" || std::find(all.begin(), all.end(), "away") != all.end());
     bool in_purpose = false;
     for (std::size_t i = 1; i < all.size(); ++i) {
       if ((all[i] == "something" || all[i] == "anything") && i + 1 < all.size() && all[i + 1] == "to")
@@ -79,6 +83,10 @@ struct Command {
   /// what the command asks for (or holds): a kind of its nouns, or a thing whose definition serves its purpose
   bool asks_for(const Lexicon& lex, const std::string& type) const {
     return lex.kind_of(type, nouns) || (!purpose.empty() && lex.serves(type, purpose));
+  }
+  /// where a place command may put its thing: anywhere, or into a container when it puts the thing away
+  bool may_take(const Lexicon& lex, const std::string& type) const {
+    return task == Task::place && (!stores || lex.kind_of(type, {"container"}));
   }
 };
 
@@ -301,6 +309,11 @@ class Reasoner {
   // clause (the content words the command does not already say), the foil after "over" (or "rather than",
   // "instead of", "not"), and is against its concept when the main clause says "avoid", "never", "not".
   struct Stated {
+    // the command's word, or its plural ("bowls" is a game in WordNet, so it is not stemmed to "bowl")
+    static bool said_by(const Command& command, const std::string& w) {
+      return std::any_of(command.words.begin(), command.words.end(),
+                         [&](const std::string& c) { return c == w || plural(c) == w; });
+    }
     std::vector<std::string> concept_words, foils;
     bool against = false;
     Stated(const Lexicon& lex, const Command& command, const std::string& preference) {
@@ -312,8 +325,13 @@ class Reasoner {
           break;
         }
       for (const auto& w : words_of(main)) against |= is_negation(w);
+      // "dry bowls, from the drying towel, ...": where the things come from is not the concept
+      if (const auto at = main.find(", from "); at != std::string::npos) {
+        const auto end = main.find(',', at + 1);
+        main = main.substr(0, at) + (end == std::string::npos ? std::string() : main.substr(end));
+      }
       for (const auto& w : lex.content(main))
-        if (!contains(command.words, w) && !contains(concept_words, w)) concept_words.push_back(w);
+        if (!said_by(command, w) && !contains(concept_words, w)) concept_words.push_back(w);
       foils = lex.content(foil);
     }
   };
@@ -332,8 +350,10 @@ class Reasoner {
                  std::none_of(command.nouns.begin(), command.nouns.end(),
                               [&](const std::string& n) { return lex_.kind_of(n, {c}); });
       if (double b = lex_.bears(p, c); b > carries) carries = b, because = c;
-      // GloVe association is a soft signal: a thing closely related to the concept counts as carrying it
-      if (carries < kBears && lex_.related(c, head_noun(candidate)) > 2 * kRelated) carries = kBears, because = c;
+      // GloVe association is a soft signal for a quality: a thing closely related to it counts as carrying it
+      // (what kind a thing is, WordNet says)
+      if (carries < kBears && lex_.is_adjective(c) && lex_.related(c, head_noun(candidate)) > 2 * kRelated)
+        carries = kBears, because = c;
     }
     const bool carries_it = carries >= kBears;
     // the foil names it by its last word ("over plates"; "letter A" is named by "a", not by "letter")
@@ -351,6 +371,7 @@ class Reasoner {
         return {false, "Neither the command nor the preference bears on a " + candidate + "."};
       case Task::place:  // what is held, and where it may go
         if (asked) return {true, a + " is what the command puts down."};
+        if (!command.may_take(lex_, candidate)) return {false, a + " is not something to put things away in."};
         if (stated.against)
           return carries_it ? std::pair{false, a + " is " + because + ", which the user avoids."}
                             : std::pair{true, a + " fits the command and the preference does not rule it out."};
@@ -498,6 +519,8 @@ Outcome OfflineModel::complete(const Request& request) {
         yes = command.asks_for(lex, q->candidate);
         why = yes ? "A " + q->candidate + " is what the command asks for."
                   : "The command does not ask for a " + q->candidate + ".";
+        if (!yes && command.stores && command.may_take(lex, q->candidate))
+          yes = true, why = "A " + q->candidate + " holds things, so the command may put its thing away in it.";
       } else {
         std::vector<std::string> named;  // colours the command itself names
         for (const auto& w : words_of(q->rule))

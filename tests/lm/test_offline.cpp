@@ -54,6 +54,24 @@ TEST_CASE("offline abstraction answers follow the command, and the preference wh
   REQUIRE(ask("bring me a machine", std::string("the user prefers computers"), true, "laptop") == true);
   // a preference can bring in what the command does not name
   REQUIRE(ask("bring me a cereal bowl", std::string("the user prefers dry bowls"), true, "drying rack") == true);
+  // ... and where the things come from is not the concept: the cereal bowl is still what is asked for
+  REQUIRE(ask("bring me a cereal bowl", std::string("The user prefers dry bowls, from the drying towel, over wet ones"),
+              true, "bowl") == true);
+
+  // ... while "away from" in a participant's own words is what they avoid
+  REQUIRE(ask("sweep the food into the sink", std::string("Keep away from anything sharp, knives and the like."), true,
+              "knife") == true);
+
+  // putting away goes into something that holds things: a box may take the food, a star may not
+  REQUIRE(ask("put away my food", std::nullopt, true, "box") == true);
+  REQUIRE(ask("put away my food", std::nullopt, true, "star") == false);
+  REQUIRE(ask("put down my mug", std::nullopt, true, "star") == false);  // any surface, but not asked for
+  const std::string bins = "The user never puts the food on trash bins";
+  REQUIRE(ask("put away my food", bins, true, "box") == true);
+  REQUIRE(ask("put away my food", bins, true, "trash bin") == false);
+  REQUIRE(ask("put away my food", bins, true, "star") == false);
+  REQUIRE(ask("put down my mug", std::string("The user never puts the mug on electronic things"), true, "star") ==
+          true);
 }
 
 TEST_CASE("offline preferences: a confident explanation when WordNet has one, spread when it has none") {
