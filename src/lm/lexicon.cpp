@@ -43,6 +43,7 @@ constexpr std::size_t kMinAncestors = 6;
 // a kind shared with the context picks a sense only when it is narrower than what half a tabletop shares
 // ("device", "container", "substance" have 6 ancestors; "vessel" and "tableware" 7, "dish" 11)
 constexpr std::size_t kFitAncestors = 7;
+constexpr std::uint32_t kNone = ~std::uint32_t(0);
 // how far down the GloVe frequency list neighbours and qualities are looked for
 constexpr std::size_t kVocabulary = 30000;
 
@@ -106,6 +107,7 @@ struct Lexicon::Cache {
   std::map<std::string, std::set<std::uint32_t>> kinds;  // a word's specific kinds, for picking senses
   std::vector<std::string> background;
   std::vector<std::uint32_t> inanimate, not_things, figures;
+  std::uint32_t attribute = kNone;  // WordNet's "attribute": shape, temperature, size are kinds of it
 };
 
 Lexicon::Lexicon(const WordNet& wordnet, const Embeddings& embeddings)
@@ -140,6 +142,9 @@ Lexicon::Lexicon(const WordNet& wordnet, const Embeddings& embeddings)
       if (wn_.synset(a).words.front() == "shape") cache_->figures.push_back(a);
   if (const auto& s = wn_.senses("written symbol", WordNet::Pos::noun); !s.empty())
     cache_->figures.push_back(s.front());
+  for (auto s : wn_.senses("attribute", WordNet::Pos::noun))  // the top kind: "an abstraction belonging to ..."
+    if (cache_->attribute == kNone || wn_.ancestors(s).size() < wn_.ancestors(cache_->attribute).size())
+      cache_->attribute = s;
 }
 
 Lexicon::~Lexicon() = default;
@@ -467,10 +472,20 @@ double Lexicon::bears(const Profile& profile, const std::string& idea) const {
         if (lemma.find(' ') == std::string::npos && lemma != w) look(lemma, 0.8);
       if (r == 0)
         for (const auto& x : words_of(definition(wn_.synset(adj[r]).gloss)))
-          if (!is_function_word(x) && x.size() >= 4 && is_noun(x) && !is_adjective(x)) look(x, 0.4);
+          if (!is_function_word(x) && x.size() >= 4 && is_noun(x) && !is_adjective(x) && !is_dimension(x)) look(x, 0.4);
     }
   }
   return best;
+}
+
+// A noun whose commonest sense is an attribute ("shape", "temperature", "size"): the dimension a quality
+// is a value of, not the quality. Round is "having a circular shape", but having a shape does not make a
+// thing round.
+bool Lexicon::is_dimension(const std::string& noun) const {
+  const auto& senses = wn_.senses(noun, WordNet::Pos::noun);
+  if (senses.empty() || cache_->attribute == kNone) return false;
+  const auto up = wn_.ancestors(senses.front());
+  return std::find(up.begin(), up.end(), cache_->attribute) != up.end();
 }
 
 bool Lexicon::is_quality(const std::string& word) const {

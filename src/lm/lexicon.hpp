@@ -93,6 +93,7 @@ class Lexicon {
   std::vector<std::uint32_t> readings(const std::string& lemma) const;
   bool is_figure(std::uint32_t sense) const;
   bool shape_word(const std::string& word) const;
+  bool is_dimension(const std::string& noun) const;
   bool reads_as_kind(const std::string& thing, const std::string& noun) const;
   void add_sense(Profile& p, std::uint32_t sense, double weight) const;
   std::set<std::uint32_t> specific_ancestors(std::uint32_t sense) const;
