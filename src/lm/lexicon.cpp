@@ -103,8 +103,9 @@ struct Lexicon::Cache {
   std::map<std::string, double> hub;
   std::map<std::string, Profile> types, textures;
   std::map<std::string, std::string> stems;
-  std::map<std::string, Profile> lent;                   // what an unknown word's GloVe neighbours share
-  std::map<std::string, std::set<std::uint32_t>> kinds;  // a word's specific kinds, for picking senses
+  std::map<std::string, Profile> lent;                         // what an unknown word's GloVe neighbours share
+  std::map<std::string, std::set<std::uint32_t>> kinds;        // a word's specific kinds, for picking senses
+  std::map<std::string, std::vector<std::uint32_t>> readings;  // what a name is read as
   std::vector<std::string> background;
   std::vector<std::uint32_t> inanimate, not_things, figures;
   std::uint32_t attribute = kNone;  // WordNet's "attribute": shape, temperature, size are kinds of it
@@ -221,7 +222,7 @@ bool Lexicon::kind_of(const std::string& candidate, const std::vector<std::strin
 // is the thing's first reading a kind of the noun? ("round" is not beef, nor "letter E" a vitamin)
 bool Lexicon::reads_as_kind(const std::string& thing, const std::string& noun) const {
   const auto& targets = wn_.senses(noun, WordNet::Pos::noun);
-  const auto senses = readings(thing);
+  const auto& senses = readings(thing);
   for (std::size_t r = 0; r < senses.size() && r < 1; ++r) {
     auto up = wn_.ancestors(senses[r]);
     up.push_back(senses[r]);
@@ -280,7 +281,12 @@ bool Lexicon::is_figure(std::uint32_t sense) const {
 // A thing on a table is a physical thing, or a toy shaped as a figure: a star beside a ring is a star shape,
 // not a celestial body, and "letter A" is the letter. It is read as a figure when its name says so ("letter"
 // and a single letter) or when WordNet ranks a figure sense before every physical one.
-std::vector<std::uint32_t> Lexicon::readings(const std::string& lemma) const {
+const std::vector<std::uint32_t>& Lexicon::readings(const std::string& lemma) const {
+  if (auto it = cache_->readings.find(lemma); it != cache_->readings.end()) return it->second;
+  return cache_->readings[lemma] = read(lemma);
+}
+
+std::vector<std::uint32_t> Lexicon::read(const std::string& lemma) const {
   const auto w = words_of(lemma);
   const bool letter_named = w.size() == 2 && w.back().size() == 1;
   const auto& all = wn_.senses(letter_named ? w.front() : lemma, WordNet::Pos::noun);
@@ -339,7 +345,7 @@ std::set<std::uint32_t> Lexicon::specific_ancestors(std::uint32_t sense) const {
 const std::set<std::uint32_t>& Lexicon::kinds_of(const std::string& word) const {
   if (auto it = cache_->kinds.find(word); it != cache_->kinds.end()) return it->second;
   std::set<std::uint32_t>& kinds = cache_->kinds[word];
-  const auto senses = readings(word);
+  const auto& senses = readings(word);
   for (std::size_t r = 0; r < senses.size() && r < 3; ++r)
     for (auto a : specific_ancestors(senses[r])) kinds.insert(a);
   return kinds;

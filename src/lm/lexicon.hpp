@@ -90,7 +90,8 @@ class Lexicon {
 
   double hubness(const std::string& word) const;
   std::vector<std::uint32_t> physical_senses(const std::string& lemma) const;
-  std::vector<std::uint32_t> readings(const std::string& lemma) const;
+  const std::vector<std::uint32_t>& readings(const std::string& lemma) const;
+  std::vector<std::uint32_t> read(const std::string& lemma) const;
   bool is_figure(std::uint32_t sense) const;
   bool shape_word(const std::string& word) const;
   bool is_dimension(const std::string& noun) const;
