@@ -108,7 +108,7 @@ struct Lexicon::Cache {
   std::map<std::string, std::vector<std::uint32_t>> readings;  // what a name is read as
   std::vector<std::string> background;
   std::vector<std::uint32_t> inanimate, not_things, figures;
-  std::uint32_t attribute = kNone;  // WordNet's "attribute": shape, temperature, size are kinds of it
+  std::uint32_t property = kNone;  // WordNet's "property": shape, temperature, size are kinds of it
 };
 
 Lexicon::Lexicon(const WordNet& wordnet, const Embeddings& embeddings)
@@ -132,7 +132,8 @@ Lexicon::Lexicon(const WordNet& wordnet, const Embeddings& embeddings)
         "different", "small",   "large",       "next",      "early",      "young",  "important", "few",
         "public",    "bad",     "same",        "able"})
     if (emb_.vector(w)) cache_->background.push_back(w);
-  // what a thing on a table can be: a physical entity, but not a living being, a place or a part of a body
+  // what a thing on a table can be: a physical entity, but not a living being, a place, a part of a body or
+  // a celestial body
   for (const char* w : {"physical entity"})
     for (auto s : wn_.senses(w, WordNet::Pos::noun)) cache_->inanimate.push_back(s);
   for (const char* w : {"organism", "causal agent", "location", "body part", "geological formation", "celestial body"})
@@ -143,9 +144,11 @@ Lexicon::Lexicon(const WordNet& wordnet, const Embeddings& embeddings)
       if (wn_.synset(a).words.front() == "shape") cache_->figures.push_back(a);
   if (const auto& s = wn_.senses("written symbol", WordNet::Pos::noun); !s.empty())
     cache_->figures.push_back(s.front());
-  for (auto s : wn_.senses("attribute", WordNet::Pos::noun))  // the top kind: "an abstraction belonging to ..."
-    if (cache_->attribute == kNone || wn_.ancestors(s).size() < wn_.ancestors(cache_->attribute).size())
-      cache_->attribute = s;
+  // "a basic or essential attribute shared by all members of a class": the sense of "property" that is an attribute
+  for (auto s : wn_.senses("property", WordNet::Pos::noun))
+    for (auto a : wn_.ancestors(s))
+      if (cache_->property == kNone && wn_.synset(a).words.front() == "attribute" && wn_.ancestors(a).size() <= 2)
+        cache_->property = s;
 }
 
 Lexicon::~Lexicon() = default;
@@ -206,11 +209,12 @@ double Lexicon::related(const std::string& a, const std::string& b) const {
 
 bool Lexicon::kind_of(const std::string& candidate, const std::vector<std::string>& nouns) const {
   const std::string head = head_noun(candidate);
+  // the name as WordNet reads it, else its head noun ("drying rack" is a rack)
+  const std::string& read_as = readings(candidate).empty() ? head : candidate;
   for (const auto& n : nouns) {
     if (candidate == n || head == n) return true;
-    if (reads_as_kind(candidate, n) || reads_as_kind(head, n)) return true;
-    const auto& senses = wn_.senses(candidate, WordNet::Pos::noun).empty() ? wn_.senses(head, WordNet::Pos::noun)
-                                                                           : wn_.senses(candidate, WordNet::Pos::noun);
+    if (reads_as_kind(read_as, n)) return true;
+    const auto& senses = readings(read_as);
     for (std::size_t i = 0; i < senses.size() && i < 2; ++i) {
       const auto genus = genus_of(wn_.synset(senses[i]).gloss);
       if (std::find(genus.begin(), genus.end(), n) != genus.end()) return true;
@@ -223,13 +227,11 @@ bool Lexicon::kind_of(const std::string& candidate, const std::vector<std::strin
 bool Lexicon::reads_as_kind(const std::string& thing, const std::string& noun) const {
   const auto& targets = wn_.senses(noun, WordNet::Pos::noun);
   const auto& senses = readings(thing);
-  for (std::size_t r = 0; r < senses.size() && r < 1; ++r) {
-    auto up = wn_.ancestors(senses[r]);
-    up.push_back(senses[r]);
-    for (auto a : up)
-      if (std::find(targets.begin(), targets.end(), a) != targets.end()) return true;
-  }
-  return false;
+  if (senses.empty()) return false;
+  auto up = wn_.ancestors(senses.front());
+  up.push_back(senses.front());
+  return std::any_of(up.begin(), up.end(),
+                     [&](std::uint32_t a) { return std::find(targets.begin(), targets.end(), a) != targets.end(); });
 }
 
 bool Lexicon::serves(const std::string& candidate, const std::vector<std::string>& nouns) const {
@@ -279,8 +281,9 @@ bool Lexicon::is_figure(std::uint32_t sense) const {
 }
 
 // A thing on a table is a physical thing, or a toy shaped as a figure: a star beside a ring is a star shape,
-// not a celestial body, and "letter A" is the letter. It is read as a figure when its name says so ("letter"
-// and a single letter) or when WordNet ranks a figure sense before every physical one.
+// not a celestial body, and "letter A" is the letter. It is read as a figure when its name says so (a noun
+// and a single letter, which WordNet does not know as a whole) or when WordNet ranks a figure sense the name
+// is first for before every physical one.
 const std::vector<std::uint32_t>& Lexicon::readings(const std::string& lemma) const {
   if (auto it = cache_->readings.find(lemma); it != cache_->readings.end()) return it->second;
   return cache_->readings[lemma] = read(lemma);
@@ -288,11 +291,14 @@ const std::vector<std::uint32_t>& Lexicon::readings(const std::string& lemma) co
 
 std::vector<std::uint32_t> Lexicon::read(const std::string& lemma) const {
   const auto w = words_of(lemma);
-  const bool letter_named = w.size() == 2 && w.back().size() == 1;
-  const auto& all = wn_.senses(letter_named ? w.front() : lemma, WordNet::Pos::noun);
-  std::vector<std::uint32_t> physical = physical_senses(letter_named ? w.front() : lemma), figures;
+  const bool letter_named = w.size() == 2 && w.back().size() == 1 && wn_.senses(lemma, WordNet::Pos::noun).empty();
+  const std::string name = letter_named ? w.front() : normal_lemma(lemma);
+  const auto& all = wn_.senses(name, WordNet::Pos::noun);
+  std::vector<std::uint32_t> physical = physical_senses(name), figures;
+  // a figure the name is the first word for: a saucer is "disk, disc, saucer: something with a round shape",
+  // a disc first, so it stays a dish
   for (auto s : all)
-    if (is_figure(s)) figures.push_back(s);
+    if (is_figure(s) && wn_.synset(s).words.front() == name) figures.push_back(s);
   if (figures.empty() && shape_word(lemma)) return {};
   if (figures.empty()) return physical;
   const auto rank = [&](std::uint32_t s) { return std::find(all.begin(), all.end(), s) - all.begin(); };
@@ -340,7 +346,7 @@ std::set<std::uint32_t> Lexicon::specific_ancestors(std::uint32_t sense) const {
   return out;
 }
 
-// the specific kinds of a word's first three physical senses, once per word: every candidate asked about
+// the specific kinds of a word's first three readings, once per word: every candidate asked about
 // under one preference reads the same context
 const std::set<std::uint32_t>& Lexicon::kinds_of(const std::string& word) const {
   if (auto it = cache_->kinds.find(word); it != cache_->kinds.end()) return it->second;
@@ -359,13 +365,14 @@ const Lexicon::Profile& Lexicon::type_profile(const std::string& type, const std
   for (const auto& w : words) p[stem(w)] = 1.0;  // "drying rack" is about drying
   if (shape_word(type) && readings(type).empty()) {
     for (const auto& x : words_of(definition(wn_.synset(wn_.senses(type, WordNet::Pos::adjective).front()).gloss)))
-      if (!is_function_word(x) && x.size() >= 3 && (is_noun(x) || is_adjective(x))) p[stem(x)] = kGloss;
+      if (!is_function_word(x) && x.size() >= 3 && (is_noun(x) || is_adjective(x)))
+        p[stem(x)] = std::max(p[stem(x)], kGloss);
     return cache_->types[key] = p;
   }
   std::vector<std::uint32_t> senses = readings(type);
   const std::string head = head_noun(type);
   if (senses.empty()) senses = readings(head);
-  if (senses.empty()) senses = wn_.senses(type, WordNet::Pos::noun);  // a shape ("hexagon") is a figure
+  if (senses.empty()) senses = wn_.senses(type, WordNet::Pos::noun);  // neither a thing nor a figure: any sense
   if (senses.empty()) senses = wn_.senses(head, WordNet::Pos::noun);
   // the senses that share a specific kind with the context's things come first, in WordNet's order (a
   // "plate" beside a bowl is a dish, tableware like it, before it is baseball's home plate)
@@ -484,14 +491,14 @@ double Lexicon::bears(const Profile& profile, const std::string& idea) const {
   return best;
 }
 
-// A noun whose commonest sense is an attribute ("shape", "temperature", "size"): the dimension a quality
-// is a value of, not the quality. Round is "having a circular shape", but having a shape does not make a
-// thing round.
+// A noun whose commonest sense is a property ("shape", "temperature", "size"): the dimension a quality is a
+// value of, not the quality. Round is "having a circular shape", but having a shape does not make a thing
+// round; a triangle or moisture is not a property, so triangular and dry keep them.
 bool Lexicon::is_dimension(const std::string& noun) const {
   const auto& senses = wn_.senses(noun, WordNet::Pos::noun);
-  if (senses.empty() || cache_->attribute == kNone) return false;
+  if (senses.empty() || cache_->property == kNone) return false;
   const auto up = wn_.ancestors(senses.front());
-  return std::find(up.begin(), up.end(), cache_->attribute) != up.end();
+  return std::find(up.begin(), up.end(), cache_->property) != up.end();
 }
 
 bool Lexicon::is_quality(const std::string& word) const {

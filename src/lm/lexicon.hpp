@@ -46,20 +46,21 @@ class Lexicon {
   /// GloVe cosine minus how similar each word is to everything (colours and common words are "hubs").
   double related(const std::string& a, const std::string& b) const;
 
-  /// Is the candidate (or its head noun) one of the nouns, a kind of one, or one by the genus of its two
-  /// commonest senses' definitions ("tomato: mildly acid red or yellow pulpy fruit", but not "stove: a
-  /// kitchen appliance used for cooking food")?
+  /// Is the candidate (or its head noun) one of the nouns, a kind of one by its first reading (a round is
+  /// not beef), or one by the genus of its two first readings' definitions ("tomato: mildly acid red or
+  /// yellow pulpy fruit", but not "stove: a kitchen appliance used for cooking food")?
   bool kind_of(const std::string& candidate, const std::vector<std::string>& nouns) const;
   /// Does the definition of one of the candidate's two commonest senses mention one of the nouns ("bowl:
   /// ... used chiefly for holding food"): what a purpose ("something to put food in") asks for.
   bool serves(const std::string& candidate, const std::vector<std::string>& nouns) const;
 
-  /// The concepts an object type carries: its name's words, the lemmas of its physical senses and their
-  /// specific hypernyms, and the content words of their definitions, weighted by sense rank. A name
-  /// WordNet does not know borrows what most of its five nearest GloVe neighbours that it knows share.
-  /// `context` (the command and the scene's other things) orders the senses: those sharing a specific
-  /// hypernym with the context's things come first (a "plate" beside a bowl is a dish before it is
-  /// baseball's home plate), then WordNet's order.
+  /// The concepts an object type carries: its name's words, the lemmas of its readings (a physical thing,
+  /// or a figure for a toy: readings()) and their specific hypernyms, and the content words of their
+  /// definitions, weighted by sense rank. A name WordNet does not know borrows what most of its five
+  /// nearest GloVe neighbours that it knows share. `context` (the command and the scene's other things)
+  /// orders a physical thing's senses: those sharing a kind narrower than "device" or "container" with the
+  /// context's things come first (a "plate" beside a bowl is a dish before it is baseball's home plate),
+  /// then WordNet's order.
   const Profile& type_profile(const std::string& type, const std::string& context = "") const;
   /// The same for a texture: its adjective senses' lemmas (green: unripe), a material's definition (glass:
   /// brittle, transparent); colours carry only their name.

@@ -68,9 +68,10 @@ struct Command {
   std::vector<std::string> words, nouns, purpose;
   Command(const Lexicon& lex, const std::string& text) : task(task_of(text)), words(lex.content(text)) {
     const auto all = words_of(text);
-    stores =
-        task == Task::place && !all.empty() &&
-        (all.front() == "store" || all.front() == "stow" || std::find(all.begin(), all.end(), "away") != all.end());
+    const auto away = std::find(all.begin(), all.end(), "away");  // "away from the laptop" is where, not how
+    stores = task == Task::place && !all.empty() &&
+             (all.front() == "store" || all.front() == "stow" ||
+              (away != all.end() && (away + 1 == all.end() || *(away + 1) != "from")));
     bool in_purpose = false;
     for (std::size_t i = 1; i < all.size(); ++i) {
       if ((all[i] == "something" || all[i] == "anything") && i + 1 < all.size() && all[i + 1] == "to")
@@ -350,8 +351,8 @@ class Reasoner {
                  std::none_of(command.nouns.begin(), command.nouns.end(),
                               [&](const std::string& n) { return lex_.kind_of(n, {c}); });
       if (double b = lex_.bears(p, c); b > carries) carries = b, because = c;
-      // GloVe association is a soft signal for a quality: a thing closely related to it counts as carrying it
-      // (what kind a thing is, WordNet says)
+      // GloVe association is a soft signal for an adjective: a thing closely related to it counts as carrying
+      // it (what kind a thing is, WordNet says)
       if (carries < kBears && lex_.is_adjective(c) && lex_.related(c, head_noun(candidate)) > 2 * kRelated)
         carries = kBears, because = c;
     }
@@ -371,11 +372,13 @@ class Reasoner {
         return {false, "Neither the command nor the preference bears on a " + candidate + "."};
       case Task::place:  // what is held, and where it may go
         if (asked) return {true, a + " is what the command puts down."};
+        // what the user names as where things go may take them, whatever the command's verb
+        if (!stated.against && carries_it && !is_foil)
+          return {true, a + " is " + because + ", where the user puts things."};
         if (!command.may_take(lex_, candidate)) return {false, a + " is not something to put things away in."};
         if (stated.against)
           return carries_it ? std::pair{false, a + " is " + because + ", which the user avoids."}
                             : std::pair{true, a + " fits the command and the preference does not rule it out."};
-        if (carries_it && !is_foil) return {true, a + " is " + because + ", where the user puts things."};
         return {false, "The preference does not point to a " + candidate + "."};
       case Task::pick:
         if (stated.against)
@@ -447,7 +450,8 @@ class Reasoner {
     double p = 0.5 + std::max(0.0, about) + (quality ? 0.25 : 0.0);
     if (own_name || lex_.is_colour(h.idea) || lex_.is_shaped_toy(h.example.type)) p *= 0.5;
     if (command.task == Task::place) {
-      // the surface the user avoids is the one least like what the command puts down
+      // the surface the user avoids, or seeks, is the one least like what the command puts down (a mug is
+      // not put on a cup)
       double like = 0.0;
       for (const auto& w : command.nouns) like = std::max(like, lex_.related(h.example.head(), w));
       p *= 1.0 - std::clamp(like, 0.0, 0.9);

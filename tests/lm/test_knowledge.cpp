@@ -217,7 +217,9 @@ TEST_CASE("a thing on a table is a physical thing or a toy shaped as a figure, r
   // having a shape does not make a thing round ("round: having a circular shape"; shape is a dimension)
   REQUIRE(lex.bears(lex.type_profile("square"), "round") < 0.3);
   REQUIRE(lex.bears(lex.type_profile("bowl"), "round") >= 0.9);
-  // physical things stay physical: a bowl is a vessel, not a concave shape
+  // physical things stay physical: a saucer is a dish (its round-shape sense is a disc's first), a bowl a
+  // vessel, not a concave shape
+  REQUIRE_FALSE(lex.is_shaped_toy("saucer"));
   REQUIRE_FALSE(lex.is_shaped_toy("bowl"));
   REQUIRE(lex.bears(lex.type_profile("bowl"), "vessel") >= 0.9);
 }

@@ -72,6 +72,10 @@ TEST_CASE("offline abstraction answers follow the command, and the preference wh
   REQUIRE(ask("put away my food", bins, true, "star") == false);
   REQUIRE(ask("put down my mug", std::string("The user never puts the mug on electronic things"), true, "star") ==
           true);
+  // ... what the user names as where things go may take them, put away or not; "away from" is only where
+  REQUIRE(ask("put away my food", std::string("The user puts the food only on plates"), true, "plate") == true);
+  REQUIRE(ask("put the mug away from the laptop", std::string("The user never puts the mug on electronic things"), true,
+              "star") == true);
 }
 
 TEST_CASE("offline preferences: a confident explanation when WordNet has one, spread when it has none") {
