@@ -267,10 +267,12 @@ bool Lexicon::shape_word(const std::string& word) const {
   return std::find(g.begin(), g.end(), "shape") != g.end();
 }
 
+// named by a shape adjective and read as nothing else: its profile is the adjective's definition
+bool Lexicon::shape_named(const std::string& type) const { return shape_word(type) && readings(type).empty(); }
+
 bool Lexicon::is_shaped_toy(const std::string& type) const {
-  if (shape_word(type) && readings(type).empty()) return true;
-  auto senses = readings(type);
-  if (senses.empty()) senses = readings(head_noun(type));
+  if (shape_named(type)) return true;
+  const auto& senses = readings(type).empty() ? readings(head_noun(type)) : readings(type);
   return !senses.empty() && is_figure(senses.front());
 }
 
@@ -363,7 +365,7 @@ const Lexicon::Profile& Lexicon::type_profile(const std::string& type, const std
   Profile p;
   const auto words = words_of(type);
   for (const auto& w : words) p[stem(w)] = 1.0;  // "drying rack" is about drying
-  if (shape_word(type) && readings(type).empty()) {
+  if (shape_named(type)) {
     for (const auto& x : words_of(definition(wn_.synset(wn_.senses(type, WordNet::Pos::adjective).front()).gloss)))
       if (!is_function_word(x) && x.size() >= 3 && (is_noun(x) || is_adjective(x)))
         p[stem(x)] = std::max(p[stem(x)], kGloss);

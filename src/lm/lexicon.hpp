@@ -95,6 +95,7 @@ class Lexicon {
   std::vector<std::uint32_t> read(const std::string& lemma) const;
   bool is_figure(std::uint32_t sense) const;
   bool shape_word(const std::string& word) const;
+  bool shape_named(const std::string& type) const;
   bool is_dimension(const std::string& noun) const;
   bool reads_as_kind(const std::string& thing, const std::string& noun) const;
   void add_sense(Profile& p, std::uint32_t sense, double weight) const;
