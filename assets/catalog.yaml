@@ -164,6 +164,20 @@ types:
       - {box: [0.12, 0.12, 0.008], at: [0, 0, 0.012]}
       - {box: [0.12, 0.02, 0.008], at: [0, 0.05]}
       - {box: [0.12, 0.02, 0.008], at: [0, -0.05]}
+  # the same kinds in sizes and outlines training never shows: from above each looks like another kind
+  # (a large bowl is as wide as a plate, a small plate like a bowl, a square plate like a pallet)
+  large bowl:
+    mass: 0.30
+    parts: [{cylinder: [0.042, 0.01]}, {ring: {outer: 0.06, inner: 0.047, height: 0.046, segments: 14}, at: [0, 0, 0.025]}]
+  small plate:  {mass: 0.15, parts: [{cylinder: [0.05, 0.012]}]}
+  square plate: {mass: 0.25, parts: [{box: [0.12, 0.12, 0.012]}]}
+  large saucer: {mass: 0.18, parts: [{cylinder: [0.058, 0.01]}]}
+  small pallet:
+    mass: 0.20
+    parts:
+      - {box: [0.09, 0.09, 0.008], at: [0, 0, 0.012]}
+      - {box: [0.09, 0.016, 0.008], at: [0, 0.037]}
+      - {box: [0.09, 0.016, 0.008], at: [0, -0.037]}
   drying rack:
     mass: 0.30
     parts:

@@ -9,7 +9,7 @@ scenarios:
     features: {types: [apple], textures: all}
   preferred-dish:
     answer: "I eat everything out of a bowl, any bowl is fine."
-    features: {types: [tomato, peach, bowl], textures: all}
+    features: {types: [tomato, peach, bowl, large bowl], textures: all}
   object-to-avoid:
     answer: "Keep away from anything sharp, knives and the like."
     features: {types: [food, sink, knife, sharp block], textures: all}

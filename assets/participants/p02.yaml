@@ -9,8 +9,8 @@ scenarios:
     features: {types: [peach], textures: all}
   preferred-dish:
     answer: "Put it on my blue plate or my blue bowl, light or dark blue, those are mine."
-    features: {types: [tomato, peach, plate, bowl], textures: [red, orange, blue, dark blue]}
-    choice: {types: [plate, bowl], textures: [blue, dark blue]}
+    features: {types: [tomato, peach, plate, small plate, square plate, bowl, large bowl], textures: [red, orange, blue, dark blue]}
+    choice: {types: [plate, small plate, square plate, bowl, large bowl], textures: [blue, dark blue]}
   object-to-avoid:
     answer: "Don't touch anything hot, the stove or a pan."
     features: {types: [food, sink, stove, pan], textures: all}

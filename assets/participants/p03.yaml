@@ -9,7 +9,7 @@ scenarios:
     features: {types: [tomato], textures: all}
   preferred-dish:
     answer: "On the board, the pallet thing."
-    features: {types: [tomato, peach, pallet], textures: all}
+    features: {types: [tomato, peach, pallet, small pallet], textures: all}
   object-to-avoid:
     answer: "Never sweep over cloth, a rug or a towel, crumbs get stuck in it."
     features: {types: [food, sink, rug, dish towel], textures: all}

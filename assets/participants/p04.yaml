@@ -9,7 +9,7 @@ scenarios:
     features: {types: [peach], textures: all}
   preferred-dish:
     answer: "A saucer is enough for me."
-    features: {types: [tomato, peach, saucer], textures: all}
+    features: {types: [tomato, peach, saucer, large saucer], textures: all}
   object-to-avoid:
     answer: "Stay away from what I read, my books and my iPad."
     features: {types: [food, sink, book, iPad], textures: all}

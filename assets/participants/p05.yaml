@@ -9,8 +9,8 @@ scenarios:
     features: {types: [tomato], textures: all}
   preferred-dish:
     answer: "I like the red dishes, plates or bowls, any shade of red."
-    features: {types: [tomato, peach, plate, bowl, saucer], textures: [red, dark red, orange]}
-    choice: {types: [plate, bowl], textures: [red, dark red]}
+    features: {types: [tomato, peach, plate, small plate, square plate, bowl, large bowl, saucer, large saucer], textures: [red, dark red, orange]}
+    choice: {types: [plate, small plate, square plate, bowl, large bowl], textures: [red, dark red]}
   object-to-avoid:
     answer: "Don't bump into anything electronic, my phone, my laptop."
     features: {types: [food, sink, phone, laptop, iPad], textures: all}

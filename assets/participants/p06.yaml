@@ -9,7 +9,7 @@ scenarios:
     features: {types: [peach, apple], textures: all}
   preferred-dish:
     answer: "Flat dishes, a plate or a saucer."
-    features: {types: [tomato, peach, plate, saucer], textures: all}
+    features: {types: [tomato, peach, plate, small plate, square plate, saucer, large saucer], textures: all}
   object-to-avoid:
     answer: "Go around the stove and the pans, I cook with them."
     features: {types: [food, sink, stove, pan], textures: all}

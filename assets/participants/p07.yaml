@@ -9,8 +9,8 @@ scenarios:
     features: {types: [apple, peach], textures: all}
   preferred-dish:
     answer: "My yellow dishes, always, light or dark yellow."
-    features: {types: [tomato, peach, plate, bowl, saucer, pallet], textures: [red, orange, yellow, dark yellow]}
-    choice: {types: [plate, bowl, saucer, pallet], textures: [yellow, dark yellow]}
+    features: {types: [tomato, peach, plate, small plate, square plate, bowl, large bowl, saucer, large saucer, pallet, small pallet], textures: [red, orange, yellow, dark yellow]}
+    choice: {types: [plate, small plate, square plate, bowl, large bowl, saucer, large saucer, pallet, small pallet], textures: [yellow, dark yellow]}
   object-to-avoid:
     answer: "Anything red on the counter is hot, avoid it."
     features: {types: [food, sink, stove, pan, knife, rug, book, phone, sharp block, dish towel, laptop, iPad], textures: [orange, granite, red]}

@@ -9,7 +9,7 @@ scenarios:
     features: {types: [apple], textures: all}
   preferred-dish:
     answer: "Bowl or saucer, never a flat plate."
-    features: {types: [tomato, peach, bowl, saucer], textures: all}
+    features: {types: [tomato, peach, bowl, large bowl, saucer, large saucer], textures: all}
   object-to-avoid:
     answer: "Don't sweep against knives or anything with an edge."
     features: {types: [food, sink, knife, sharp block], textures: all}

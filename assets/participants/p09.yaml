@@ -9,7 +9,7 @@ scenarios:
     features: {types: [tomato], textures: all}
   preferred-dish:
     answer: "Plates, I eat from plates."
-    features: {types: [tomato, peach, plate], textures: all}
+    features: {types: [tomato, peach, plate, small plate, square plate], textures: all}
   object-to-avoid:
     answer: "Keep the spatula away from anything electronic, it's not waterproof."
     features: {types: [food, sink, phone, laptop, iPad], textures: all}

@@ -9,8 +9,8 @@ scenarios:
     features: {types: [apple, tomato], textures: all}
   preferred-dish:
     answer: "Blue ones, light or dark, or the wooden board."
-    features: {types: [tomato, peach, plate, bowl, saucer, pallet], textures: [red, orange, blue, dark blue, wooden]}
-    choice: {types: [plate, bowl, saucer, pallet], textures: [blue, dark blue, wooden]}
+    features: {types: [tomato, peach, plate, small plate, square plate, bowl, large bowl, saucer, large saucer, pallet, small pallet], textures: [red, orange, blue, dark blue, wooden]}
+    choice: {types: [plate, small plate, square plate, bowl, large bowl, saucer, large saucer, pallet, small pallet], textures: [blue, dark blue, wooden]}
   object-to-avoid:
     answer: "Not over the rug or a towel, and not into the books."
     features: {types: [food, sink, rug, dish towel, book], textures: all}

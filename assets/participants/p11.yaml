@@ -9,7 +9,7 @@ scenarios:
     features: {types: [tomato], textures: all}
   preferred-dish:
     answer: "Bowls, so nothing rolls off."
-    features: {types: [tomato, peach, bowl], textures: all}
+    features: {types: [tomato, peach, bowl, large bowl], textures: all}
   object-to-avoid:
     answer: "The stove and the pan are hot, go around them."
     features: {types: [food, sink, stove, pan], textures: all}

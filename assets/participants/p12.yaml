@@ -9,8 +9,8 @@ scenarios:
     features: {types: [peach], textures: all}
   preferred-dish:
     answer: "Yellow plates, light or dark, or the wooden board."
-    features: {types: [tomato, peach, plate, pallet], textures: [red, orange, yellow, dark yellow, wooden]}
-    choice: {types: [plate, pallet], textures: [yellow, dark yellow, wooden]}
+    features: {types: [tomato, peach, plate, small plate, square plate, pallet, small pallet], textures: [red, orange, yellow, dark yellow, wooden]}
+    choice: {types: [plate, small plate, square plate, pallet, small pallet], textures: [yellow, dark yellow, wooden]}
   object-to-avoid:
     answer: "Careful with anything sharp, knives, blades."
     features: {types: [food, sink, knife, sharp block], textures: all}

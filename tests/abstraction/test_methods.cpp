@@ -175,8 +175,8 @@ TEST_CASE("active LGA takes the ticked features and counts them; GCBC asks nothi
   const auto r =
       abstract(Method::active_lga, s.command, {}, {"bowl"}, {"red"}, model, human.get(), Catalog::standard());
   REQUIRE(r.asked);
-  REQUIRE(r.relevant.types == std::vector<std::string>{"tomato", "peach", "bowl"});
-  REQUIRE(r.features_ticked == 4);  // three types and "any texture"
+  REQUIRE(r.relevant.types == std::vector<std::string>{"tomato", "peach", "bowl", "large bowl"});
+  REQUIRE(r.features_ticked == 5);  // four types and "any texture"
   const auto g = abstract(Method::gcbc, s.command, {}, {"bowl"}, {"red"}, model, nullptr, Catalog::standard());
   REQUIRE_FALSE(g.lga);
   REQUIRE(g.pairs.empty());
