@@ -55,8 +55,7 @@ std::string join(const std::vector<std::string>& words) {
 struct Thing {
   std::string texture, type, place;
   int scene = 0;
-  std::string on;      // the type of what it lies on, when another thing has the same place
-  bool moved = false;  // its kind lies elsewhere in the other scene: what the user went to, wherever it lay
+  std::string on;  // the type of what it lies on, when another thing has the same place
   std::string head() const { return head_noun(type); }
   bool same_kind(const Thing& o) const { return texture == o.texture && type == o.type; }
 };
@@ -142,15 +141,6 @@ class Reasoner {
       for (const auto& t : *side) scene += " " + t.type;
     lie_on(command, a);
     lie_on(command, b);
-    // one type that both scenes show in different places is where the user went; two such types say nothing
-    std::set<std::string> moved;
-    for (auto* side : {&a, &b})
-      for (auto& t : *side)
-        for (const auto& o : side == &a ? b : a)
-          if (o.type == t.type && o.place != t.place) t.moved = true, moved.insert(t.type);
-    if (moved.size() != 1)
-      for (auto* side : {&a, &b})
-        for (auto& t : *side) t.moved = false;
     std::vector<Thing> pool = a;
     pool.insert(pool.end(), b.begin(), b.end());
 
@@ -218,14 +208,14 @@ class Reasoner {
     auto with_place = [&](const Thing& t) {
       Lexicon::Profile p = profile(t, scene);
       if (!t.on.empty())
-        for (const auto& [c, w] : profile(Thing{"", t.on, "", 0, "", false}, scene)) p[c] = std::max(p[c], 0.7 * w);
+        for (const auto& [c, w] : profile(Thing{"", t.on, "", 0, ""}, scene)) p[c] = std::max(p[c], 0.7 * w);
       return p;
     };
     const auto px = with_place(x), py = with_place(y);
     auto add = [&](const std::string& idea, double separation) {
       // what the command already says is not what the user adds to it
       if (separation < kSeparates || is_function_word(idea) || idea.size() < 3 || contains(command.words, idea)) return;
-      Hypothesis h{idea, avoids(command.task, idea, x, y), x, y, 0.0};
+      Hypothesis h{idea, avoids(command.task, idea), x, y, 0.0};
       h.evidence = separation * plausibility(command, h);
       if (h.evidence > 0) found.push_back(h);
     };
@@ -443,13 +433,9 @@ class Reasoner {
 
   // which side of a contrast the preference is about: picking seeks what carries the concept, a path keeps
   // away from it, and a place avoids the odd one out (the command allows every surface) unless the concept
-  // is what things are put on: a kind of surface is sought, and so is a thing both scenes show, moved, beside
-  // one that only one scene shows (the user put the thing on it wherever it lay)
-  bool avoids(Task task, const std::string& idea, const Thing& x, const Thing& y) const {
-    if (task == Task::place) {
-      if (x.moved != y.moved) return y.moved;
-      return !lex_.kind_of(idea, {"surface"});
-    }
+  // is what things are put on: a kind of surface is sought
+  bool avoids(Task task, const std::string& idea) const {
+    if (task == Task::place) return !lex_.kind_of(idea, {"surface"});
     return task != Task::pick;
   }
 

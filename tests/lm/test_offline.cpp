@@ -139,22 +139,6 @@ TEST_CASE("offline preferences: the concept that separates the scenes, on the si
   REQUIRE(ask("put down the pan", stable, true, "pallet") == true);
   REQUIRE(ask("put down the pan", stable, true, "mug") == false);
   REQUIRE(ask("put down the pan", stable, true, "star") == false);
-  // ... and so is the one type both scenes show, moved: the user put the food on the bowl wherever it lay
-  const std::string bowl =
-      top({"put away my food",
-           {"red peach (middle left)"},
-           {"blue pallet (near right)", "dark green ring (middle centre)", "red bowl (near centre)"},
-           {"cyan ring (middle centre)", "red bowl (far right)", "yellow plate (far centre)"}});
-  REQUIRE_THAT(bowl, Catch::Matchers::StartsWith("The user puts the food only on "));
-  REQUIRE(ask("put away my food", bowl, true, "bowl") == true);
-  REQUIRE(ask("put away my food", bowl, true, "pallet") == false);
-  // two types that both move say nothing about which one the user went to: the odd one out is avoided
-  const std::string bins =
-      top({"put away my food",
-           {"green tomato (middle left)"},
-           {"blue container (far centre)", "gray recycling bin (far right)", "purple star (middle centre)"},
-           {"blue container (near right)", "gray recycling bin (near centre)", "pink ring (middle centre)"}});
-  REQUIRE_THAT(bins, Catch::Matchers::StartsWith("The user never puts the food on "));
 }
 
 TEST_CASE("offline answers come from reading the prompt, so a reworded prompt gets the same answers") {
