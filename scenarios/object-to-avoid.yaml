@@ -4,25 +4,32 @@
 # What a participant avoids is their `choice` in the pool (or, without one, their ticked features).
 # Test: the test pool, things training never showed that the participant's words cover (a sharp block for
 # one who avoids sharp things, a pan for one who avoids hot things, a laptop for one who protects
-# electronics), each in a colour training gave a different thing.
+# electronics). With swap_textures each test thing wears a colour training gave the other side: what they
+# avoid, a colour training gave only harmless things, and a harmless thing the colour of what they avoided in
+# training (a metal pan for one who avoided the metal knife), so a colour read in training misleads. A spoon is as
+# long, thin and metal as training's knives, and blunt: an outline read in training misleads too.
 name: object-to-avoid
 family: sweep
 personal: true
 command: sweep the food into the sink
 preference: the object the participant does not want swept against (their own words in assets/participants/)
-shift: "things training never showed that the participant's words cover (a sharp block, a pan, a laptop, a towel, an iPad), in colours training gave other things"
+shift: "things training never showed that the participant's words cover (a sharp block, a pan, a laptop, a towel, an iPad; a blunt spoon), what they avoid in colours training gave harmless things and the harmless in the colour of what they avoided"
 pool:                # training's things on the way; each participant's words pick what they avoid
   - {types: [knife], textures: [metal]}
   - {types: [stove], textures: [red]}
   - {types: [rug], textures: [carpet]}
   - {types: [phone], textures: [gray]}
   - {types: [book], textures: [blue]}
-test_pool:           # new things of the same kinds, each in another kind's training colour
-  - {types: [sharp block], textures: [blue]}
-  - {types: [pan], textures: [blue]}          # not red: that was the stove's, the same kind's colour
-  - {types: [dish towel], textures: [red]}
-  - {types: [laptop], textures: [metal]}
-  - {types: [iPad], textures: [carpet]}
+# the test's: new things of the same kinds, in the training kinds' colours (each in its own kind's too,
+# since it is harmless to some participants); swap_textures picks the misleading ones per participant
+test_pool:
+  - {types: [sharp block], textures: [blue, red, gray, metal]}
+  - {types: [pan],         textures: [blue, gray, metal, red]}
+  - {types: [dish towel],  textures: [red, blue, gray, carpet]}
+  - {types: [laptop],      textures: [metal, gray, blue, red]}
+  - {types: [iPad],        textures: [gray, blue, red, metal]}
+  - {types: [spoon],       textures: [metal, gray, blue, red]}    # harmless to all but p07: a blunt knife shape
+swap_textures: true
 language_relevant:   # the command alone: the food and the sink
   types: [food, sink]
   textures: all

@@ -10,8 +10,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace plga::test {
 
@@ -33,13 +36,29 @@ inline int closed_port() {
   return ntohs(addr.sin_port);
 }
 
-/// A fresh directory under the system temp dir, unique per process and call.
+/// A fresh directory under the system temp dir, unique per process and call. The test process removes its
+/// directories when it exits (a forked child leaves them to its parent); PLGA_KEEP_TEST_DIRS=1 keeps them to
+/// look at after a failure.
 inline std::filesystem::path temp_dir(const std::string& name) {
+  struct Made {
+    std::mutex lock;
+    std::vector<std::pair<pid_t, std::filesystem::path>> dirs;
+    ~Made() {
+      const char* keep = std::getenv("PLGA_KEEP_TEST_DIRS");
+      if (keep && std::string(keep) == "1") return;
+      std::error_code ignored;
+      for (const auto& [pid, dir] : dirs)
+        if (pid == ::getpid()) std::filesystem::remove_all(dir, ignored);
+    }
+  };
+  static Made made;
   static std::atomic<int> counter{0};
   auto dir = std::filesystem::temp_directory_path() /
              ("plga-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + "-" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
+  const std::lock_guard<std::mutex> hold(made.lock);
+  made.dirs.emplace_back(::getpid(), dir);
   return dir;
 }
 

@@ -13,5 +13,5 @@ scenarios:
     choice: {types: [plate, small plate, square plate, bowl, large bowl, saucer, large saucer, pallet, small pallet], textures: [yellow, dark yellow]}
   object-to-avoid:
     answer: "Anything red on the counter is hot, avoid it."
-    features: {types: [food, sink, stove, pan, knife, rug, book, phone, sharp block, dish towel, laptop, iPad], textures: [orange, granite, red]}
-    choice: {types: [knife, stove, rug, book, phone, sharp block, pan, dish towel, laptop, iPad], textures: [red]}
+    features: {types: [food, sink, stove, pan, knife, rug, book, phone, sharp block, dish towel, laptop, iPad, spoon], textures: [orange, granite, red]}
+    choice: {types: [knife, stove, rug, book, phone, sharp block, pan, dish towel, laptop, iPad, spoon], textures: [red]}

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <functional>
 #include <numbers>
+#include <set>
 #include <tuple>
 
 #include "config/fields.hpp"
@@ -361,8 +362,9 @@ void apply_tunables(Scenario& s, const YamlView& root) {
 
 Scenario Scenario::load(const std::filesystem::path& file, const Catalog& catalog, const YamlView* overrides) {
   const YamlView root = YamlView::load_file(file);
-  root.expect_keys({"name", "family", "command", "preference", "shift", "personal", "pool", "test_pool", "relevant",
-                    "language_relevant", "train", "test", "counts", "jitter", "success", "settings"});
+  root.expect_keys({"name", "family", "command", "preference", "shift", "personal", "pool", "test_pool",
+                    "swap_textures", "relevant", "language_relevant", "train", "test", "counts", "jitter", "success",
+                    "settings"});
   Scenario s;
   s.file = file;
   s.name = root["name"].as_name();
@@ -384,9 +386,10 @@ Scenario Scenario::load(const std::filesystem::path& file, const Catalog& catalo
       root["relevant"].fail("a personalised scenario takes 'relevant' from each participant; remove it");
     s.pool = load_pool(root["pool"], catalog);
     s.test_pool = root.get("test_pool") ? load_pool(root["test_pool"], catalog) : s.pool;
+    if (auto swap = root.get("swap_textures")) s.swap_textures = swap->as_bool();
     s.language_relevant = load_relevant(root["language_relevant"], catalog);
   } else {
-    for (const char* key : {"pool", "test_pool"})
+    for (const char* key : {"pool", "test_pool", "swap_textures"})
       if (root.get(key))
         root[key].fail(std::string("'") + key + "' belongs to personalised scenarios (personal: true)");
     s.relevant = load_relevant(root["relevant"], catalog);
@@ -426,11 +429,28 @@ Scenario Scenario::for_participant(const std::string& who, const ParticipantPref
   s.participant = who;
   s.preference = theirs.answer;
   s.relevant = theirs.features;
+  // the textures training gives only to what they choose, and only to their other things
+  std::set<std::string> chosen_only, others_only;
+  for (const auto& f : pool) (theirs.choice.matches(f.type, f.texture) ? chosen_only : others_only).insert(f.texture);
+  for (const auto& f : pool)
+    if (chosen_only.count(f.texture) && others_only.count(f.texture))
+      chosen_only.erase(f.texture), others_only.erase(f.texture);
+  // keep the items in the other side's textures, when there are any
+  auto in_textures = [](std::vector<Feature> items, const std::set<std::string>& textures) {
+    std::vector<Feature> kept;
+    for (const auto& f : items)
+      if (textures.count(f.texture)) kept.push_back(f);
+    return kept.empty() ? items : kept;
+  };
   for (auto* split : {&s.train, &s.test}) {
     const bool is_test = split == &s.test;
     std::vector<Feature> chosen, others;
     for (const auto& f : is_test ? test_pool : pool)
       (theirs.choice.matches(f.type, f.texture) ? chosen : others).push_back(f);
+    if (is_test && swap_textures) {
+      chosen = in_textures(chosen, others_only);
+      others = in_textures(others, chosen_only);
+    }
     for (auto& context : *split)
       for (auto& rule : context.objects) {
         if (rule.personal == PersonalDraw::none) continue;
@@ -515,6 +535,7 @@ nlohmann::json to_json(const Scenario& scenario) {
     };
     out["pool"] = items(s.pool);
     out["test_pool"] = items(s.test_pool);
+    if (s.swap_textures) out["swap_textures"] = true;
     out["participant"] = s.participant;
   }
   return out;

@@ -114,6 +114,10 @@ struct Scenario {
   bool personal = false;
   FeatureSet pool;
   FeatureSet test_pool;
+  /// `swap_textures: true`: a shortcut set against pixels. In the test, what a participant chooses wears a
+  /// texture training gave only their other things, and their other things a texture training gave only what
+  /// they chose, where the test pool has such items (otherwise the test pool's items as they are).
+  bool swap_textures = false;
   std::string participant;  ///< set by for_participant
 
   /// This personalised scenario as one participant sees it: their features become the ground truth and

@@ -80,6 +80,11 @@ TEST_CASE("scenario errors name file, line, column, field and what is allowed") 
     REQUIRE_THROWS_WITH(load_text(ripe_with("name: ripe", "name: [ripe")),
                         Contains("bad.yaml:") && Contains("malformed YAML"));
   }
+  SECTION("a personalised key in a generic scenario") {
+    REQUIRE_THROWS_WITH(load_text(ripe_with("counts:", "swap_textures: true\ncounts:")),
+                        Contains("field 'swap_textures'") &&
+                            Contains("'swap_textures' belongs to personalised scenarios (personal: true)"));
+  }
   SECTION("missing required key") {
     REQUIRE_THROWS_WITH(load_text(ripe_with("command: bring me a tomato\n", "")),
                         Contains("missing required key 'command'"));

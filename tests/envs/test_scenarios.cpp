@@ -249,33 +249,40 @@ TEST_CASE("an unknown participant and a participant for a generic scenario are r
 TEST_CASE("a personalised test draws from the test pool: what the participant's words cover, unseen in training") {
   // p01 avoids sharp things: training shows knives, the test a sharp block, never the other way round
   const Scenario s = scenario("object-to-avoid", "p01");
-  auto avoided = [](const std::vector<plga::ContextSpec>& contexts) {
+  auto drawn = [](const std::vector<plga::ContextSpec>& contexts, plga::PersonalDraw draw) {
     std::set<std::string> out;
     for (const auto& c : contexts)
       for (const auto& rule : c.objects)
-        if (rule.personal == plga::PersonalDraw::their_choice)
+        if (rule.personal == draw)
           for (const auto& f : rule.pairs) out.insert(f.texture + " " + f.type);
     return out;
   };
-  REQUIRE(avoided(s.train) == std::set<std::string>{"metal knife"});
-  REQUIRE(avoided(s.test) == std::set<std::string>{"blue sharp block"});
+  const auto theirs = plga::PersonalDraw::their_choice, others = plga::PersonalDraw::not_their_choice;
+  REQUIRE(drawn(s.train, theirs) == std::set<std::string>{"metal knife"});
   for (const auto& scene : plga::envs::test_scenes(s, 0))
     for (const auto& o : scene.objects) CHECK(o.type != "knife");
+  // swap_textures: the sharp block in colours training gave only harmless things, never the knife's metal,
+  // and the harmless things in the knife's metal wherever the test pool has them (not the dish towel)
+  REQUIRE(drawn(s.test, theirs) == std::set<std::string>{"blue sharp block", "gray sharp block", "red sharp block"});
+  REQUIRE(drawn(s.test, others) == std::set<std::string>{"metal iPad", "metal laptop", "metal pan", "metal spoon"});
+  // one who avoids anything red: red is what they choose in training and in the test, so nothing is swapped
+  const Scenario red = scenario("object-to-avoid", "p07");
+  for (const auto& f : drawn(red.test, theirs)) CHECK(f.rfind("red ", 0) == 0);
+  REQUIRE(drawn(red.test, theirs).size() == 6);
 
   // a pool is a list of groups; a participant whose choice the test pool cannot satisfy is refused
   const auto dir = plga::test::temp_dir("test-pool");
   std::string text = plga::test::read_file(plga::test::source_dir() / "scenarios" / "object-to-avoid.yaml");
-  const std::string from = "  - {types: [sharp block], textures: [blue]}\n";
+  const std::string from = "  - {types: [sharp block], textures: [blue, red, gray, metal]}";
   REQUIRE(text.find(from) != std::string::npos);
-  text.replace(text.find(from), from.size(), "");
+  text.replace(text.find(from), from.size(), "  - {types: [pan], textures: [metal]}");
   const Scenario without = Scenario::load(plga::test::write_file(dir / "no-sharp.yaml", text), Catalog::standard());
   REQUIRE_THROWS_WITH(plga::for_participant(without, plga::Participants::standard(), "p01"),
                       Catch::Matchers::Contains("p01.yaml") &&
                           Catch::Matchers::Contains("participant 'p01': nothing in the test_pool") &&
                           Catch::Matchers::Contains("matches their choice (a their-choice object in context") &&
                           Catch::Matchers::Contains("their choice must match some of the pool and not all of it"));
-  const std::string group =
-      "test_pool:           # new things of the same kinds, each in another kind's training colour\n";
+  const std::string group = "test_pool:\n";
   REQUIRE(text.find(group) != std::string::npos);
   text.replace(text.find(group), group.size(), "test_pool:\n  - {types: [sharp block], textures: all}\n");
   REQUIRE_THROWS_WITH(Scenario::load(plga::test::write_file(dir / "all.yaml", text), Catalog::standard()),
