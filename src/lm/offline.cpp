@@ -146,7 +146,7 @@ class Reasoner {
 
     std::vector<Hypothesis> found;
     for (const auto& [x, y] : contrasts(command, a, b)) consider(command, scene, x, y, found);
-    return listed(command, group(scene, pool, found));
+    return listed(command, group(scene, pool, contrasts(command, a, b), found));
   }
 
  private:
@@ -238,6 +238,7 @@ class Reasoner {
   // one that separates one), and it is named by a quality when one is nearly as strong (sharp, not
   // cutlery: the quality is what carries over to things the scenes do not show).
   std::vector<Hypothesis> group(const std::string& scene, const std::vector<Thing>& pool,
+                                const std::vector<std::pair<Thing, Thing>>& pairs,
                                 const std::vector<Hypothesis>& found) const {
     std::vector<Lexicon::Profile> profiles;
     for (const auto& t : pool) profiles.push_back(profile(t, scene));
@@ -257,8 +258,21 @@ class Reasoner {
     for (auto& [key, members] : groups) {
       std::stable_sort(members.begin(), members.end(),
                        [](const auto& l, const auto& r) { return l.evidence > r.evidence; });
+      // within a scene, a reason for taking one thing holds against each other thing it was told apart
+      // from: a concept the plate shares with the bowl does not say why the bowl was taken
+      auto id = [](const Thing& t) { return std::to_string(t.scene) + t.texture + "|" + t.type + "|" + t.place; };
+      std::map<std::string, std::map<std::string, double>> against;  // example -> foil -> evidence
+      for (const auto& m : members) {
+        double& e = against[id(m.example)][id(m.foil)];
+        e = std::max(e, m.evidence);
+      }
       double per_scene[2] = {0.0, 0.0};
-      for (const auto& m : members) per_scene[m.example.scene] = std::max(per_scene[m.example.scene], m.evidence);
+      for (const auto& m : members) {
+        double weakest = m.evidence;
+        for (const auto& [x, y] : pairs)
+          if (id(x) == id(m.example)) weakest = std::min(weakest, against[id(x)][id(y)]);
+        per_scene[m.example.scene] = std::max(per_scene[m.example.scene], weakest);
+      }
       Hypothesis named = members.front();
       const double strongest = named.evidence;
       for (int pass = 0; pass < 2 && named.idea == members.front().idea; ++pass)

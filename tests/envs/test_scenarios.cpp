@@ -269,6 +269,13 @@ TEST_CASE("a personalised test draws from the test pool: what the participant's 
   const Scenario red = scenario("object-to-avoid", "p07");
   for (const auto& f : drawn(red.test, theirs)) CHECK(f.rfind("red ", 0) == 0);
   REQUIRE(drawn(red.test, theirs).size() == 6);
+  // favourite food, two favourites: training's apples and peaches are red, green, yellow and pink, its
+  // tomatoes orange and dark red, so the test turns the colours round for both favourites at once
+  const Scenario two = scenario("favorite-food", "p06");
+  REQUIRE(drawn(two.test, theirs) ==
+          std::set<std::string>{"dark red apple", "orange apple", "dark red peach", "orange peach"});
+  REQUIRE(drawn(two.test, others) ==
+          std::set<std::string>{"red tomato", "green tomato", "yellow tomato", "pink tomato"});
 
   // a pool is a list of groups; a participant whose choice the test pool cannot satisfy is refused
   const auto dir = plga::test::temp_dir("test-pool");

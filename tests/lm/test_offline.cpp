@@ -139,6 +139,18 @@ TEST_CASE("offline preferences: the concept that separates the scenes, on the si
   REQUIRE(ask("put down the pan", stable, true, "pallet") == true);
   REQUIRE(ask("put down the pan", stable, true, "mug") == false);
   REQUIRE(ask("put down the pan", stable, true, "star") == false);
+
+  // a reason holds against every other thing of the scene: the bin and the container are both containers,
+  // so "containers" does not say why the food goes into one and never the other
+  const auto content = plga::lm::ask_preferences(
+      model(), prompts.preference_request(
+                   {"put away my food",
+                    {"green tomato (middle left)"},
+                    {"blue container (far centre)", "gray recycling bin (far right)", "purple star (middle centre)"},
+                    {"blue container (near right)", "gray recycling bin (near centre)", "pink ring (middle centre)"}}));
+  REQUIRE(content.list);
+  REQUIRE(content.list->items.front().first == "The user never puts the food on recycling bins");
+  for (const auto& [text, score] : content.list->items) REQUIRE(text.find("containers") == std::string::npos);
 }
 
 TEST_CASE("offline answers come from reading the prompt, so a reworded prompt gets the same answers") {
