@@ -201,10 +201,21 @@ double Lexicon::hubness(const std::string& w) const {
   return cache_->hub[w] = n ? sum / n : 0.0;
 }
 
+// A noun neither source knows that names what does something: a drainer drains, a slicer slices, a
+// cutter cuts. It is read as its verb.
+std::string Lexicon::known_form(const std::string& word) const {
+  if (emb_.vector(word) || is_noun(word) || word.size() < 6 || word.compare(word.size() - 2, 2, "er") != 0) return word;
+  const std::string base = word.substr(0, word.size() - 2);
+  const bool doubled = base[base.size() - 1] == base[base.size() - 2];
+  for (const std::string& b : {base, base + "e", doubled ? base.substr(0, base.size() - 1) : std::string()})
+    if (!b.empty() && wn_.is_verb(b) && emb_.vector(b)) return b;
+  return word;
+}
+
 double Lexicon::related(const std::string& a, const std::string& b) const {
-  const auto s = emb_.similarity(a, b);
+  const auto s = emb_.similarity(known_form(a), known_form(b));
   if (!s) return 0.0;
-  return *s - 0.5 * (hubness(a) + hubness(b));
+  return *s - 0.5 * (hubness(known_form(a)) + hubness(known_form(b)));
 }
 
 bool Lexicon::kind_of(const std::string& candidate, const std::vector<std::string>& nouns) const {

@@ -43,7 +43,8 @@ class Lexicon {
   /// A colour adjective (its definition speaks of colour).
   bool is_colour(const std::string& word) const;
 
-  /// GloVe cosine minus how similar each word is to everything (colours and common words are "hubs").
+  /// GloVe cosine minus how similar each word is to everything (colours and common words are "hubs"); a
+  /// noun neither source knows that ends in "-er" is read as its verb (a drainer drains).
   double related(const std::string& a, const std::string& b) const;
 
   /// Is the candidate (or its head noun) one of the nouns, a kind of one by its first reading (a round is
@@ -90,6 +91,7 @@ class Lexicon {
   std::unique_ptr<Cache> cache_;
 
   double hubness(const std::string& word) const;
+  std::string known_form(const std::string& word) const;
   std::vector<std::uint32_t> physical_senses(const std::string& lemma) const;
   const std::vector<std::uint32_t>& readings(const std::string& lemma) const;
   std::vector<std::uint32_t> read(const std::string& lemma) const;

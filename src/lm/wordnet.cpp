@@ -93,7 +93,7 @@ WordNet WordNet::load(const std::filesystem::path& dir) {
   };
   const auto data_file = [&](Pos pos) { return dir / (pos == Pos::noun ? "data.noun" : "data.adj"); };
   std::string texts[2];
-  std::string all_bytes;  // the four files, for the checksum
+  std::string all_bytes;  // the five files, for the checksum
   std::vector<Pending> pending;
 
   for (const auto pos : {Pos::noun, Pos::adjective}) {
@@ -183,6 +183,19 @@ WordNet WordNet::load(const std::filesystem::path& dir) {
       }
     });
   }
+  // verbs: only which lemmas are verbs ("a drainer drains"), from their index
+  {
+    const auto file = dir / "index.verb";
+    const std::string text = read_all(file);
+    all_bytes += text;
+    for_each_line(file, text, [&](std::string_view line, std::size_t) {
+      Fields fields(line);
+      const std::string lemma = normal_lemma(fields.next());
+      if (lemma.empty() || fields.next() != "v")
+        malformed(file, line, "a verb's lemma and part of speech 'v' are missing");
+      wn.verbs_.insert(lemma);
+    });
+  }
   // and every word of every synset is in the index: an index file cut at a line boundary shows here
   for (std::uint32_t id = 0; id < wn.synsets_.size(); ++id) {
     const Synset& s = wn.synsets_[id];
@@ -212,6 +225,8 @@ const std::vector<std::uint32_t>& WordNet::senses(std::string_view lemma, Pos po
   const auto it = index.find(normal_lemma(lemma));
   return it == index.end() ? none : it->second;
 }
+
+bool WordNet::is_verb(std::string_view lemma) const { return verbs_.count(normal_lemma(lemma)) > 0; }
 
 std::vector<std::uint32_t> WordNet::ancestors(std::uint32_t id) const {
   std::vector<std::uint32_t> out, frontier = {id};

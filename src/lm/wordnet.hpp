@@ -1,12 +1,13 @@
 #pragma once
 // WordNet 3.0 (Debian's wordnet-base, /usr/share/wordnet) read from its data and index files: nouns and
-// adjectives with their hypernyms, similar-to and antonym links and glosses. Knowledge for the offline
-// language model; nothing here knows the benchmark's objects.
+// adjectives with their hypernyms, similar-to and antonym links and glosses, and which lemmas are verbs. Knowledge for
+// the offline language model; nothing here knows the benchmark's objects.
 #include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 namespace plga::lm {
@@ -35,7 +36,9 @@ class WordNet {
   const std::vector<std::uint32_t>& senses(std::string_view lemma, Pos pos) const;
   const Synset& synset(std::uint32_t id) const { return synsets_[id]; }
   std::size_t size() const { return synsets_.size(); }
-  /// SHA-256 of the four files read: part of every offline item's configuration.
+  /// A verb lemma ("drain"): only whether it is one, for reading unknown nouns of agents and tools.
+  bool is_verb(std::string_view lemma) const;
+  /// SHA-256 of the five files read: part of every offline item's configuration.
   const std::string& sha256() const { return sha256_; }
 
   /// Every hypernym of a synset, transitively, nearest first (the synset itself excluded).
@@ -46,6 +49,7 @@ class WordNet {
  private:
   std::vector<Synset> synsets_;
   std::unordered_map<std::string, std::vector<std::uint32_t>> index_[2];
+  std::unordered_set<std::string> verbs_;
   std::string sha256_;
 };
 

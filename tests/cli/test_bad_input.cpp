@@ -264,7 +264,7 @@ TEST_CASE("bad input: result directories that plga did not write are refused by 
 TEST_CASE("bad input: damaged knowledge data is refused with how to repair it, never a smaller lexicon") {
   const auto dir = plga::test::temp_dir("knowledge");
   SECTION("WordNet cut in half") {
-    for (const char* f : {"data.noun", "data.adj", "index.noun", "index.adj"})
+    for (const char* f : {"data.noun", "data.adj", "index.noun", "index.adj", "index.verb"})
       fs::copy_file(fs::path("/usr/share/wordnet") / f, dir / f);
     const std::string text = plga::test::read_file(dir / "data.noun");
     plga::test::write_file(dir / "data.noun", text.substr(0, text.find('\n', text.size() / 2) + 1));

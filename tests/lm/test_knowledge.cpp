@@ -33,6 +33,9 @@ TEST_CASE("WordNet knows kinds of things and opposite qualities") {
       for (const auto& w : wn.synset(a).words) unripe_green |= w == "ripe";
   REQUIRE(unripe_green);
   REQUIRE(wn.senses("no such lemma", WordNet::Pos::noun).empty());
+  REQUIRE(wn.is_verb("drain"));
+  REQUIRE(wn.is_verb("Dry"));
+  REQUIRE_FALSE(wn.is_verb("tomato"));
 }
 
 TEST_CASE("GloVe vectors load, verify their checksum and relate words") {
@@ -101,7 +104,8 @@ TEST_CASE("a damaged WordNet copy is refused with how to repair it, and the lexi
   const fs::path real = "/usr/share/wordnet";
   const auto copy = [&](const std::string& name) {
     const auto dir = plga::test::temp_dir("wordnet-" + name);
-    for (const char* f : {"data.noun", "data.adj", "index.noun", "index.adj"}) fs::copy_file(real / f, dir / f);
+    for (const char* f : {"data.noun", "data.adj", "index.noun", "index.adj", "index.verb"})
+      fs::copy_file(real / f, dir / f);
     return dir;
   };
   const auto cut_after_half = [](const fs::path& file, bool at_line_end) {
@@ -132,6 +136,11 @@ TEST_CASE("a damaged WordNet copy is refused with how to repair it, and the lexi
                         Contains("data.adj' is damaged: no synset offset and word count in line 'garbage'"));
     plga::test::write_file(dir / "data.adj", text.substr(0, line) + "0" + text.substr(line));
     REQUIRE_THROWS_WITH(WordNet::load(dir), Contains("is not the line's position"));
+    fs::copy_file(real / "data.adj", dir / "data.adj", fs::copy_options::overwrite_existing);
+    const std::string verbs = plga::test::read_file(dir / "index.verb");
+    plga::test::write_file(dir / "index.verb", verbs + "garbage\n");
+    REQUIRE_THROWS_WITH(WordNet::load(dir),
+                        Contains("index.verb' is damaged: a verb's lemma and part of speech 'v' are missing"));
   }
   SECTION("a missing file") {
     const auto dir = copy("missing");
@@ -180,6 +189,12 @@ TEST_CASE("the lexicon reads names, stems and profiles from WordNet and GloVe al
   REQUIRE_FALSE(lex.names("rug", "fabric"));
   // a name WordNet 3.0 does not know borrows what its nearest GloVe neighbours share
   REQUIRE(lex.type_profile("iPad").count("device"));
+  // a word neither source knows that names what does something is read as its verb: a drainer drains,
+  // and draining is closely related to drying; a word GloVe knows is read as itself
+  REQUIRE(lex.related("dry", "drainer") == Approx(lex.related("dry", "drain")));
+  REQUIRE(lex.related("dry", "drainer") > 0.3);
+  REQUIRE(lex.related("dry", "draineer") == 0.0);
+  REQUIRE(lex.related("dry", "sinker") != Approx(lex.related("dry", "sink")));
   // qualities with an opposite, and the colour that signals one
   REQUIRE(lex.is_quality("sharp"));
   REQUIRE_FALSE(lex.is_quality("tomato"));

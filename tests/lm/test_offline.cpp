@@ -184,7 +184,7 @@ TEST_CASE("the offline model is deterministic and says when it cannot read a pro
   const auto a = model().complete(r), b = OfflineModel().complete(r);
   REQUIRE(a.ok());
   REQUIRE(a.reply->text == b.reply->text);
-  REQUIRE(model().model() == "offline-concepts-2");
+  REQUIRE(model().model() == "offline-concepts-3");
 
   plga::lm::Request other;
   other.messages = {{"user", "What is the capital of France?"}};
