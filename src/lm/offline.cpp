@@ -145,8 +145,9 @@ class Reasoner {
     pool.insert(pool.end(), b.begin(), b.end());
 
     std::vector<Hypothesis> found;
-    for (const auto& [x, y] : contrasts(command, a, b)) consider(command, scene, x, y, found);
-    return listed(command, group(scene, pool, contrasts(command, a, b), found));
+    const auto pairs = contrasts(command, a, b);
+    for (const auto& [x, y] : pairs) consider(command, scene, x, y, found);
+    return listed(command, group(scene, pool, pairs, found));
   }
 
  private:
@@ -260,7 +261,7 @@ class Reasoner {
                        [](const auto& l, const auto& r) { return l.evidence > r.evidence; });
       // within a scene, a reason for taking one thing holds against each other thing it was told apart
       // from: a concept the plate shares with the bowl does not say why the bowl was taken
-      auto id = [](const Thing& t) { return std::to_string(t.scene) + t.texture + "|" + t.type + "|" + t.place; };
+      auto id = [](const Thing& t) { return std::to_string(t.scene) + "|" + t.texture + "|" + t.type + "|" + t.place; };
       std::map<std::string, std::map<std::string, double>> against;  // example -> foil -> evidence
       for (const auto& m : members) {
         double& e = against[id(m.example)][id(m.foil)];
