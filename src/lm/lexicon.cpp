@@ -213,9 +213,10 @@ std::string Lexicon::known_form(const std::string& word) const {
 }
 
 double Lexicon::related(const std::string& a, const std::string& b) const {
-  const auto s = emb_.similarity(known_form(a), known_form(b));
+  const std::string x = known_form(a), y = known_form(b);
+  const auto s = emb_.similarity(x, y);
   if (!s) return 0.0;
-  return *s - 0.5 * (hubness(known_form(a)) + hubness(known_form(b)));
+  return *s - 0.5 * (hubness(x) + hubness(y));
 }
 
 bool Lexicon::kind_of(const std::string& candidate, const std::vector<std::string>& nouns) const {

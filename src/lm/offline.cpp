@@ -243,6 +243,9 @@ class Reasoner {
                                 const std::vector<Hypothesis>& found) const {
     std::vector<Lexicon::Profile> profiles;
     for (const auto& t : pool) profiles.push_back(profile(t, scene));
+    auto id = [](const Thing& t) { return std::to_string(t.scene) + "|" + t.texture + "|" + t.type + "|" + t.place; };
+    std::map<std::string, std::set<std::string>> told_from;  // each thing -> the things it was told apart from
+    for (const auto& [x, y] : pairs) told_from[id(x)].insert(id(y));
     std::map<std::string, std::vector<Hypothesis>> groups;
     for (const auto& h : found) {
       std::string key = h.avoided ? "-" : "+";
@@ -261,18 +264,19 @@ class Reasoner {
                        [](const auto& l, const auto& r) { return l.evidence > r.evidence; });
       // within a scene, a reason for taking one thing holds against each other thing it was told apart
       // from: a concept the plate shares with the bowl does not say why the bowl was taken
-      auto id = [](const Thing& t) { return std::to_string(t.scene) + "|" + t.texture + "|" + t.type + "|" + t.place; };
-      std::map<std::string, std::map<std::string, double>> against;  // example -> foil -> evidence
+      std::map<std::string, std::pair<int, std::map<std::string, double>>>
+          against;  // example -> scene, foil -> evidence
       for (const auto& m : members) {
-        double& e = against[id(m.example)][id(m.foil)];
-        e = std::max(e, m.evidence);
+        auto& [scene_of, foils] = against[id(m.example)];
+        scene_of = m.example.scene;
+        foils[id(m.foil)] = std::max(foils[id(m.foil)], m.evidence);
       }
       double per_scene[2] = {0.0, 0.0};
-      for (const auto& m : members) {
-        double weakest = m.evidence;
-        for (const auto& [x, y] : pairs)
-          if (id(x) == id(m.example)) weakest = std::min(weakest, against[id(x)][id(y)]);
-        per_scene[m.example.scene] = std::max(per_scene[m.example.scene], weakest);
+      for (const auto& [example, evidence] : against) {
+        const auto& [scene_of, foils] = evidence;
+        double weakest = 1e9;  // a foil the concept does not separate it from counts 0
+        for (const auto& y : told_from[example]) weakest = std::min(weakest, foils.count(y) ? foils.at(y) : 0.0);
+        per_scene[scene_of] = std::max(per_scene[scene_of], weakest);
       }
       Hypothesis named = members.front();
       const double strongest = named.evidence;
