@@ -437,11 +437,27 @@ const Lexicon::Profile& Lexicon::borrowed_profile(const std::string& word) const
     add_sense(q, ns.front(), 1.0);
     lent.push_back(std::move(q));
   }
-  std::map<std::string, std::pair<int, double>> shared;
+  auto majority = [](const std::vector<const Profile*>& voters) {
+    std::map<std::string, std::pair<int, double>> shared;
+    for (const auto* q : voters)
+      for (const auto& [c, x] : *q) shared[c].first += 1, shared[c].second += x;
+    Profile out;
+    for (const auto& [c, n] : shared)
+      if (2 * n.first > int(voters.size())) out[c] = n.second / double(voters.size());
+    return out;
+  };
+  std::vector<const Profile*> all;
+  for (const auto& q : lent) all.push_back(&q);
+  borrowed = majority(all);
+  // then what most of the neighbours of that kind share: the other kinds (a blackberry's and an apple's
+  // fruit) have no say on what kind of device it is (an iPod and a PC are electronic, an android is not)
+  std::vector<const Profile*> alike;
   for (const auto& q : lent)
-    for (const auto& [c, x] : q) shared[c].first += 1, shared[c].second += x;
-  for (const auto& [c, n] : shared)
-    if (2 * n.first > int(lent.size())) borrowed[c] = n.second / double(lent.size());
+    if (!borrowed.empty() &&
+        std::all_of(borrowed.begin(), borrowed.end(), [&](const auto& c) { return q.count(c.first); }))
+      alike.push_back(&q);
+  if (alike.size() >= 2 && alike.size() < lent.size())
+    for (const auto& [c, x] : majority(alike)) borrowed[c] = std::max(borrowed[c], x);
   return borrowed;
 }
 

@@ -189,6 +189,9 @@ TEST_CASE("the lexicon reads names, stems and profiles from WordNet and GloVe al
   REQUIRE_FALSE(lex.names("rug", "fabric"));
   // a name WordNet 3.0 does not know borrows what its nearest GloVe neighbours share
   REQUIRE(lex.type_profile("iPad").count("device"));
+  // ... and, among the neighbours of that kind (an iPod, an android, a PC; not a blackberry or an apple, which
+  // are fruit), what most of them share: an iPad is electronic
+  REQUIRE(lex.bears(lex.type_profile("iPad"), "electronic") >= 0.5);
   // a word neither source knows that names what does something is read as its verb: a drainer drains,
   // and draining is closely related to drying; a word GloVe knows is read as itself
   REQUIRE(lex.related("dry", "drainer") == Approx(lex.related("dry", "drain")));

@@ -139,6 +139,16 @@ TEST_CASE("offline preferences: the concept that separates the scenes, on the si
   REQUIRE(ask("put down the pan", stable, true, "pallet") == true);
   REQUIRE(ask("put down the pan", stable, true, "mug") == false);
   REQUIRE(ask("put down the pan", stable, true, "star") == false);
+  // an iPad (unknown to WordNet 3.0) is electronic like the phone, so the user keeps the mug off both
+  const std::string electronic =
+      top({"put down my mug",
+           {"yellow mug (middle left)"},
+           {"gray iPad (far right)", "pink hexagon (middle centre)", "red book (near centre)"},
+           {"gray phone (far centre)", "orange star (middle centre)", "red coaster (far right)"}});
+  REQUIRE(electronic == "The user never puts the mug on electronic things");
+  REQUIRE(ask("put down my mug", electronic, true, "laptop") == false);
+  REQUIRE(ask("put down my mug", electronic, true, "iPad") == false);
+  REQUIRE(ask("put down my mug", electronic, true, "book") == true);
 
   // a reason holds against every other thing of the scene: the bin and the container are both containers,
   // so "containers" does not say why the food goes into one and never the other
@@ -184,7 +194,7 @@ TEST_CASE("the offline model is deterministic and says when it cannot read a pro
   const auto a = model().complete(r), b = OfflineModel().complete(r);
   REQUIRE(a.ok());
   REQUIRE(a.reply->text == b.reply->text);
-  REQUIRE(model().model() == "offline-concepts-3");
+  REQUIRE(model().model() == "offline-concepts-4");
 
   plga::lm::Request other;
   other.messages = {{"user", "What is the capital of France?"}};
