@@ -183,13 +183,21 @@ class Reasoner {
         if (!pairs.empty()) return pairs;
       }
     }
+    // a thing both scenes have where it was, on what it was on, is no difference between them: not what the
+    // user took in one scene and passed over in the other (the square things are brought to)
+    auto unchanged = [&](const Thing& t) {
+      const auto& other = t.scene == 0 ? b : a;
+      return std::any_of(other.begin(), other.end(),
+                         [&](const Thing& o) { return o.same_kind(t) && o.place == t.place && o.on == t.on; });
+    };
     for (const auto* side : {&a, &b}) {
       std::vector<Thing> asked;
       for (const auto& t : *side)
-        if (command.asks_for(lex_, t.type)) asked.push_back(t);
+        if (command.asks_for(lex_, t.type) && !unchanged(t)) asked.push_back(t);
       for (const auto& x : *side)
         for (const auto& y : *side) {
           if (x.same_kind(y) && x.place == y.place) continue;  // two blue bowls are two things
+          if (unchanged(x) || unchanged(y)) continue;
           const bool x_asked = contains_kind(asked, x), y_asked = contains_kind(asked, y);
           // a place task holds what its command names: the contrast is between where it goes
           const bool keep = command.task == Task::place ? !x_asked && !y_asked
@@ -287,6 +295,12 @@ class Reasoner {
             named = m;
             break;
           }
+      // the alternative named is the one most like what the user took: a bowl over a plate, not over a star
+      double nearest = -1e9;
+      for (const auto& m : members)
+        if (m.idea == named.idea && id(m.example) == id(named.example))
+          if (const double r = lex_.related(m.foil.head(), m.example.head()); r > nearest)
+            nearest = r, named.foil = m.foil;
       // on a path the pair spans both scenes: its evidence is already the contrast's
       const bool across = members.front().example.scene != members.front().foil.scene;
       named.evidence = across ? strongest : 0.5 * (per_scene[0] + per_scene[1]);

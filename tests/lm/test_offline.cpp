@@ -139,6 +139,13 @@ TEST_CASE("offline preferences: the concept that separates the scenes, on the si
   REQUIRE(ask("put down the pan", stable, true, "pallet") == true);
   REQUIRE(ask("put down the pan", stable, true, "mug") == false);
   REQUIRE(ask("put down the pan", stable, true, "star") == false);
+  // what both scenes have where it was (the square things are brought to) is no alternative the user passed
+  // over, and the one named is the nearest: a bowl over a plate, not over the square or a star
+  REQUIRE(top({"bring me something to put food in",
+               {"gray square (middle centre)"},
+               {"blue bowl (near right)", "cyan star (near centre)", "orange plate (far centre)"},
+               {"blue bowl (far centre)", "green pan (near right)", "pink block (far right)"}}) ==
+          "The user prefers round bowls over plates");
   // an iPad (unknown to WordNet 3.0) is electronic like the phone, so the user keeps the mug off both
   const std::string electronic =
       top({"put down my mug",
