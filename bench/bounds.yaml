@@ -1,7 +1,7 @@
 # The measuring instrument checked: every scenario with the oracle language model (a perfect abstraction),
 # one seed, one participant, GCBC, LGA and PLGA beside the floor (policies that ignore the preference) and
 # the ceiling (the oracle mask in distribution). A ctest runs it and checks it against
-# results/reference/bounds.json, so a change that lets a constant policy or GCBC through fails the tests.
+# results/reference/<cpu family>/bounds.json, so a change that lets a constant policy or GCBC through fails the tests.
 name: bounds
 description: >-
   Every scenario (the twelve of the paper and the held-out unbreakable and fragile) with the oracle

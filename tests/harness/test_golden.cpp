@@ -2,8 +2,6 @@
 // record, compared with the values committed in tests/golden/determinism.json for this CPU family. A change
 // that moves either on purpose updates the file (the failure prints the new values); one that moves them by
 // accident, a compiler flag, a library update or a reordered draw, is caught here rather than in a paper figure.
-#include <sys/utsname.h>
-
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
@@ -17,16 +15,10 @@
 
 namespace {
 
-// the architecture, the widest vector unit (libtorch's oneDNN picks its kernels by it) and the compiler
-// (the suite's own floating-point code is compiled by it; the sanitizer build is clang's)
+// the CPU family (the architecture and the widest vector unit) and the compiler (the suite's own
+// floating-point code is compiled by it; the sanitizer build is clang's)
 std::string cpu_family() {
-  utsname u{};
-  ::uname(&u);
-  std::string family = u.machine;
-#if defined(__x86_64__)
-  __builtin_cpu_init();
-  family += __builtin_cpu_supports("avx512f") ? "-avx512" : __builtin_cpu_supports("avx2") ? "-avx2" : "-sse";
-#endif
+  std::string family = plga::test::cpu_family();
 #if defined(__clang__)
   family += "-clang";
 #elif defined(__GNUC__)

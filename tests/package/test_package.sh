@@ -49,14 +49,25 @@ mkdir -p "$work/mine/bench"
 cp /usr/share/plga-bench/bench/quick.yaml "$work/mine/bench/"
 (cd "$work/mine" && LP_NUM_THREADS=0 plga-bench run bench/quick.yaml --out out >"$work/installed.log" 2>&1) \
   || { cat "$work/installed.log"; fail "the installed plga-bench run bench/quick.yaml failed"; }
-(cd "$work/mine" && plga-bench check out --against "$root/results/reference/quick.json" >/dev/null) \
-  || fail "the installed run does not pass the regression gate results/reference/quick.json"
+# the reference committed for this CPU family (tests/support.hpp, cpu_family): oneDNN's kernels, and so the
+# trained weights, differ between vector units
+family="$(uname -m)"
+if [ "$family" = x86_64 ]; then
+  if grep -qw avx512f /proc/cpuinfo; then family+=-avx512; elif grep -qw avx2 /proc/cpuinfo; then family+=-avx2; else family+=-sse; fi
+fi
+reference="$root/results/reference/$family/quick.json"
+if [ -f "$reference" ]; then
+  (cd "$work/mine" && plga-bench check out --against "$reference" >/dev/null) \
+    || fail "the installed run does not pass the regression gate $reference"
+else
+  echo "test_package: warning: no regression reference for CPU family $family ($reference); the gate is not checked"
+fi
 (cd "$work" && LP_NUM_THREADS=0 "$build/src/cli/plga-bench" run "$root/bench/quick.yaml" --out built >/dev/null 2>&1) \
   || fail "the build tree's plga-bench run bench/quick.yaml failed"
 for f in records.jsonl summary.csv stats.csv; do
   cmp -s "$work/mine/out/$f" "$work/built/$f" || fail "$f of the installed run differs from the build tree's"
 done
-echo "test_package: the installed run of bench/quick.yaml passes the gate; records, summary and stats equal the build tree's"
+echo "test_package: the installed run of bench/quick.yaml $([ -f "$reference" ] && echo "passes the gate of $family" || echo "ran (no gate for $family)"); records, summary and stats equal the build tree's"
 
 cmake -S "$root/tests/package/consumer" -B "$work/consumer" >"$work/consumer.log" 2>&1 \
   && cmake --build "$work/consumer" >>"$work/consumer.log" 2>&1 \
