@@ -192,12 +192,14 @@ class Reasoner {
     };
     for (const auto* side : {&a, &b}) {
       std::vector<Thing> asked;
+      std::vector<Thing> changed;
       for (const auto& t : *side)
-        if (command.asks_for(lex_, t.type) && !unchanged(t)) asked.push_back(t);
-      for (const auto& x : *side)
-        for (const auto& y : *side) {
+        if (!unchanged(t)) changed.push_back(t);
+      for (const auto& t : changed)
+        if (command.asks_for(lex_, t.type)) asked.push_back(t);
+      for (const auto& x : changed)
+        for (const auto& y : changed) {
           if (x.same_kind(y) && x.place == y.place) continue;  // two blue bowls are two things
-          if (unchanged(x) || unchanged(y)) continue;
           const bool x_asked = contains_kind(asked, x), y_asked = contains_kind(asked, y);
           // a place task holds what its command names: the contrast is between where it goes
           const bool keep = command.task == Task::place ? !x_asked && !y_asked
