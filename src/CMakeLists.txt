@@ -19,6 +19,7 @@ file(GLOB PLGA_LM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lm/*.cpp
 plga_module(lm SOURCES ${PLGA_LM_SOURCES} DEPS plga::config CURL::libcurl)
 # the policy CNNs: libtorch (oneDNN convolutions) is private to this module and stays in torch_conv.cpp
 plga_module(policy SOURCES policy/policy.cpp policy/policy_file.cpp policy/network.cpp policy/parameters.cpp
+            policy/training_cache.cpp
             policy/torch_conv.cpp
             DEPS plga::core plga::lm
             INTERNAL impl.hpp network.hpp)  # the network behind the pimpl, and the reference its tests compare

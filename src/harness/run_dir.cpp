@@ -11,6 +11,7 @@ fs::path timing(const fs::path& out, const std::string& id) { return out / "item
 fs::path image(const fs::path& out, const std::string& id, const std::string& what) {
   return out / "images" / (id + "." + what + ".png");
 }
+fs::path policies(const fs::path& out) { return out / "policies"; }
 }  // namespace results_layout
 
 nlohmann::json failed_record(const WorkItem& item, const std::string& error) {

@@ -17,6 +17,9 @@ namespace results_layout {
 std::filesystem::path record(const std::filesystem::path& out, const std::string& id);
 std::filesystem::path timing(const std::filesystem::path& out, const std::string& id);
 std::filesystem::path image(const std::filesystem::path& out, const std::string& id, const std::string& what);
+/// The trained policies items share while a sweep runs (policy/training_cache.hpp), removed once every item
+/// of the experiment has its record: policies/
+std::filesystem::path policies(const std::filesystem::path& out);
 }  // namespace results_layout
 
 /// Whether a record says its item failed (its `error` is not null).

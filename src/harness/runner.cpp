@@ -113,7 +113,8 @@ void write_images(const fs::path& out, const WorkItem& item, const Scenario& s, 
 }
 
 // a built-in method's item trains and tests its policy; an external one's executes its answers
-TrainEvalResult execute_item(const Experiment& x, const WorkItem& item, const Scenario& s) {
+TrainEvalResult execute_item(const Experiment& x, const WorkItem& item, const Scenario& s, const fs::path& out,
+                             SeenMemo& memo) {
   if (!item.built_in) return evaluate_external(s, item.method, item.seed, x.answers_file(item));
   const lm::GroundTruth truth = ground_truth(s);
   const auto model = lm::make_model(x.lm, &truth);
@@ -124,21 +125,25 @@ TrainEvalResult execute_item(const Experiment& x, const WorkItem& item, const Sc
   config.train = x.train;
   config.head = x.head;
   config.abstraction = x.abstraction;
+  config.policy_cache = results_layout::policies(out);
+  config.seen_memo = &memo;
   return train_eval(s, config, *model, human.get());
 }
 
 // one item, in a worker: the record is written last, so its presence means the item is complete
-void run_item(const Experiment& x, const WorkItem& item, const fs::path& out) {
+void run_item(const Experiment& x, const WorkItem& item, const fs::path& out, SeenMemo& memo) {
   const auto start = Clock::now();
   const nlohmann::json header = item_header(x, item);  // the configuration as the item starts
   nlohmann::json record, seconds = nlohmann::json::object();
   std::string renderer;
+  bool policy_reused = false;
   try {
     const Scenario s = x.scenario_for(item);
-    const TrainEvalResult r = execute_item(x, item, s);
+    const TrainEvalResult r = execute_item(x, item, s, out, memo);
     record = r.record;
     seconds = r.timing;
     renderer = r.renderer;
+    policy_reused = r.policy_reused;
     if (r.error.empty() && !r.tests.empty()) {
       try {  // pictures for the report's panels; a picture that cannot be written does not fail the item
         write_images(out, item, s, r.tests.front());
@@ -153,6 +158,7 @@ void run_item(const Experiment& x, const WorkItem& item, const fs::path& out) {
   seconds["total"] = std::chrono::duration<double>(Clock::now() - start).count();
   write_json_atomic(results_layout::timing(out, item.id()), {{"item", item.id()},
                                                              {"seconds", seconds},
+                                                             {"policy_reused", policy_reused},
                                                              {"renderer", renderer},
                                                              {"host", host_name()},
                                                              {"build", build_info()}});
@@ -366,11 +372,13 @@ RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::o
 
   const StopSignals signals;
 
-  // each worker runs its items; a failure to write a record ends the worker, whose death records the item
+  // each worker runs its items (the other methods of a scenario and seed reuse its demonstrations and test
+  // states, in its own copy of the memo); a failure to write a record ends the worker, whose death records it
+  SeenMemo memo;
   WorkerPool pool(
       [&](std::size_t index) {
         try {
-          run_item(x, all.at(index), out);
+          run_item(x, all.at(index), out, memo);
         } catch (const std::exception& e) {  // e.g. the disk is full: say why, then let the parent record it
           std::cerr << "\nplga-bench worker: " << all.at(index).id() << ": " << e.what() << std::endl;
           throw;
@@ -452,6 +460,10 @@ RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::o
   result.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   result.complete =
       std::none_of(all.begin(), all.end(), [&](const WorkItem& item) { return needs_run(out, item, false); });
+  if (result.complete) {  // every item has its record: no one needs the shared policies any more
+    std::error_code ignored;
+    fs::remove_all(results_layout::policies(out), ignored);
+  }
   std::ofstream(out / "runs.jsonl", std::ios::app) << nlohmann::json{{"experiment", x.name},
                                                                      {"shard", options.shard.text()},
                                                                      {"workers", result.workers},

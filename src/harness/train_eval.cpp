@@ -14,6 +14,7 @@
 #include "envs/registry.hpp"
 #include "harness/record.hpp"
 #include "perception/mask.hpp"
+#include "policy/training_cache.hpp"
 
 namespace plga::harness {
 using perception::Observation;
@@ -247,26 +248,46 @@ TrainEvalResult run(const Scenario& scenario, const TrainEvalConfig& config, lm:
   const bool floor = config.method == abstraction::Method::floor;
   const bool ceiling = config.method == abstraction::Method::ceiling;
 
+  // the states and their observations, shared with the other methods of this scenario and seed
   auto t = Clock::now();
-  const std::vector<Demo> demos = floor ? std::vector<Demo>{} : envs::make_demos(scenario, *env, config.seed);
+  std::optional<render::Renderer> renderer;  // made only when something is drawn
+  double render_seconds = 0;
+  const std::string key = " s" + std::to_string(config.seed) + " " + to_json(scenario).dump();
+  auto states = [&](const std::string& what, const std::function<void(SeenStates&)>& make_scenes) {
+    auto make = [&] {
+      SeenStates x;
+      make_scenes(x);
+      const auto start = Clock::now();
+      if (!renderer) renderer.emplace(catalog, scenario.settings.render, scenario.settings.workspace);
+      x.renderer = renderer->gl_description();
+      for (const Scene& s : x.scenes) x.seen.push_back(observe(*renderer, s, scenario.settings.workspace));
+      render_seconds += since(start);
+      return x;
+    };
+    return config.seen_memo ? config.seen_memo->get(what + key, make) : std::make_shared<const SeenStates>(make());
+  };
+  const auto demo_states = floor ? std::make_shared<const SeenStates>() : states("demos", [&](SeenStates& x) {
+    x.demos = envs::make_demos(scenario, *env, config.seed);
+    for (const Demo& d : x.demos) x.scenes.push_back(d.scene);
+  });
   // the ceiling is measured in distribution: fresh states of the training contexts
-  const std::vector<Scene> tests =
-      ceiling ? envs::training_like_scenes(scenario, config.seed) : envs::test_scenes(scenario, config.seed);
-  r.seconds.demos = since(t);
-
-  t = Clock::now();
-  render::Renderer renderer(catalog, scenario.settings.render, scenario.settings.workspace);
-  r.renderer = renderer.gl_description();
-  std::vector<Observation> seen;
+  const auto test_states = states(ceiling ? "training-like" : "tests", [&](SeenStates& x) {
+    x.scenes = ceiling ? envs::training_like_scenes(scenario, config.seed) : envs::test_scenes(scenario, config.seed);
+  });
+  const std::vector<Demo>& demos = demo_states->demos;
+  const std::vector<Scene>& tests = test_states->scenes;
+  r.renderer = demo_states->renderer.empty() ? test_states->renderer : demo_states->renderer;
+  std::vector<Observation> seen = demo_states->seen;
+  seen.insert(seen.end(), test_states->seen.begin(), test_states->seen.end());
   std::vector<abstraction::DemoView> views;
-  for (const Demo& d : demos) {
-    seen.push_back(observe(renderer, d.scene, scenario.settings.workspace));
-    views.push_back({d.action, seen.back().caption.features(), seen.back().phrases, perception::things_of(d.scene)});
+  for (std::size_t i = 0; i < demos.size(); ++i) {
+    const Demo& d = demos[i];
+    views.push_back({d.action, seen[i].caption.features(), seen[i].phrases, perception::things_of(d.scene)});
     r.demos_ok += d.success;
   }
   r.demos = static_cast<int>(demos.size());
-  for (const Scene& s : tests) seen.push_back(observe(renderer, s, scenario.settings.workspace));
-  r.seconds.render = since(t);
+  r.seconds.render = render_seconds;
+  r.seconds.demos = since(t) - render_seconds;
 
   if (floor) return run_floor(scenario, *env, tests, seen, config, model, human);
 
@@ -313,8 +334,11 @@ TrainEvalResult run(const Scenario& scenario, const TrainEvalConfig& config, lm:
   }
   if (choose) data.epoch_size = demos.size();
   // one initialisation per seed, whatever the method, so that methods differ only in what they see
+  const std::uint64_t init = Rng(config.seed).fork("policy").next();
   const policy::Policy policy =
-      policy::Policy::train(data, config.train, Rng(config.seed).fork("policy").next(), &r.train);
+      config.policy_cache.empty()
+          ? policy::Policy::train(data, config.train, init, &r.train)
+          : policy::TrainingCache(config.policy_cache).train(data, config.train, init, &r.train, &r.policy_reused);
   r.weights_sha256 = policy.weights_sha256();
   // a many-things role is rare among the things (one obstacle in some scenes): its threshold is calibrated
   // on the training samples it could take, halfway between the mean scores of its positives and negatives;
@@ -405,6 +429,16 @@ TrainEvalResult run(const Scenario& scenario, const TrainEvalConfig& config, lm:
 }
 
 }  // namespace
+
+std::shared_ptr<const SeenStates> SeenMemo::get(const std::string& key, const std::function<SeenStates()>& make) {
+  for (const auto& [k, v] : entries_)
+    if (k == key) return v;
+  auto made = std::make_shared<const SeenStates>(make());
+  if (capacity_ == 0) return made;
+  if (entries_.size() == capacity_) entries_.pop_front();
+  entries_.emplace_back(key, made);
+  return made;
+}
 
 TrainEvalResult train_eval(const Scenario& scenario, const TrainEvalConfig& config, lm::LanguageModel& model,
                            abstraction::Human* human) {

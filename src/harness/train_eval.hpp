@@ -3,6 +3,11 @@
 // rendered and captioned, the method's abstraction (language model, human), a policy trained on the masks
 // (or on RGB and the command for GCBC), and the seed's test states executed physically and judged by the
 // scenario's success rule. Everything the run did goes into its record.
+#include <cstddef>
+#include <deque>
+#include <filesystem>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,6 +36,29 @@ lm::GroundTruth ground_truth(const Scenario& scenario);
 std::pair<std::vector<std::string>, std::vector<std::string>> terms_seen(
     const std::vector<perception::Observation>& seen);
 
+/// States and how they looked: the demonstrations of a scenario and seed (with their scenes), or its test
+/// states. Every method of the scenario and seed sees the same ones.
+struct SeenStates {
+  std::vector<Demo> demos;  ///< empty for test states
+  std::vector<Scene> scenes;
+  std::vector<perception::Observation> seen;  ///< one per scene; shared, never written to
+  std::string renderer;                       ///< the GL renderer that drew them
+};
+
+/// The last few SeenStates a process made, so that the items that follow (the other methods of a scenario
+/// and seed) neither execute the demonstrations nor render them again. The states are deterministic, so a
+/// record is the same with or without it. One process, one item at a time: not for concurrent use.
+class SeenMemo {
+ public:
+  explicit SeenMemo(std::size_t capacity = 12) : capacity_(capacity) {}
+  /// The entry under `key`, made with `make` (and kept, dropping the oldest) when there is none.
+  std::shared_ptr<const SeenStates> get(const std::string& key, const std::function<SeenStates()>& make);
+
+ private:
+  std::size_t capacity_;
+  std::deque<std::pair<std::string, std::shared_ptr<const SeenStates>>> entries_;  // oldest first
+};
+
 struct TrainEvalConfig {
   abstraction::Method method = abstraction::Method::plga;
   Head head = Head::choose;
@@ -38,6 +66,11 @@ struct TrainEvalConfig {
   policy::TrainSettings train;
   abstraction::AbstractionSettings abstraction;
   bool rollout_demos = false;  ///< also execute the policy on the demonstration states (training success)
+  /// "": train every item's policy; a directory (policy/training_cache.hpp): load the network an earlier
+  /// item trained on the same inputs instead of training it again
+  std::filesystem::path policy_cache;
+  /// nullptr: make the states for this item alone; a memo: share them with the items around it
+  SeenMemo* seen_memo = nullptr;
 };
 
 struct Trial {
@@ -65,6 +98,7 @@ struct TrainEvalResult {
   std::string error;     ///< "" unless a stage threw
   std::string renderer;  ///< the OpenGL renderer string (machine-dependent, so not in the record)
   policy::TrainReport train;
+  bool policy_reused = false;  ///< loaded from TrainEvalConfig::policy_cache, not trained here
   StageSeconds seconds;
   /// The record: everything above but the images and the timings, byte-identical for the same item. A
   /// stage that throws (a language model or cache that fails hard, a command GCBC cannot embed) leaves a

@@ -556,6 +556,10 @@ void ReportWriter::failures_timing_context() {
   for (const char* stage : kStages)
     times.push_back({stage, num(a.timing[stage]["total_s"], 1), num(a.timing[stage]["mean_s"], 3)});
   table(times);
+  if (const auto reused = a.timing.value("policies_reused", std::size_t(0)); reused > 0)
+    para(std::to_string(reused) + (reused == 1 ? " item" : " items") +
+         " loaded the policy an earlier item had trained on the same inputs (the same data, mask, settings "
+         "and seed give the same weights), so their training time is the load's.");
 
   heading("Context");
   std::vector<std::vector<std::string>> context = {{"field", "value"}};

@@ -228,7 +228,7 @@ Aggregate aggregate_unchecked(const fs::path& out) {
   // context and timing
   std::set<std::string> revisions, builds, renderers, hosts, models;
   std::map<std::string, double> totals;
-  std::size_t timed = 0;
+  std::size_t timed = 0, reused = 0;
   for (const auto& t : a.timings) {
     if (t.is_null()) continue;
     ++timed;
@@ -237,6 +237,7 @@ Aggregate aggregate_unchecked(const fs::path& out) {
     if (!t.value("renderer", "").empty()) renderers.insert(t["renderer"]);
     hosts.insert(t.value("host", "unknown"));
     for (const char* s : kStages) totals[s] += t["seconds"].value(s, 0.0);
+    reused += t.value("policy_reused", false);
   }
   std::set<int> workers;
   double wall_seconds = 0;
@@ -253,7 +254,7 @@ Aggregate aggregate_unchecked(const fs::path& out) {
   }
   for (const auto& r : a.records)
     if (r.written.contains("lm")) models.insert(r.backend + "/" + r.model);
-  a.timing = {{"items_timed", timed}};
+  a.timing = {{"items_timed", timed}, {"policies_reused", reused}};
   for (const char* s : kStages)
     a.timing[s] = {{"total_s", totals[s]}, {"mean_s", timed ? totals[s] / static_cast<double>(timed) : 0.0}};
   a.context = {{"schema_version", kRecordSchemaVersion},

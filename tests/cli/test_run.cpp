@@ -126,6 +126,33 @@ TEST_CASE("run: results do not depend on the worker count, and shards merge into
           0);  // resubmitted alike
 }
 
+TEST_CASE("run: an item that trains on an earlier item's inputs loads its policy, with a fresh training's record") {
+  // with the oracle model PLGA's mask is the ceiling's: the same data, settings and seed, so the same network
+  const fs::path dir = plga::test::temp_dir("run-reuse");
+  auto experiment = [&](const std::string& name, const std::string& methods) {
+    return plga::test::write_file(dir / (name + ".yaml"),
+                                  "name: reuse\nscenario_dir: " + (plga::test::source_dir() / "scenarios").string() +
+                                      "\nlm: {backend: oracle}\nseeds: 1\nworkers: 1\ntrain: {epochs: 20}\n"
+                                      "runs:\n  - {scenarios: [ripe], methods: [" +
+                                      methods + "]}\n");
+  };
+  const auto both =
+      run_cli("run " + experiment("both", "plga, ceiling").string() + " --out " + (dir / "both").string());
+  const auto alone = run_cli("run " + experiment("alone", "ceiling").string() + " --out " + (dir / "alone").string());
+  INFO(both.output << alone.output);
+  REQUIRE(both.status == 0);
+  REQUIRE(alone.status == 0);
+  auto timing = [&](const std::string& run) {
+    return nlohmann::json::parse(read_file(dir / run / "items" / "ripe.ceiling.s0.timing.json"));
+  };
+  REQUIRE(timing("both")["policy_reused"] == true);
+  REQUIRE(timing("alone")["policy_reused"] == false);
+  REQUIRE(read_file(dir / "both" / "items" / "ripe.ceiling.s0.json") ==
+          read_file(dir / "alone" / "items" / "ripe.ceiling.s0.json"));
+  REQUIRE_THAT(read_file(dir / "both" / "report.md"), Contains("1 item loaded the policy an earlier item had trained"));
+  REQUIRE_FALSE(fs::exists(dir / "both" / "policies"));  // the sweep is complete: nothing needs them
+}
+
 TEST_CASE("run: a rerun after Ctrl-C or kill -9 finishes the rest, and ends with the same bytes") {
   const fs::path dir = plga::test::temp_dir("run-resume");
   const fs::path x = tiny_experiment(dir);

@@ -19,11 +19,13 @@ Scenario scenario(const std::string& name) {
   return plga::for_participant(s, plga::Participants::standard(), "");
 }
 
-plga::harness::TrainEvalResult run(const Scenario& s, Method method, std::uint64_t seed, bool demos = false) {
+plga::harness::TrainEvalResult run(const Scenario& s, Method method, std::uint64_t seed, bool demos = false,
+                                   plga::harness::SeenMemo* memo = nullptr) {
   plga::harness::TrainEvalConfig config;
   config.method = method;
   config.seed = seed;
   config.rollout_demos = demos;
+  config.seen_memo = memo;
   plga::lm::OracleModel oracle(plga::harness::ground_truth(s));
   const auto human = plga::abstraction::simulated_human(s, plga::Participants::standard());
   return plga::harness::train_eval(s, config, oracle, human.get());
@@ -125,6 +127,29 @@ TEST_CASE("the same seed gives the same weights, masks and successes") {
   REQUIRE(a.record.dump() == b.record.dump());  // timings live apart, in r.timing
   REQUIRE(a.timing.contains("train"));
   REQUIRE(run(s, Method::plga, 5).weights_sha256 != a.weights_sha256);
+}
+
+TEST_CASE("methods that follow share a scenario and seed's demonstrations and test states, with the same records") {
+  plga::harness::SeenMemo memo(2);
+  int made = 0;
+  auto make = [&] {
+    ++made;
+    return plga::harness::SeenStates{};
+  };
+  const auto a = memo.get("a", make);
+  REQUIRE(memo.get("a", make) == a);  // kept: not made again
+  memo.get("b", make);
+  memo.get("c", make);  // the oldest, a, makes room
+  REQUIRE(made == 3);
+  REQUIRE(memo.get("a", make) != a);
+  REQUIRE(made == 4);
+
+  const Scenario s = scenario("ripe");
+  plga::harness::SeenMemo shared;
+  const auto lga = run(s, Method::lga, 4, false, &shared);
+  const auto plga = run(s, Method::plga, 4, false, &shared);  // the states lga made
+  REQUIRE(plga.record.dump() == run(s, Method::plga, 4).record.dump());
+  REQUIRE(lga.record.dump() == run(s, Method::lga, 4).record.dump());
 }
 
 TEST_CASE("PLGA beats LGA and GCBC on ripe (oracle LM, 3 seeds)") { plga_beats_lga_beats_gcbc("ripe"); }

@@ -7,6 +7,7 @@
 #include "core/rng.hpp"
 #include "policy/network.hpp"
 #include "policy/policy.hpp"
+#include "policy/training_cache.hpp"
 #include "support.hpp"
 
 using plga::UserError;
@@ -316,5 +317,44 @@ TEST_CASE("GCBC reads the command") {
       CHECK(both[j] == Approx(with_fetch[j]).margin(1e-5));
       CHECK(both[12 + j] == Approx(with_sweep[j]).margin(1e-5));
     }
+  }
+}
+
+TEST_CASE("the training cache loads the network an identical training made, and trains anything else") {
+  const auto dir = plga::test::temp_dir("training-cache") / "policies";
+  const plga::policy::TrainingCache cache(dir);
+  const auto data = synthetic(20);
+  TrainReport fresh, first, again;
+  const auto direct = Policy::train(data, quick(15), 7, &fresh);
+  bool reused = true;
+  const auto p = cache.train(data, quick(15), 7, &first, &reused);
+  REQUIRE_FALSE(reused);  // nothing kept yet: trained, and kept
+  REQUIRE(p.weights_sha256() == direct.weights_sha256());
+  const auto q = cache.train(data, quick(15), 7, &again, &reused);
+  REQUIRE(reused);
+  REQUIRE(q.weights_sha256() == direct.weights_sha256());
+  REQUIRE(again.steps == fresh.steps);
+  REQUIRE(again.samples == fresh.samples);
+  REQUIRE(again.final_loss == fresh.final_loss);
+  REQUIRE(again.epoch_loss == fresh.epoch_loss);
+  REQUIRE(q.act(image_of(data, 3)) == direct.act(image_of(data, 3)));
+
+  SECTION("another seed, setting or sample is another network") {
+    auto other = data;
+    other.images[100] = 1.0f - other.images[100];
+    for (const auto& [d, epochs, seed] : {std::tuple{data, 15, 8}, std::tuple{data, 16, 7}, std::tuple{other, 15, 7}}) {
+      cache.train(d, quick(epochs), std::uint64_t(seed), nullptr, &reused);
+      CHECK_FALSE(reused);
+    }
+    REQUIRE(plga::policy::training_key(data, quick(15), 7) != plga::policy::training_key(other, quick(15), 7));
+  }
+  SECTION("an entry that does not read back is trained again and replaced") {
+    const auto key = plga::policy::training_key(data, quick(15), 7);
+    plga::test::write_file(dir / (key + ".policy"), "edited");
+    const auto r = cache.train(data, quick(15), 7, nullptr, &reused);
+    REQUIRE_FALSE(reused);
+    REQUIRE(r.weights_sha256() == direct.weights_sha256());
+    cache.train(data, quick(15), 7, nullptr, &reused);
+    REQUIRE(reused);
   }
 }
