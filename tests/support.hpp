@@ -3,7 +3,6 @@
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
-#include <sys/utsname.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <atomic>
@@ -17,25 +16,16 @@
 #include <utility>
 #include <vector>
 
+#include "core/io.hpp"
+
 namespace plga::test {
 
 inline std::filesystem::path source_dir() { return PLGA_SOURCE_DIR; }
 /// A frozen ripe scenario (tests/data): loader and CLI tests name its lines, so it does not follow scenarios/.
 inline std::filesystem::path ripe_yaml() { return source_dir() / "tests" / "data" / "ripe.yaml"; }
 
-/// The CPU family trained results depend on: the architecture and its widest vector unit. libtorch's oneDNN
-/// picks its convolution kernels by it, so weights, and success rates, differ between families (the physics
-/// and the renders do not).
-inline std::string cpu_family() {
-  utsname u{};
-  ::uname(&u);
-  std::string family = u.machine;
-#if defined(__x86_64__)
-  __builtin_cpu_init();
-  family += __builtin_cpu_supports("avx512f") ? "-avx512" : __builtin_cpu_supports("avx2") ? "-avx2" : "-sse";
-#endif
-  return family;
-}
+/// plga::cpu_family(): the CPU family trained results depend on (core/io.hpp).
+inline std::string cpu_family() { return plga::cpu_family(); }
 
 /// The committed regression reference of an experiment for this CPU family, results/reference/<family>/
 /// <experiment>.json (it may not exist: a family no session has run on has none).

@@ -2,6 +2,7 @@
 
 #include <dlfcn.h>
 #include <signal.h>
+#include <sys/utsname.h>
 #include <unistd.h>
 #include <algorithm>
 #include <cerrno>
@@ -133,6 +134,17 @@ std::string line_column(std::string_view text, std::size_t offset) {
 
 nlohmann::json build_info() {
   return {{"git_revision", PLGA_GIT_REVISION}, {"build_type", PLGA_BUILD_TYPE}, {"version", PLGA_VERSION}};
+}
+
+std::string cpu_family() {
+  utsname u{};
+  ::uname(&u);
+  std::string family = u.machine;
+#if defined(__x86_64__)
+  __builtin_cpu_init();
+  family += __builtin_cpu_supports("avx512f") ? "-avx512" : __builtin_cpu_supports("avx2") ? "-avx2" : "-sse";
+#endif
+  return family;
 }
 
 std::string file_sha256(const fs::path& path) { return sha256_hex(read_text_file(path, "file")); }

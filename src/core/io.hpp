@@ -43,6 +43,11 @@ std::string line_column(std::string_view text, std::size_t offset);
 /// Build facts recorded with every output: git revision, build type, version.
 nlohmann::json build_info();
 
+/// The CPU family trained results depend on: the architecture and its widest vector unit ("x86_64-avx2").
+/// libtorch's oneDNN picks its convolution kernels by it, so weights, and success rates, differ between
+/// families (the physics and the renders do not).
+std::string cpu_family();
+
 /// SHA-256 of a file's bytes: identifies the exact assets an output was made with.
 std::string file_sha256(const std::filesystem::path& path);
 

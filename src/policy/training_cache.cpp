@@ -14,17 +14,6 @@ namespace fs = std::filesystem;
 
 constexpr std::string_view kFormat = "plga-training-cache 1";
 
-std::string cpu_family() {
-#if defined(__x86_64__)
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx512f") ? "x86_64-avx512"
-         : __builtin_cpu_supports("avx2")  ? "x86_64-avx2"
-                                           : "x86_64";
-#else
-  return "other";
-#endif
-}
-
 void append(std::string& out, const std::vector<float>& values) {
   out += std::to_string(values.size()) + ":";
   out.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(float));
@@ -52,7 +41,7 @@ std::string training_key(const Dataset& data, const TrainSettings& settings, std
                         std::to_string(data.action_dim), std::to_string(data.text_dim), std::to_string(data.epoch_size),
                         std::to_string(settings.epochs), std::to_string(settings.batch),
                         std::to_string(std::bit_cast<std::uint64_t>(settings.learning_rate)),
-                        std::to_string(settings.threads), std::to_string(seed), cpu_family()})
+                        std::to_string(settings.threads), std::to_string(seed), plga::cpu_family()})
     bytes += "|" + v;
   bytes += "|";
   append(bytes, data.images);
@@ -65,8 +54,6 @@ TrainingCache::TrainingCache(fs::path dir) : dir_(std::move(dir)) {}
 
 Policy TrainingCache::train(const Dataset& data, const TrainSettings& settings, std::uint64_t seed, TrainReport* report,
                             bool* reused) const {
-  data.validate();
-  settings.validate();
   const std::string key = training_key(data, settings, seed);
   const fs::path weights = dir_ / (key + ".policy"), facts = dir_ / (key + ".json");
   *reused = false;

@@ -28,8 +28,6 @@ class TrainingCache {
   Policy train(const Dataset& data, const TrainSettings& settings, std::uint64_t seed, TrainReport* report,
                bool* reused) const;
 
-  const std::filesystem::path& dir() const { return dir_; }
-
  private:
   std::filesystem::path dir_;
 };
