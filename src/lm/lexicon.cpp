@@ -385,15 +385,25 @@ const Lexicon::Profile& Lexicon::type_profile(const std::string& type, const std
   }
   std::vector<std::uint32_t> senses = readings(type);
   const std::string head = head_noun(type);
-  if (senses.empty()) senses = readings(head);
-  if (senses.empty()) senses = wn_.senses(type, WordNet::Pos::noun);  // neither a thing nor a figure: any sense
-  if (senses.empty()) senses = wn_.senses(head, WordNet::Pos::noun);
+  std::string read_as = type;
+  if (senses.empty()) senses = readings(head), read_as = head;
+  if (senses.empty()) senses = wn_.senses(type, WordNet::Pos::noun), read_as = type;  // neither a thing nor a figure
+  if (senses.empty()) senses = wn_.senses(head, WordNet::Pos::noun), read_as = head;
   // the senses that share a specific kind with the context's things come first, in WordNet's order (a
   // "plate" beside a bowl is a dish, tableware like it, before it is baseball's home plate)
   std::set<std::uint32_t> around;
   for (const auto& w : words_of(context))
     if (w != head && !is_function_word(w)) around.insert(kinds_of(w).begin(), kinds_of(w).end());
+  // a sense the tagged corpus never saw in use does not outrank one it saw, whatever the context: a sink
+  // beside bowls is still the plumbing fixture, not a sump (a cistern, a vessel like the bowls)
+  const auto& all = wn_.senses(read_as, WordNet::Pos::noun);
+  const std::size_t seen = wn_.tagged(read_as, WordNet::Pos::noun);
+  auto unseen = [&](std::uint32_t sense) {
+    const auto at = std::find(all.begin(), all.end(), sense);
+    return seen > 0 && at != all.end() && std::size_t(at - all.begin()) >= seen;
+  };
   auto fits = [&](std::uint32_t sense) {
+    if (unseen(sense)) return false;
     const auto up = specific_ancestors(sense);
     return std::any_of(up.begin(), up.end(), [&](std::uint32_t a) {
       return around.count(a) > 0 && wn_.ancestors(a).size() >= kFitAncestors;

@@ -218,8 +218,11 @@ class Reasoner {
                 std::vector<Hypothesis>& found) const {
     auto with_place = [&](const Thing& t) {
       Lexicon::Profile p = profile(t, scene);
+      // it takes on the qualities of what it lies on (dry on a drying towel), not its kinds: a bowl in a
+      // sink is not a fixture
       if (!t.on.empty())
-        for (const auto& [c, w] : profile(Thing{"", t.on, "", 0, ""}, scene)) p[c] = std::max(p[c], 0.7 * w);
+        for (const auto& [c, w] : profile(Thing{"", t.on, "", 0, ""}, scene))
+          if (lex_.is_quality(c)) p[c] = std::max(p[c], 0.7 * w);
       return p;
     };
     const auto px = with_place(x), py = with_place(y);
@@ -269,6 +272,9 @@ class Reasoner {
              (!m.example.on.empty() && contains(lex_.content(m.example.on), m.idea));
     };
     std::vector<Hypothesis> ranked;
+    // per explanation: its weaker scene's evidence and the two scenes' mean (-1: a pair across the scenes,
+    // whose evidence stands)
+    std::vector<std::pair<double, double>> within;
     for (auto& [key, members] : groups) {
       std::stable_sort(members.begin(), members.end(),
                        [](const auto& l, const auto& r) { return l.evidence > r.evidence; });
@@ -305,9 +311,18 @@ class Reasoner {
             nearest = r, named.foil = m.foil;
       // on a path the pair spans both scenes: its evidence is already the contrast's
       const bool across = members.front().example.scene != members.front().foil.scene;
-      named.evidence = across ? strongest : 0.5 * (per_scene[0] + per_scene[1]);
+      named.evidence = strongest;
+      within.emplace_back(across ? -1.0 : std::min(per_scene[0], per_scene[1]), 0.5 * (per_scene[0] + per_scene[1]));
       ranked.push_back(named);
     }
+    // The preference is one rule the user followed in both scenes: an explanation is as strong as it is in
+    // the scene it explains worse (the book's "published" says nothing of why the coaster was taken over the
+    // phone). Only when no explanation holds in both scenes do the partial ones stand, by their mean.
+    const bool complete = std::any_of(within.begin(), within.end(), [](const auto& w) { return w.first > 0; });
+    for (std::size_t i = 0; i < ranked.size(); ++i)
+      if (within[i].first >= 0) ranked[i].evidence = complete ? within[i].first : within[i].second;
+    ranked.erase(std::remove_if(ranked.begin(), ranked.end(), [](const Hypothesis& h) { return !(h.evidence > 0); }),
+                 ranked.end());
     std::stable_sort(ranked.begin(), ranked.end(),
                      [](const auto& l, const auto& r) { return l.evidence > r.evidence; });
     return ranked;

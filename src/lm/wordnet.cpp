@@ -172,7 +172,10 @@ WordNet WordNet::load(const std::filesystem::path& dir) {
       const std::uint32_t pointers = fields.number().value_or(0);
       for (std::uint32_t i = 0; i < pointers; ++i) fields.next();
       fields.next();  // sense count
-      fields.next();  // tagged sense count
+      const auto tagged = fields.number();
+      if (!tagged || *tagged > synsets)
+        malformed(file, line, "the tagged sense count is missing or exceeds the senses");
+      if (*tagged > 0) wn.tagged_[pos == Pos::adjective][lemma] = *tagged;
       auto& senses = wn.index_[pos == Pos::adjective][lemma];
       for (std::uint32_t i = 0; i < synsets; ++i) {
         const auto offset = fields.number();
@@ -224,6 +227,12 @@ const std::vector<std::uint32_t>& WordNet::senses(std::string_view lemma, Pos po
   const auto& index = index_[pos == Pos::adjective];
   const auto it = index.find(normal_lemma(lemma));
   return it == index.end() ? none : it->second;
+}
+
+std::size_t WordNet::tagged(std::string_view lemma, Pos pos) const {
+  const auto& counts = tagged_[pos == Pos::adjective];
+  const auto it = counts.find(normal_lemma(lemma));
+  return it == counts.end() ? 0 : it->second;
 }
 
 bool WordNet::is_verb(std::string_view lemma) const { return verbs_.count(normal_lemma(lemma)) > 0; }

@@ -34,6 +34,8 @@ class WordNet {
 
   /// Synsets of a lemma ("drying rack" or "drying_rack"), most frequent sense first; empty if unknown.
   const std::vector<std::uint32_t>& senses(std::string_view lemma, Pos pos) const;
+  /// How many of those senses, from the first, the sense-tagged corpus (SemCor) saw in use; 0 if none.
+  std::size_t tagged(std::string_view lemma, Pos pos) const;
   const Synset& synset(std::uint32_t id) const { return synsets_[id]; }
   std::size_t size() const { return synsets_.size(); }
   /// A verb lemma ("drain"): only whether it is one, for reading unknown nouns of agents and tools.
@@ -49,6 +51,7 @@ class WordNet {
  private:
   std::vector<Synset> synsets_;
   std::unordered_map<std::string, std::vector<std::uint32_t>> index_[2];
+  std::unordered_map<std::string, std::uint32_t> tagged_[2];
   std::unordered_set<std::string> verbs_;
   std::string sha256_;
 };

@@ -36,6 +36,11 @@ TEST_CASE("WordNet knows kinds of things and opposite qualities") {
   REQUIRE(wn.is_verb("drain"));
   REQUIRE(wn.is_verb("Dry"));
   REQUIRE_FALSE(wn.is_verb("tomato"));
+  // how many senses, from the first, the tagged corpus saw: the sink as a fixture, never as a sump
+  REQUIRE(wn.tagged("sink", WordNet::Pos::noun) == 1);
+  REQUIRE(wn.senses("sink", WordNet::Pos::noun).size() == 4);
+  REQUIRE(wn.tagged("coaster", WordNet::Pos::noun) == 0);
+  REQUIRE(wn.tagged("no such lemma", WordNet::Pos::noun) == 0);
 }
 
 TEST_CASE("GloVe vectors load, verify their checksum and relate words") {
@@ -141,6 +146,15 @@ TEST_CASE("a damaged WordNet copy is refused with how to repair it, and the lexi
     plga::test::write_file(dir / "index.verb", verbs + "garbage\n");
     REQUIRE_THROWS_WITH(WordNet::load(dir),
                         Contains("index.verb' is damaged: a verb's lemma and part of speech 'v' are missing"));
+    fs::copy_file(real / "index.verb", dir / "index.verb", fs::copy_options::overwrite_existing);
+    // sink: 4 senses, 1 tagged; a tagged count above the senses is refused
+    std::string nouns = plga::test::read_file(dir / "index.noun");
+    const auto at = nouns.find("\nsink n 4 5 ! @ ~ %p ; 4 1 ");
+    REQUIRE(at != std::string::npos);
+    nouns.replace(at + std::string("\nsink n 4 5 ! @ ~ %p ; 4 ").size(), 1, "7");
+    plga::test::write_file(dir / "index.noun", nouns);
+    REQUIRE_THROWS_WITH(WordNet::load(dir),
+                        Contains("index.noun' is damaged: the tagged sense count is missing or exceeds the senses"));
   }
   SECTION("a missing file") {
     const auto dir = copy("missing");
