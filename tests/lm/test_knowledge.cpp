@@ -149,9 +149,10 @@ TEST_CASE("a damaged WordNet copy is refused with how to repair it, and the lexi
     fs::copy_file(real / "index.verb", dir / "index.verb", fs::copy_options::overwrite_existing);
     // sink: 4 senses, 1 tagged; a tagged count above the senses is refused
     std::string nouns = plga::test::read_file(dir / "index.noun");
-    const auto at = nouns.find("\nsink n 4 5 ! @ ~ %p ; 4 1 ");
+    const std::string sink = "\nsink n 4 5 ! @ ~ %p ; 4 ";
+    const auto at = nouns.find(sink + "1 ");
     REQUIRE(at != std::string::npos);
-    nouns.replace(at + std::string("\nsink n 4 5 ! @ ~ %p ; 4 ").size(), 1, "7");
+    nouns[at + sink.size()] = '7';  // one character: g++ 12's -Wrestrict misfires on replace()
     plga::test::write_file(dir / "index.noun", nouns);
     REQUIRE_THROWS_WITH(WordNet::load(dir),
                         Contains("index.noun' is damaged: the tagged sense count is missing or exceeds the senses"));
