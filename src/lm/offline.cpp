@@ -272,9 +272,9 @@ class Reasoner {
              (!m.example.on.empty() && contains(lex_.content(m.example.on), m.idea));
     };
     std::vector<Hypothesis> ranked;
-    // per explanation: its weaker scene's evidence and the two scenes' mean (-1: a pair across the scenes,
-    // whose evidence stands)
-    std::vector<std::pair<double, double>> within;
+    // per explanation of things told apart within each scene: its weaker scene's evidence and the two
+    // scenes' mean (none for a pair across the scenes, whose evidence stands)
+    std::vector<std::optional<std::pair<double, double>>> within;
     for (auto& [key, members] : groups) {
       std::stable_sort(members.begin(), members.end(),
                        [](const auto& l, const auto& r) { return l.evidence > r.evidence; });
@@ -312,15 +312,17 @@ class Reasoner {
       // on a path the pair spans both scenes: its evidence is already the contrast's
       const bool across = members.front().example.scene != members.front().foil.scene;
       named.evidence = strongest;
-      within.emplace_back(across ? -1.0 : std::min(per_scene[0], per_scene[1]), 0.5 * (per_scene[0] + per_scene[1]));
+      within.push_back(
+          across ? std::nullopt
+                 : std::optional(std::pair{std::min(per_scene[0], per_scene[1]), 0.5 * (per_scene[0] + per_scene[1])}));
       ranked.push_back(named);
     }
     // The preference is one rule the user followed in both scenes: an explanation is as strong as it is in
     // the scene it explains worse (the book's "published" says nothing of why the coaster was taken over the
     // phone). Only when no explanation holds in both scenes do the partial ones stand, by their mean.
-    const bool complete = std::any_of(within.begin(), within.end(), [](const auto& w) { return w.first > 0; });
+    const bool complete = std::any_of(within.begin(), within.end(), [](const auto& w) { return w && w->first > 0; });
     for (std::size_t i = 0; i < ranked.size(); ++i)
-      if (within[i].first >= 0) ranked[i].evidence = complete ? within[i].first : within[i].second;
+      if (within[i]) ranked[i].evidence = complete ? within[i]->first : within[i]->second;
     ranked.erase(std::remove_if(ranked.begin(), ranked.end(), [](const Hypothesis& h) { return !(h.evidence > 0); }),
                  ranked.end());
     std::stable_sort(ranked.begin(), ranked.end(),

@@ -106,11 +106,12 @@ TEST_CASE("offline preferences: a confident explanation when WordNet has one, sp
 
 TEST_CASE("offline preferences: the concept that separates the scenes, on the side the task implies") {
   const auto& prompts = PromptTemplates::standard();
-  auto top = [&](const plga::lm::PreferenceQuery& q) {
+  auto listed = [&](const plga::lm::PreferenceQuery& q) {
     const auto reply = plga::lm::ask_preferences(model(), prompts.preference_request(q));
     REQUIRE(reply.list);
-    return reply.list->items.front().first;
+    return *reply.list;
   };
+  auto top = [&](const plga::lm::PreferenceQuery& q) { return listed(q).items.front().first; };
   // a path task: one scene has a knife on the way, the other a round; WordNet defines a knife by its sharp
   // edge, so the user keeps away from sharp things (not from cutlery, which a sharp block is not)
   REQUIRE(top({"sweep the food into the sink",
@@ -127,29 +128,25 @@ TEST_CASE("offline preferences: the concept that separates the scenes, on the si
   REQUIRE_THAT(dry, Catch::Matchers::StartsWith("The user prefers dry bowls, from the drying towel"));
   // a bowl takes on the qualities of what it lies on, not its kinds: no "fixtures, from the sink" (or a
   // sump, the sink's sense the tagged corpus never saw) against the dry ones
-  const auto dry_all = plga::lm::ask_preferences(
-      model(), prompts.preference_request(
-                   {"bring me a cereal bowl",
-                    {"blue bowl (near right)", "green square (middle centre)"},
-                    {"blue bowl (far right)", "cyan drying towel (near right)", "metal sink (far right)"},
-                    {"blue bowl (far centre)", "metal sink (near right)", "wooden drying rack (far centre)"}}));
-  REQUIRE(dry_all.list);
-  for (const auto& [h, p] : dry_all.list->items) {
+  const auto dry_all =
+      listed({"bring me a cereal bowl",
+              {"blue bowl (near right)", "green square (middle centre)"},
+              {"blue bowl (far right)", "cyan drying towel (near right)", "metal sink (far right)"},
+              {"blue bowl (far centre)", "metal sink (near right)", "wooden drying rack (far centre)"}});
+  for (const auto& [h, p] : dry_all.items) {
     INFO(h);
     REQUIRE_THAT(h, !Catch::Matchers::Contains("fixture") && !Catch::Matchers::Contains("sump") &&
                         !Catch::Matchers::Contains("racks"));
   }
-  REQUIRE_THAT(dry_all.list->items.front().first, Catch::Matchers::StartsWith("The user prefers dry bowls"));
-  REQUIRE(plga::lm::entropy_bits(dry_all.list->scores()) < 1.0);
+  REQUIRE_THAT(dry_all.items.front().first, Catch::Matchers::StartsWith("The user prefers dry bowls"));
+  REQUIRE(plga::lm::entropy_bits(dry_all.scores()) < 1.0);
   // when nothing tells one scene's things apart (two yellow bananas), the explanations of the other scene
   // stand, by their mean, rather than none
-  const auto one_sided = plga::lm::ask_preferences(
-      model(), prompts.preference_request({"bring me a fruit",
-                                           {"blue square (middle centre)"},
-                                           {"red tomato (near centre)", "green tomato (far right)"},
-                                           {"yellow banana (near right)", "yellow banana (far left)"}}));
-  REQUIRE(one_sided.list);
-  REQUIRE(one_sided.list->items.front().first == "The user prefers ripe tomatoes over green ones");
+  REQUIRE(top({"bring me a fruit",
+               {"blue square (middle centre)"},
+               {"red tomato (near centre)", "green tomato (far right)"},
+               {"yellow banana (near right)", "yellow banana (far left)"}}) ==
+          "The user prefers ripe tomatoes over green ones");
   // ... and that hypothesis, read back, makes what dries relevant and the sink not
   REQUIRE(ask("bring me a cereal bowl", dry, true, "drying rack") == true);
   REQUIRE(ask("bring me a cereal bowl", dry, true, "bowl") == true);
@@ -157,22 +154,20 @@ TEST_CASE("offline preferences: the concept that separates the scenes, on the si
   // a place: a concept that is a kind of surface is what the user seeks, not the odd one out to avoid; but
   // a reason holds in both scenes or is only as strong as in the worse one: the pallet is a surface, the
   // coaster only protects one (its definition), and both cups are containers
-  const auto stable_all = plga::lm::ask_preferences(
-      model(), prompts.preference_request(
-                   {"put down the pan",
-                    {"dark blue pan (middle left)"},
-                    {"green mug (near right)", "pink star (middle centre)", "red pallet (far centre)"},
-                    {"green cup (near centre)", "pink letter E (middle centre)", "red coaster (near right)"}}));
-  REQUIRE(stable_all.list);
-  REQUIRE(stable_all.list->items.size() == 2);
-  const std::string stable = stable_all.list->items[0].first;
+  const auto stable_all =
+      listed({"put down the pan",
+              {"dark blue pan (middle left)"},
+              {"green mug (near right)", "pink star (middle centre)", "red pallet (far centre)"},
+              {"green cup (near centre)", "pink letter E (middle centre)", "red coaster (near right)"}});
+  REQUIRE(stable_all.items.size() == 2);
+  const std::string stable = stable_all.items[0].first;
   REQUIRE(stable == "The user never puts the pan on containers");
-  REQUIRE_THAT(stable_all.list->items[1].first, Catch::Matchers::StartsWith("The user puts the pan only on surface"));
+  REQUIRE_THAT(stable_all.items[1].first, Catch::Matchers::StartsWith("The user puts the pan only on surface"));
   REQUIRE(ask("put down the pan", stable, true, "pallet") == true);
   REQUIRE(ask("put down the pan", stable, true, "book") == true);
   REQUIRE(ask("put down the pan", stable, true, "mug") == false);
   REQUIRE(ask("put down the pan", stable, true, "bin") == false);
-  const std::string surface = stable_all.list->items[1].first;
+  const std::string surface = stable_all.items[1].first;
   REQUIRE(ask("put down the pan", surface, true, "pallet") == true);
   REQUIRE(ask("put down the pan", surface, true, "star") == false);
   // what both scenes have where it was (the square things are brought to) is no alternative the user passed
@@ -183,22 +178,16 @@ TEST_CASE("offline preferences: the concept that separates the scenes, on the si
                {"blue bowl (far centre)", "green pan (near right)", "pink block (far right)"}}) ==
           "The user prefers round bowls over plates");
   // an iPad (unknown to WordNet 3.0) is electronic like the phone, so the user keeps the mug off both
-  const std::string electronic =
-      top({"put down my mug",
-           {"yellow mug (middle left)"},
-           {"gray iPad (far right)", "pink hexagon (middle centre)", "red book (near centre)"},
-           {"gray phone (far centre)", "orange star (middle centre)", "red coaster (far right)"}});
+  const auto electronic_all =
+      listed({"put down my mug",
+              {"yellow mug (middle left)"},
+              {"gray iPad (far right)", "pink hexagon (middle centre)", "red book (near centre)"},
+              {"gray phone (far centre)", "orange star (middle centre)", "red coaster (far right)"}});
+  const std::string electronic = electronic_all.items.front().first;
   REQUIRE(electronic == "The user never puts the mug on electronic things");
   // the book's "published" explains only the first scene (not why the coaster was taken over the phone), so
   // it is no rival: the one explanation of both scenes stands alone
-  const auto electronic_all = plga::lm::ask_preferences(
-      model(), prompts.preference_request(
-                   {"put down my mug",
-                    {"yellow mug (middle left)"},
-                    {"gray iPad (far right)", "pink hexagon (middle centre)", "red book (near centre)"},
-                    {"gray phone (far centre)", "orange star (middle centre)", "red coaster (far right)"}}));
-  REQUIRE(electronic_all.list);
-  REQUIRE(electronic_all.list->items.size() == 1);
+  REQUIRE(electronic_all.items.size() == 1);
   REQUIRE(ask("put down my mug", electronic, true, "laptop") == false);
   REQUIRE(ask("put down my mug", electronic, true, "iPad") == false);
   REQUIRE(ask("put down my mug", electronic, true, "book") == true);
