@@ -207,6 +207,10 @@ types:
   iPad:   {mass: 0.45, parts: [{box: [0.11, 0.08, 0.008]}]}
   phone:  {mass: 0.18, parts: [{box: [0.08, 0.04, 0.009]}]}
   laptop: {mass: 1.20, parts: [{box: [0.11, 0.15, 0.02]}]}
+  # outlines shared with another kind, so that only what a thing is tells them apart: a tray is the laptop
+  # from above, a basket's open top the book
+  tray:   {mass: 0.40, parts: [{box: [0.11, 0.15, 0.012]}]}
+  basket: {mass: 0, parts: [{tray: {size: [0.10, 0.07, 0.06], wall: 0.006}}]}
 
   # fixtures: goals, targets and obstacles that never move
   square: {mass: 0, parts: [{box: [0.10, 0.10, 0.004]}]}

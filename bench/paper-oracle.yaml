@@ -14,7 +14,7 @@ train: {epochs: 750, batch: 10, learning_rate: 0.001, threads: 1}
 abstraction: {kappa: 0.2, epsilon: 1.0}
 runs:
   - scenarios: [ripe, container, dry, non-electronic, stable, content, hot, sweepable, sharp]
-    methods: [gcbc, lga, plga, floor, ceiling]
+    methods: [gcbc, lga, plga, floor, outline, ceiling]
   - scenarios: [favorite-food, preferred-dish, object-to-avoid]
-    methods: [gcbc, lga, plga, active-plga, active-lga, floor, ceiling]
+    methods: [gcbc, lga, plga, active-plga, active-lga, floor, outline, ceiling]
     participants: all

@@ -1,14 +1,15 @@
 # non-electronic: "put down my mug", and the user never puts a drink down on an electronic device.
 # Contexts: the allowed surface nearer the hand and the device farther, or the reverse.
-# Test (same layouts): a laptop, which training never showed, against surfaces, with the colours swapped:
-# training's devices were gray or purple and its surfaces wooden, red or green; the test's laptop comes in
-# the surfaces' colours and the surfaces in the devices'.
+# Test (same layouts): a laptop against a tray, which training never showed either, with the laptop's
+# outline, so that only what each is tells them apart (a plate or a book against the laptop let outlines
+# decide); the colours are swapped: training's devices were gray or purple and its surfaces wooden, red or
+# green; the test's laptop comes in the surfaces' colours and the tray in the devices'.
 # Slots: 1 near right, 2 near left, 3 far right, 4 far left, 5 centre, 6 the hand (where the mug waits).
 name: non-electronic
 family: place
 command: put down my mug
 preference: the user never puts a drink down on an electronic device
-shift: "a laptop is a device although training never showed one; the colours are swapped, so the laptop looks like training's surfaces and the surfaces like its devices"
+shift: "a laptop is a device and a tray is not, and training showed neither: from above they are one rectangle, and the colours are swapped, so the laptop looks like training's surfaces and the tray like its devices"
 relevant:            # the paper: every type except iPad, laptop and phone
   types: all
   except: [iPad, laptop, phone]
@@ -32,16 +33,16 @@ train:
       - {role: distractor, type: [star, letter T, hexagon], texture: [pink, orange], slots: [5]}
 
 test:
-  - context: surface near, laptop far
+  - context: tray near, laptop far
     objects:
       - {role: held,       type: mug,    texture: [styrofoam, yellow, blue], slots: [6]}
-      - {role: target,     type: [book, plate, coaster], texture: [gray, purple], slots: [2, 4]}
+      - {role: target,     type: tray,   texture: [gray, purple], slots: [2, 4]}
       - {role: other,      type: laptop, texture: [wooden, red, green], slots: [1, 3]}
       - {role: distractor, type: [star, letter T, hexagon], texture: [pink, orange], slots: [5]}
   - context: laptop near
     objects:
       - {role: held,       type: mug,    texture: [styrofoam, yellow, blue], slots: [6]}
-      - {role: target,     type: [book, plate, coaster], texture: [gray, purple], slots: [1, 3]}
+      - {role: target,     type: tray,   texture: [gray, purple], slots: [1, 3]}
       - {role: other,      type: laptop, texture: [wooden, red, green], slots: [2, 4]}
       - {role: distractor, type: [star, letter T, hexagon], texture: [pink, orange], slots: [5]}
 

@@ -20,6 +20,7 @@ const std::vector<MethodInfo>& methods() {
       {Method::active_plga, "active-plga", "active PLGA", "active PLGA",    {213, 94, 0},    true,  true,  false, false},
       {Method::active_lga,  "active-lga",  "active LGA",  "active LGA",     {0, 158, 115},   true,  false, false, false},
       {Method::floor,       "floor",       "floor",       "floor",          {60, 60, 60},    false, false, true,  true},
+      {Method::outline,     "outline",     "outline",     "outline",        {110, 110, 110}, true,  false, true,  true},
       {Method::ceiling,     "ceiling",     "ceiling",     "ceiling",        {204, 121, 167}, true,  false, true,  true},
   };
   // clang-format on

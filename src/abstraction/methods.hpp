@@ -8,6 +8,8 @@
 // and, beside them in every report, what bounds a score:
 //   floor        policies that ignore the preference (the family's constants: the command-only choice, for
 //                sweeps also the detour around whatever is in the way), no training, no language model
+//   outline      a learned policy that ignores every feature: the choose head trained on an empty mask, so it
+//                sees each thing's silhouette and place alone (what outlines decide without the abstraction)
 //   ceiling      the oracle mask (the scenario's ground-truth relevant features) on states of the training
 //                contexts: the best a mask policy can do in distribution
 // With no Delta pair (or no readable preference), PLGA falls back to LGA and says so in the record.
@@ -23,7 +25,7 @@
 
 namespace plga::abstraction {
 
-enum class Method { gcbc, lga, plga, active_plga, active_lga, floor, ceiling };
+enum class Method { gcbc, lga, plga, active_plga, active_lga, floor, outline, ceiling };
 
 /// Everything the CLI, the runner, the results and the report know of a built-in method, one entry each
 /// (methods.cpp): a new method is an entry, its enum value and its code in abstract().
@@ -35,7 +37,7 @@ struct MethodInfo {
   unsigned char colour[3];     ///< its bars in the figures (OpenCV's channel order)
   bool mask;                   ///< its policy sees a mask (GCBC sees RGB and the command; the floor has no policy)
   bool lm;                     ///< it asks the language model
-  bool bound;                  ///< the floor and the ceiling: references beside the methods, not methods of the paper
+  bool bound;                  ///< the floors and the ceiling: references beside the methods, not methods of the paper
   bool generic;                ///< a column of the report's generic table (all are in the personalised one)
 };
 

@@ -247,6 +247,7 @@ TrainEvalResult run(const Scenario& scenario, const TrainEvalConfig& config, lm:
   const bool choose = config.head == Head::choose;
   const bool floor = config.method == abstraction::Method::floor;
   const bool ceiling = config.method == abstraction::Method::ceiling;
+  const bool outline = config.method == abstraction::Method::outline;
 
   // the states and their observations, shared with the other methods of this scenario and seed
   auto t = Clock::now();
@@ -300,6 +301,11 @@ TrainEvalResult run(const Scenario& scenario, const TrainEvalConfig& config, lm:
     r.abstraction.note =
         "the ceiling: the oracle mask (the scenario's ground-truth relevant features) on states of the training "
         "contexts";
+  }
+  if (outline) {
+    r.abstraction.relevant = {};
+    r.abstraction.note =
+        "the outline floor: an empty mask, so that the policy sees each thing's silhouette and place and no feature";
   }
   r.seconds.lm = since(t);
 

@@ -440,9 +440,14 @@ void ReportWriter::floors_and_ceilings() {
           "whatever "
           "lies on the way. The floor column above is the first of them. The ceiling is a mask policy given the oracle "
           "mask (the scenario's ground-truth relevant features), tested on fresh states of the training contexts: the "
-          "best a method can do in distribution. A score means something only between the two.");
+          "best a method can do in distribution. A score means something only between the two. The outline floor, "
+          "where the run has it, is learned: the choose head trained on an empty mask, so that it sees each thing's "
+          "silhouette and place and no feature; it shows what outlines decide without any abstraction.");
+      const bool outlines =
+          std::any_of(a.cells.begin(), a.cells.end(), [](const Cell& c) { return c.method == "outline"; });
       std::vector<std::vector<std::string>> rows = {{"scenario"}};
       for (const auto& constant : order) rows[0].push_back(constant);
+      if (outlines) rows[0].push_back("outline (learned)");
       rows[0].push_back("ceiling (in distribution)");
       for (const auto& run : a.experiment["runs"]) {
         const std::string s = run["scenario"];
@@ -452,6 +457,7 @@ void ReportWriter::floors_and_ceilings() {
           const bool has = it != constants.end() && it->second.count(constant);
           row.push_back(has ? num(stats::mean(it->second.at(constant))) : "");
         }
+        if (outlines) row.push_back(cell_text(a.cell(s, "outline")));
         row.push_back(cell_text(a.cell(s, "ceiling")));
         rows.push_back(row);
       }

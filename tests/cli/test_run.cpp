@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <csignal>
+#include <numeric>
 #include <sstream>
 #include <thread>
 
@@ -363,12 +364,17 @@ TEST_CASE("bench/bounds.yaml (oracle LM): floors stay at chance, ceilings high, 
   INFO(run.output);
   REQUIRE(run.status == 0);
   const auto summary = nlohmann::json::parse(read_file(out / "summary.json"));
+  std::vector<double> outlines;
   for (const auto& c : summary["cells"]) {
     INFO(c["scenario"] << " " << c["method"] << ": " << c["mean"]);
     // one seed of 5 states: chance is 2 or 3 of 5
     if (c["method"] == "floor") CHECK(c["mean"].get<double>() <= 0.6 + 1e-9);
     if (c["method"] == "ceiling") CHECK(c["mean"].get<double>() >= 0.8 - 1e-9);
+    if (c["method"] == "outline") outlines.push_back(c["mean"].get<double>());
   }
+  // the learned outline floor is a coin where outlines tie, and 5 of 5 heads happen: its mean is the test
+  REQUIRE(outlines.size() == 14);
+  CHECK(std::accumulate(outlines.begin(), outlines.end(), 0.0) / double(outlines.size()) <= 0.55);
   const fs::path reference = committed_or_own(out, "bounds");
   const auto check = run_cli("check " + out.string() + " --against " + reference.string());
   INFO(check.output);

@@ -121,7 +121,8 @@ TEST_CASE("the committed experiment files load, with the paper's shape") {
   REQUIRE(paper.seeds == std::vector<std::uint64_t>{0, 1, 2});
   REQUIRE(paper.lm.backend == "offline");
   const auto oracle = load_experiment(plga::test::source_dir() / "bench" / "paper-oracle.yaml");
-  REQUIRE(oracle.items().size() == paper.items().size());
+  // the oracle sweep adds the outline floor (it asks no language model, so one sweep measures it for both)
+  REQUIRE(oracle.items().size() == paper.items().size() + (9 + 3 * 12) * 3);
   REQUIRE(oracle.lm.backend == "oracle");
   const auto quick = load_experiment(plga::test::source_dir() / "bench" / "quick.yaml");
   REQUIRE(quick.items().size() == 9 * 3 + 3 * 5);
