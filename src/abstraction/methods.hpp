@@ -8,8 +8,9 @@
 // and, beside them in every report, what bounds a score:
 //   floor        policies that ignore the preference (the family's constants: the command-only choice, for
 //                sweeps also the detour around whatever is in the way), no training, no language model
-//   outline      a learned policy that ignores every feature: the choose head trained on an empty mask, so it
-//                sees each thing's silhouette and place alone (what outlines decide without the abstraction)
+//   outline      a learned policy that ignores the preference: the choose head on a mask of the held thing
+//                and the goal alone, so it tells the candidates apart by silhouette and place (what outlines
+//                decide without the abstraction)
 //   ceiling      the oracle mask (the scenario's ground-truth relevant features) on states of the training
 //                contexts: the best a mask policy can do in distribution
 // With no Delta pair (or no readable preference), PLGA falls back to LGA and says so in the record.

@@ -50,6 +50,18 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+// the outline floor's mask: the types of what the command holds or brings things to, in every texture (no
+// candidate among them, so outlines alone tell the candidates apart)
+RelevantFeatures held_and_goal(const Scenario& scenario) {
+  RelevantFeatures out{{}, {}, true};
+  for (const auto& context : scenario.train)
+    for (const auto& rule : context.objects)
+      if (rule.role == "held" || rule.role == "goal")
+        for (const auto& type : rule.types)
+          if (std::find(out.types.begin(), out.types.end(), type) == out.types.end()) out.types.push_back(type);
+  return out;
+}
+
 // the policy's 36 x 72 input: the mask of the relevant features, or the RGB image for GCBC
 cv::Mat policy_input(const Observation& o, const Scene& scene, bool mask, const RelevantFeatures& relevant) {
   if (mask)
@@ -303,9 +315,10 @@ TrainEvalResult run(const Scenario& scenario, const TrainEvalConfig& config, lm:
         "contexts";
   }
   if (outline) {
-    r.abstraction.relevant = {};
+    r.abstraction.relevant = held_and_goal(scenario);
     r.abstraction.note =
-        "the outline floor: an empty mask, so that the policy sees each thing's silhouette and place and no feature";
+        "the outline floor: a mask of the held thing and the goal alone, so that the policy judges every other thing "
+        "by its silhouette and place, without colour or preference";
   }
   r.seconds.lm = since(t);
 
