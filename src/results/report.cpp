@@ -441,10 +441,9 @@ void ReportWriter::floors_and_ceilings() {
           "lies on the way. The floor column above is the first of them. The ceiling is a mask policy given the oracle "
           "mask (the scenario's ground-truth relevant features), tested on fresh states of the training contexts: the "
           "best a method can do in distribution. A score means something only between the two. The outline floor, "
-          "where the run has it, is learned: the choose head trained on a mask of the held thing and the goal alone, "
-          "so "
-          "that it tells the candidates apart by silhouette and place; it shows what outlines decide without any "
-          "abstraction.");
+          "where the run has it, is learned: the choose head trained on a mask of the held thing and the goal "
+          "alone, so that it tells the candidates apart by silhouette and place; it shows what outlines decide "
+          "without any abstraction.");
       const bool outlines =
           std::any_of(a.cells.begin(), a.cells.end(), [](const Cell& c) { return c.method == "outline"; });
       std::vector<std::vector<std::string>> rows = {{"scenario"}};

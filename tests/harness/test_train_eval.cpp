@@ -91,6 +91,18 @@ TEST_CASE("with the oracle mask, the choose head succeeds in distribution (the c
   }
 }
 
+TEST_CASE("the outline floor masks the held thing and the goal alone, and reads outlines") {
+  // container's test gives its foil, a saucer, the round outline of training's bowls: a policy that reads
+  // outlines takes the saucer every time
+  const auto container = run(scenario("container"), Method::outline, 0);
+  REQUIRE(container.record["abstraction"]["relevant"]["types"] == nlohmann::json{"square"});
+  INFO(container.record["tests"].dump());
+  CHECK(container.success_rate == 0.0);
+  const auto mug = run(scenario("non-electronic"), Method::outline, 0);
+  REQUIRE(mug.record["abstraction"]["relevant"]["types"] == nlohmann::json{"mug"});
+  REQUIRE(mug.record["abstraction"]["note"].get<std::string>().find("the outline floor") == 0);
+}
+
 TEST_CASE("the regress head is the paper's: the policy outputs the action vector") {
   const Scenario s = scenario("ripe");
   plga::harness::TrainEvalConfig config;
