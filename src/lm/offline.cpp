@@ -25,6 +25,8 @@ constexpr double kSeparates = 0.3;
 // Hypotheses weaker than this share of the best are dropped, and at most this many are listed.
 constexpr double kKeepShare = 0.25;
 constexpr std::size_t kMaxHypotheses = 4;
+// An avoided concept that leaves a "put away" command nowhere to put its thing keeps this share of its evidence.
+constexpr double kNowhere = 0.5;
 const char* const kIncidental = "The user changed behaviour for a reason the scenes do not show";
 // GloVe relatedness (hubness removed) above which a quality fits a thing: between pairs like ripe/tomato
 // (0.44), hot/stove (0.25), sharp/knife (0.18) and hot/sink (0.07)
@@ -147,7 +149,7 @@ class Reasoner {
     std::vector<Hypothesis> found;
     const auto pairs = contrasts(command, a, b);
     for (const auto& [x, y] : pairs) consider(command, scene, x, y, found);
-    return listed(command, group(scene, pool, pairs, found));
+    return listed(command, group(command, scene, pool, pairs, found));
   }
 
  private:
@@ -250,8 +252,10 @@ class Reasoner {
   // One explanation per extension: concepts that hold for the same things are one answer. Its strength is
   // the mean over the two scenes of its best evidence in each (a concept that separates both scenes beats
   // one that separates one), and it is named by a quality when one is nearly as strong (sharp, not
-  // cutlery: the quality is what carries over to things the scenes do not show).
-  std::vector<Hypothesis> group(const std::string& scene, const std::vector<Thing>& pool,
+  // cutlery: the quality is what carries over to things the scenes do not show). A command that asks for
+  // something by its use ("something to put food in") asks for a kind of thing: the answer is named by the
+  // kind the thing taken is of (a container, not a round thing).
+  std::vector<Hypothesis> group(const Command& command, const std::string& scene, const std::vector<Thing>& pool,
                                 const std::vector<std::pair<Thing, Thing>>& pairs,
                                 const std::vector<Hypothesis>& found) const {
     std::vector<Lexicon::Profile> profiles;
@@ -260,10 +264,11 @@ class Reasoner {
     std::map<std::string, std::set<std::string>> told_from;  // each thing -> the things it was told apart from
     for (const auto& [x, y] : pairs) told_from[id(x)].insert(id(y));
     std::map<std::string, std::vector<Hypothesis>> groups;
-    for (const auto& h : found) {
+    for (Hypothesis h : found) {
       std::string key = h.avoided ? "-" : "+";
       for (const auto& p : profiles) key += lex_.bears(p, h.idea) >= kBears ? '1' : '0';
       if (key.find('1') == std::string::npos) key += ":" + h.idea + ":" + h.example.type;
+      if (h.avoided && leaves_nowhere(command, pool, key.substr(1))) h.evidence *= kNowhere;
       groups[key].push_back(h);
     }
     // names say what things are for ("drying towel", "sharp block"): a quality in a name comes first
@@ -296,6 +301,13 @@ class Reasoner {
       }
       Hypothesis named = members.front();
       const double strongest = named.evidence;
+      if (!command.purpose.empty())
+        for (const auto& m : members)
+          if (lex_.is_noun(m.idea) && !lex_.is_adjective(m.idea) && !lex_.names(m.example.type, m.idea) &&
+              lex_.kind_of(m.example.type, {m.idea}) && m.evidence >= 0.5 * strongest) {
+            named = m;
+            break;
+          }
       for (int pass = 0; pass < 2 && named.idea == members.front().idea; ++pass)
         for (const auto& m : members)
           if (lex_.is_quality(m.idea) && !lex_.is_colour(m.idea) &&
@@ -424,8 +436,10 @@ class Reasoner {
         return {false, "Neither the command nor the preference bears on a " + candidate + "."};
       case Task::place:  // what is held, and where it may go
         if (asked) return {true, a + " is what the command puts down."};
-        // what the user names as where things go may take them, whatever the command's verb
-        if (!stated.against && carries_it && !is_foil)
+        // what the user names as where things go may take them, whatever the command's verb; a toy carries a
+        // concept through the figure it is shaped as ("rounded sides curving in at the top"), which no one
+        // puts things on
+        if (!stated.against && carries_it && !is_foil && !lex_.is_shaped_toy(candidate))
           return {true, a + " is " + because + ", where the user puts things."};
         if (!command.may_take(lex_, candidate)) return {false, a + " is not something to put things away in."};
         if (stated.against)
@@ -477,6 +491,25 @@ class Reasoner {
         return {yes, candidate + (yes ? " is " : " is not ") + "a colour such things have when " + q + "."};
       }
     return {true, "The preference is not about colour, so any colour may do."};
+  }
+
+  // A command that puts its thing away puts it into something that holds it: a concept held by every such
+  // thing of a scene would leave the user nowhere to put it there, so it is a less likely thing to avoid
+  // (less, not impossible: people "put away" food on a plate too). `extension` marks, per thing of the
+  // pool, whether it carries the concept.
+  bool leaves_nowhere(const Command& command, const std::vector<Thing>& pool, const std::string& extension) const {
+    if (command.task != Task::place || !command.stores) return false;
+    for (int scene_of : {0, 1}) {
+      bool any = false, all = true;
+      for (std::size_t i = 0; i < pool.size(); ++i)
+        if (pool[i].scene == scene_of && !command.asks_for(lex_, pool[i].type) &&
+            command.may_take(lex_, pool[i].type)) {
+          any = true;
+          all = all && i < extension.size() && extension[i] == '1';
+        }
+      if (any && all) return true;
+    }
+    return false;
   }
 
   static bool contains_kind(const std::vector<Thing>& v, const Thing& t) {

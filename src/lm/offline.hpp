@@ -20,7 +20,7 @@ class OfflineModel : public LanguageModel {
   OfflineModel(const WordNet& wordnet, const Embeddings& embeddings);
   ~OfflineModel() override;
   std::string backend() const override { return "offline"; }
-  std::string model() const override { return "offline-concepts-5"; }
+  std::string model() const override { return "offline-concepts-6"; }
   /// A prompt in neither of the paper's shapes gets a reply saying so (which the parsers cannot read).
   Outcome complete(const Request& request) override;
 

@@ -171,12 +171,36 @@ TEST_CASE("offline preferences: the concept that separates the scenes, on the si
   REQUIRE(ask("put down the pan", surface, true, "pallet") == true);
   REQUIRE(ask("put down the pan", surface, true, "star") == false);
   // what both scenes have where it was (the square things are brought to) is no alternative the user passed
-  // over, and the one named is the nearest: a bowl over a plate, not over the square or a star
-  REQUIRE(top({"bring me something to put food in",
+  // over, and the one named is the nearest: a bowl over a plate, not over the square or a star. A command
+  // that asks for something by its use asks for a kind: the bowl's is a container (a box is one too, the
+  // pan only by its second sense), where "bring me a dish" names the bowl's quality
+  const std::string container = top({"bring me something to put food in",
+                                     {"gray square (middle centre)"},
+                                     {"blue bowl (near right)", "cyan star (near centre)", "orange plate (far centre)"},
+                                     {"blue bowl (far centre)", "green pan (near right)", "pink block (far right)"}});
+  REQUIRE(container == "The user prefers containers over plates");
+  REQUIRE(ask("bring me something to put food in", container, true, "box") == true);
+  REQUIRE(ask("bring me something to put food in", container, true, "pan") == false);
+  REQUIRE(ask("bring me something to put food in", container, true, "plate") == false);
+  REQUIRE(top({"bring me a dish",
                {"gray square (middle centre)"},
                {"blue bowl (near right)", "cyan star (near centre)", "orange plate (far centre)"},
-               {"blue bowl (far centre)", "green pan (near right)", "pink block (far right)"}}) ==
+               {"blue bowl (far centre)", "green saucer (near right)", "pink block (far right)"}}) ==
           "The user prefers round bowls over plates");
+  // "put away" puts the food into something: avoiding the bowl, each scene's only container, would leave
+  // nowhere to put it, so that reading counts half and the bowl is what the user sought (its "top"), not
+  // avoided; and a toy is no place for food even when its figure's definition says "top"
+  const auto away = listed({"put away my food",
+                            {"red peach (middle left)"},
+                            {"blue pallet (near right)", "dark green ring (middle centre)", "red bowl (near centre)"},
+                            {"cyan ring (middle centre)", "red bowl (far right)", "yellow plate (far centre)"}});
+  const std::string sought = away.items.front().first;
+  REQUIRE_THAT(sought, Catch::Matchers::StartsWith("The user puts the food only on"));
+  for (const auto& [h, p] : away.items)
+    if (h == "The user never puts the food on round things") REQUIRE(p < away.items.front().second);
+  REQUIRE(plga::lm::entropy_bits(away.scores()) > 1.0);  // a personal choice stays uncertain
+  REQUIRE(ask("put away my food", sought, true, "bowl") == true);
+  REQUIRE(ask("put away my food", sought, true, "heart") == false);
   // an iPad (unknown to WordNet 3.0) is electronic like the phone, so the user keeps the mug off both
   const auto electronic_all =
       listed({"put down my mug",
@@ -236,7 +260,7 @@ TEST_CASE("the offline model is deterministic and says when it cannot read a pro
   const auto a = model().complete(r), b = OfflineModel().complete(r);
   REQUIRE(a.ok());
   REQUIRE(a.reply->text == b.reply->text);
-  REQUIRE(model().model() == "offline-concepts-5");
+  REQUIRE(model().model() == "offline-concepts-6");
 
   plga::lm::Request other;
   other.messages = {{"user", "What is the capital of France?"}};
