@@ -250,9 +250,8 @@ class Reasoner {
   }
 
   // One explanation per extension: concepts that hold for the same things are one answer. Its strength is
-  // the mean over the two scenes of its best evidence in each (a concept that separates both scenes beats
-  // one that separates one), and it is named by a quality when one is nearly as strong (sharp, not
-  // cutlery: the quality is what carries over to things the scenes do not show). A command that asks for
+  // its evidence in the scene it explains worse (below), and it is named by a quality when one is nearly as strong
+  // (sharp, not cutlery: the quality is what carries over to things the scenes do not show). A command that asks for
   // something by its use ("something to put food in") asks for a kind of thing: the answer is named by the
   // kind the thing taken is of (a container, not a round thing).
   std::vector<Hypothesis> group(const Command& command, const std::string& scene, const std::vector<Thing>& pool,
@@ -263,12 +262,13 @@ class Reasoner {
     auto id = [](const Thing& t) { return std::to_string(t.scene) + "|" + t.texture + "|" + t.type + "|" + t.place; };
     std::map<std::string, std::set<std::string>> told_from;  // each thing -> the things it was told apart from
     for (const auto& [x, y] : pairs) told_from[id(x)].insert(id(y));
+    const std::vector<bool> places = places_to_put_away(command, pool);
     std::map<std::string, std::vector<Hypothesis>> groups;
     for (Hypothesis h : found) {
       std::string key = h.avoided ? "-" : "+";
       for (const auto& p : profiles) key += lex_.bears(p, h.idea) >= kBears ? '1' : '0';
+      if (h.avoided && leaves_nowhere(pool, places, key.substr(1))) h.evidence *= kNowhere;
       if (key.find('1') == std::string::npos) key += ":" + h.idea + ":" + h.example.type;
-      if (h.avoided && leaves_nowhere(command, pool, key.substr(1))) h.evidence *= kNowhere;
       groups[key].push_back(h);
     }
     // names say what things are for ("drying towel", "sharp block"): a quality in a name comes first
@@ -493,20 +493,25 @@ class Reasoner {
     return {true, "The preference is not about colour, so any colour may do."};
   }
 
-  // A command that puts its thing away puts it into something that holds it: a concept held by every such
-  // thing of a scene would leave the user nowhere to put it there, so it is a less likely thing to avoid
-  // (less, not impossible: people "put away" food on a plate too). `extension` marks, per thing of the
-  // pool, whether it carries the concept.
-  bool leaves_nowhere(const Command& command, const std::vector<Thing>& pool, const std::string& extension) const {
-    if (command.task != Task::place || !command.stores) return false;
+  // A command that puts its thing away puts it into something that holds it: per thing of the pool, is it
+  // such a place (none are unless the command puts its thing away)?
+  std::vector<bool> places_to_put_away(const Command& command, const std::vector<Thing>& pool) const {
+    std::vector<bool> out(pool.size(), false);
+    if (command.task == Task::place && command.stores)
+      for (std::size_t i = 0; i < pool.size(); ++i)
+        out[i] = !command.asks_for(lex_, pool[i].type) && command.may_take(lex_, pool[i].type);
+    return out;
+  }
+
+  // A concept held by every place of a scene to put the thing away would leave the user nowhere to put it
+  // there, so it is a less likely thing to avoid (less, not impossible: people "put away" food on a plate
+  // too). `extension` marks, per thing of the pool, whether it carries the concept.
+  static bool leaves_nowhere(const std::vector<Thing>& pool, const std::vector<bool>& places,
+                             const std::string& extension) {
     for (int scene_of : {0, 1}) {
       bool any = false, all = true;
       for (std::size_t i = 0; i < pool.size(); ++i)
-        if (pool[i].scene == scene_of && !command.asks_for(lex_, pool[i].type) &&
-            command.may_take(lex_, pool[i].type)) {
-          any = true;
-          all = all && i < extension.size() && extension[i] == '1';
-        }
+        if (pool[i].scene == scene_of && places[i]) any = true, all = all && extension[i] == '1';
       if (any && all) return true;
     }
     return false;
