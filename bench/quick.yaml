@@ -1,6 +1,6 @@
 # The paper's experiment in miniature, for CI and a first look: every scenario and method of bench/paper.yaml,
-# one seed, one participant, the same training settings. About 40 s on two cores. The committed regression
-# reference is results/reference/<cpu family>/quick.json (plga-bench check RUN_DIR --against
+# one seed, one participant, the same training settings; its time is in docs/performance.md. The committed
+# regression reference is results/reference/<cpu family>/quick.json (plga-bench check RUN_DIR --against
 # results/reference/x86_64-avx2/quick.json, say).
 name: quick
 description: >-

@@ -6,6 +6,7 @@ get_property(plga_modules GLOBAL PROPERTY PLGA_MODULES)
 set(plga_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/plga-bench)
 
 install(TARGETS plga-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS plga_torch LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/plga-bench)  # loaded by path (torch_library.cpp)
 install(TARGETS ${plga_modules} plga_options EXPORT plga-benchTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT plga-benchTargets NAMESPACE plga:: DESTINATION ${plga_cmake_dir})
 configure_package_config_file(cmake/plga-benchConfig.cmake.in ${PROJECT_BINARY_DIR}/plga-benchConfig.cmake

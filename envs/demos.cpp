@@ -5,6 +5,10 @@
 
 namespace plga::envs {
 
+std::string scene_label(std::uint64_t seed, const std::string& what, int index) {
+  return "seed " + std::to_string(seed) + ", " + what + " " + std::to_string(index);
+}
+
 std::vector<Scene> demo_scenes(const Scenario& scenario, std::uint64_t seed) {
   const Rng root = Rng(seed).fork("demos");
   std::vector<Scene> scenes;
@@ -13,7 +17,8 @@ std::vector<Scene> demo_scenes(const Scenario& scenario, std::uint64_t seed) {
       // the same features for demonstration i of every context, placed by the context's own stream
       Rng features = root.fork("features").fork(static_cast<std::uint64_t>(i));
       Rng rng = root.fork("places").fork(context.name).fork(static_cast<std::uint64_t>(i));
-      scenes.push_back(sample_scene(scenario, context, features, rng));
+      const int index = static_cast<int>(scenes.size());
+      scenes.push_back(sample_scene(scenario, context, features, rng, scene_label(seed, "train demonstration", index)));
     }
   return scenes;
 }
@@ -21,13 +26,13 @@ std::vector<Scene> demo_scenes(const Scenario& scenario, std::uint64_t seed) {
 namespace {
 // state i from context (i + seed) mod n: equal shares, and an odd count favours no context over the seeds
 std::vector<Scene> stratified(const Scenario& scenario, const std::vector<ContextSpec>& contexts, const Rng& root,
-                              std::uint64_t seed) {
+                              std::uint64_t seed, const std::string& what) {
   std::vector<Scene> scenes;
   for (int i = 0; i < scenario.test_states; ++i) {
     Rng rng = root.fork(static_cast<std::uint64_t>(i));
     const ContextSpec& context = contexts[(static_cast<std::size_t>(i) + seed) % contexts.size()];
     Rng features = rng.fork("features");
-    scenes.push_back(sample_scene(scenario, context, features, rng));
+    scenes.push_back(sample_scene(scenario, context, features, rng, scene_label(seed, what, i)));
   }
   return scenes;
 }
@@ -35,12 +40,13 @@ std::vector<Scene> stratified(const Scenario& scenario, const std::vector<Contex
 
 std::vector<Scene> test_scenes(const Scenario& scenario, std::uint64_t seed) {
   return stratified(scenario, scenario.test, Rng(seed).fork("test").fork(scenario.name).fork(scenario.participant),
-                    seed);
+                    seed, "test state");
 }
 
 std::vector<Scene> training_like_scenes(const Scenario& scenario, std::uint64_t seed) {
   return stratified(scenario, scenario.train,
-                    Rng(seed).fork("training-like").fork(scenario.name).fork(scenario.participant), seed);
+                    Rng(seed).fork("training-like").fork(scenario.name).fork(scenario.participant), seed,
+                    "training-like state");
 }
 
 std::vector<Demo> make_demos(const Scenario& scenario, const Env& env, std::uint64_t seed) {

@@ -2,12 +2,17 @@
 // Oracle demonstrations and test states of a scenario, reproducible from one seed. Every demonstration and
 // every test state draws from its own sub-stream, so one never shifts another.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "config/scenario.hpp"
 #include "envs/env.hpp"
 
 namespace plga::envs {
+
+/// "seed 3, test state 2": which scene of a seed a message is about; `what` is "train demonstration" (the
+/// index of demos_per_context x training contexts, as in make_demos), "test state" or "training-like state".
+std::string scene_label(std::uint64_t seed, const std::string& what, int index);
 
 /// The demonstration scenes: demos_per_context from each training context, in context order.
 std::vector<Scene> demo_scenes(const Scenario& scenario, std::uint64_t seed);

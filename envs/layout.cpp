@@ -13,12 +13,24 @@ constexpr double kGap = 0.01;         // m, kept between free objects and anythi
 // One pass over the context's rules in order, because a rule may stand on or between the ones before it
 // and every draw must come from the streams in the same order (determinism); split, the order would be
 // spread over several functions.
-Scene sample_scene(const Scenario& scenario, const ContextSpec& context, Rng& features, Rng& rng) {
+Scene sample_scene(const Scenario& scenario, const ContextSpec& context, Rng& features, Rng& rng,
+                   const std::string& which) {
   const auto& locations = scenario.settings.workspace.locations;
   const Workspace& w = scenario.settings.workspace;
   PLGA_CHECK(!context.layouts.empty(), "the loader refuses contexts without a layout");
-  const std::vector<int>& slots = context.layouts[rng.index(context.layouts.size())];
+  PLGA_CHECK(&features != &rng, "features and places come from two generators");
   const std::size_t n = context.objects.size();
+
+  // each rule's feature first, in rule order: `features` is a stream of its own, so this is the order it
+  // always had, and a placement message can name what it was placing
+  std::vector<Feature> feature;
+  for (const ObjectRule& rule : context.objects) {
+    PLGA_CHECK(rule.personal == PersonalDraw::none || !rule.pairs.empty(),
+               "personal rules are resolved by for_participant");
+    const std::vector<Feature> drawn = drawable(rule);
+    feature.push_back(drawn[features.index(drawn.size())]);  // a cluster (dust) shares one feature
+  }
+  const std::vector<int>& slots = context.layouts[rng.index(context.layouts.size())];
 
   // where each rule's centre goes: slots (with jitter) first, then free objects in order, kept apart
   std::vector<Eigen::Vector2d> centre(n, Eigen::Vector2d::Zero());
@@ -64,10 +76,11 @@ Scene sample_scene(const Scenario& scenario, const ContextSpec& context, Rng& fe
       if (ok) centre[i] = p;
     }
     if (!ok)
-      throw UserError(rule.where + ": context '" + context.name + "': no place found for the " + rule.role + " in " +
-                      std::to_string(kPlacementTries) +
-                      " draws that keeps it on the table and clear of the others; "
-                      "widen its area or its range");
+      throw UserError(rule.where + ": context '" + context.name + "', " + which +
+                      (scenario.participant.empty() ? "" : ", participant " + scenario.participant) +
+                      ": no place found for the " + rule.role + " (" + feature[i].texture + " " + feature[i].type +
+                      ") in " + std::to_string(kPlacementTries) +
+                      " draws that keeps it on the table and clear of the others; widen its area or its range");
     placed[i] = true;
   }
 
@@ -75,18 +88,14 @@ Scene sample_scene(const Scenario& scenario, const ContextSpec& context, Rng& fe
   scene.context = context.name;
   for (std::size_t i = 0; i < n; ++i) {
     const ObjectRule& rule = context.objects[i];
-    PLGA_CHECK(rule.personal == PersonalDraw::none || !rule.pairs.empty(),
-               "personal rules are resolved by for_participant");
-    const std::vector<Feature> drawn = drawable(rule);
     const int support = rule.on_previous ? scene.objects.back().id : 0;
-    // a cluster (dust) shares one feature; each body gets its own yaw
-    const Feature& feature = drawn[features.index(drawn.size())];
+    // each body of a cluster gets its own yaw
     for (const Eigen::Vector2d& offset : cluster_offsets(rule.count, rule.body_radius)) {
       ObjectSpec o;
       o.id = static_cast<int>(scene.objects.size()) + 1;
       o.role = rule.role;
-      o.type = feature.type;
-      o.texture = feature.texture;
+      o.type = feature[i].type;
+      o.texture = feature[i].texture;
       o.slot = slots[i];
       o.on = support;
       const double yaw = rng.uniform(-scenario.yaw_jitter, scenario.yaw_jitter);

@@ -4,6 +4,8 @@
 #   PLGA_PEER         the peer script (default: ../shared/peer/torch_train_peer.py beside the repository)
 #   PLGA_PERF_POLICY  an already built plga-perf-policy (default: build it in $BUILD_DIR, default build/)
 #   PLGA_PYTHON       the Python with torch (default /usr/bin/python3; python3-torch is installed if missing)
+#   PLGA_BENCH_JSON   where the table goes as JSON too (default $BUILD_DIR/bench-policy.json), for
+#                     scripts/docs.py publish training-peer
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 peer=${PLGA_PEER:-$root/../shared/peer/torch_train_peer.py}
@@ -56,7 +58,7 @@ py mask_forward --policy mask --forward-bench
 cpp BM_ActGcbc384
 py gcbc_forward --policy gcbc --forward-bench
 
-"$python" - "$out" <<'EOF'
+"$python" - "$out" "${PLGA_BENCH_JSON:-$build_dir/bench-policy.json}" <<'EOF'
 import json, os, sys
 out = sys.argv[1]
 
@@ -95,4 +97,8 @@ print(f"\none thread each, medians of 3; training = 20 samples, batch 10, 750 ep
       f"{secs:.2f} s per mask model in C++")
 print(f"C++: plga-perf-policy (libtorch/oneDNN convolutions); peer: PyTorch {torch_version} "
       f"(its GCBC has 384-d text only)")
+with open(sys.argv[2], "w") as f:
+    json.dump({"rows": [{"policy": l, "unit": u, "cpp": m, "peer": t} for l, u, m, t in rows],
+               "torch": torch_version, "seconds_per_mask_model": secs}, f, indent=1)
+print(f"bench_policy: JSON -> {sys.argv[2]}")
 EOF

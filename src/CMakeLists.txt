@@ -16,14 +16,24 @@ plga_module(perception SOURCES perception/captioner.cpp perception/mask.cpp perc
             DEPS plga::render)
 # the language-model module: every .cpp in lm/ (backends, prompts, parsers, cache)
 file(GLOB PLGA_LM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lm/*.cpp)
-plga_module(lm SOURCES ${PLGA_LM_SOURCES} DEPS plga::config CURL::libcurl)
-# the policy CNNs: libtorch (oneDNN convolutions) is private to this module and stays in torch_conv.cpp
+plga_module(lm SOURCES ${PLGA_LM_SOURCES} DEPS plga::config CURL::libcurl
+            INTERNAL offline_internal.hpp)  # what the offline model's two files share
+# the policy CNNs. libtorch (oneDNN convolutions) stays in torch_conv.cpp, built as libplga_torch.so and
+# loaded by torch_library.cpp when a network is first used (libtorch's static initialisation costs every
+# process that links it about a second); it sits in <libdir>/plga-bench, in the build tree as installed
 plga_module(policy SOURCES policy/policy.cpp policy/policy_file.cpp policy/network.cpp policy/parameters.cpp
-            policy/training_cache.cpp
-            policy/torch_conv.cpp
+            policy/training_cache.cpp policy/torch_library.cpp
             DEPS plga::core plga::lm
             INTERNAL impl.hpp network.hpp)  # the network behind the pimpl, and the reference its tests compare
-target_link_libraries(plga_policy PRIVATE ${TORCH_LIBRARIES})
+add_library(plga_torch SHARED policy/torch_conv.cpp)
+target_include_directories(plga_torch PRIVATE $<TARGET_PROPERTY:plga_policy,INCLUDE_DIRECTORIES>)
+target_link_libraries(plga_torch PRIVATE ${TORCH_LIBRARIES} plga_options)
+set_target_properties(plga_torch PROPERTIES CXX_VISIBILITY_PRESET hidden
+                      LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/plga-bench)
+file(RELATIVE_PATH PLGA_TORCH_FROM_SHARE /p/${CMAKE_INSTALL_DATADIR}/plga-bench
+     /p/${CMAKE_INSTALL_LIBDIR}/plga-bench/${CMAKE_SHARED_LIBRARY_PREFIX}plga_torch${CMAKE_SHARED_LIBRARY_SUFFIX})
+target_compile_definitions(plga_policy PRIVATE PLGA_TORCH_FROM_SHARE="${PLGA_TORCH_FROM_SHARE}")
+add_dependencies(plga_policy plga_torch)  # whatever links the policy module has its library built
 if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   # libtorch 1.13's headers do not compile as C++20 with clang 14 (constexpr vector of an incomplete IValue)
   set_source_files_properties(policy/torch_conv.cpp PROPERTIES COMPILE_OPTIONS -std=c++17)

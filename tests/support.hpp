@@ -24,11 +24,32 @@ inline std::filesystem::path source_dir() { return PLGA_SOURCE_DIR; }
 /// A frozen ripe scenario (tests/data): loader and CLI tests name its lines, so it does not follow scenarios/.
 inline std::filesystem::path ripe_yaml() { return source_dir() / "tests" / "data" / "ripe.yaml"; }
 
+/// ripe_yaml() named `name`, with one demonstration per training context and one test state, quick to run;
+/// `test`, when given, replaces its `test:` section (a YAML block ending in a newline).
+inline std::string small_ripe_yaml(const std::string& name, const std::string& test = "") {
+  std::ifstream in(ripe_yaml(), std::ios::binary);
+  std::string text(std::istreambuf_iterator<char>(in), {});
+  auto swap = [&](const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    if (at == std::string::npos) throw std::runtime_error("tests/data/ripe.yaml has no '" + from + "'");
+    text.replace(at, from.size(), to);
+  };
+  swap("name: ripe\n", "name: " + name + "\n");
+  swap("counts: {demos_per_context: 10, test_states: 5}", "counts: {demos_per_context: 1, test_states: 1}");
+  if (!test.empty()) {
+    const auto from = text.find("\ntest:\n"), to = text.find("\ncounts:");
+    if (from == std::string::npos || to == std::string::npos || to < from)
+      throw std::runtime_error("tests/data/ripe.yaml has no test section before its counts");
+    text.replace(from + 1, to - from, test);
+  }
+  return text;
+}
+
 /// plga::cpu_family(): the CPU family trained results depend on (core/io.hpp).
 inline std::string cpu_family() { return plga::cpu_family(); }
 
 /// The committed regression reference of an experiment for this CPU family, results/reference/<family>/
-/// <experiment>.json (it may not exist: a family no session has run on has none).
+/// <experiment>.json (it may not exist: a family nobody has written one for has none).
 inline std::filesystem::path reference_for(const std::string& experiment) {
   return source_dir() / "results" / "reference" / cpu_family() / (experiment + ".json");
 }
@@ -100,6 +121,11 @@ inline CliRun run_cli(const std::string& args, const std::string& env = "") {
   const int raw = pclose(pipe);
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   return r;
+}
+
+/// run_cli from the working directory `dir`: relative arguments are as a user in `dir` types them.
+inline CliRun run_cli_in(const std::filesystem::path& dir, const std::string& args, const std::string& env = "") {
+  return run_cli(args, "cd '" + dir.string() + "' && " + env);
 }
 
 }  // namespace plga::test

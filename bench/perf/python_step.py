@@ -1,6 +1,7 @@
 """The Python side of BM_EpisodeObserveStepObserve (perf_foundation.cpp): reset + step of the oracle's
 choice on ripe's test states of seed 0, through plga_bench. Prints the median of five runs, ms/episode.
-Run: PYTHONPATH=build/python LP_NUM_THREADS=0 /usr/bin/python3 bench/perf/python_step.py [episodes]"""
+Run: PYTHONPATH=build/python LP_NUM_THREADS=0 /usr/bin/python3 bench/perf/python_step.py [episodes] [JSON]"""
+import json
 import statistics
 import sys
 import time
@@ -22,3 +23,6 @@ for _ in range(5):
     runs.append((time.perf_counter() - start) / episodes * 1000)
 print("python reset+step: %.3f ms/episode (median of 5 x %d episodes; runs %s)"
       % (statistics.median(runs), episodes, ", ".join("%.3f" % r for r in runs)))
+if len(sys.argv) > 2:  # for scripts/docs.py publish python-step
+    with open(sys.argv[2], "w") as f:
+        json.dump({"median_ms": statistics.median(runs), "runs_ms": runs, "episodes": episodes}, f, indent=1)

@@ -32,6 +32,10 @@ nlohmann::json output_context(const std::string& command, const Scenario& scenar
 nlohmann::json file_identity(const std::filesystem::path& file);
 
 class Args;
+/// plga-bench scenarios --check (scenarios_check.cpp): the oracle on every demonstration and test state of
+/// seeds 0-9 of each file; 0 when all succeed, 1 when one fails, 2 when a file cannot be checked.
+int scenarios_check(const Args& args);
+
 /// Load a scenario file; a personalised one is resolved for --participant (default: the first participant).
 /// A generic scenario refuses --participant unless `personal_only` (commands taking many files).
 Scenario load_scenario(const std::filesystem::path& file, const Args& args, bool personal_only = false);

@@ -52,8 +52,14 @@ const std::vector<Command>& commands() {
 )"},
       {"scenarios", plga::cli::scenarios_command,
        R"(  plga-bench scenarios SCENARIO... [--seed N] --out DIR
-      the scenario table (DIR/scenarios.md) and a contact sheet per scenario (DIR/images/scenarios/)
+      the scenario table (DIR/scenarios.md) and a contact sheet per scenario (DIR/images/scenarios/);
+      every file is loaded and drawn first, and nothing is written when one fails
       personalised scenarios take --participant P (assets/participants/; default: the first)
+  plga-bench scenarios --check SCENARIO... [--participant P]
+      the oracle on every training demonstration and test state of seeds 0-9, executed in Bullet and
+      judged by the success rule: per file the states, the successes and each failure; writes nothing;
+      exit 1 when the oracle fails, 2 when a file cannot be loaded or drawn (personalised: every
+      participant, or P)
 )"},
       {"train-eval", plga::cli::train_eval_command,
        R"(  plga-bench train-eval SCENARIO --method @METHODS@ [--lm @BACKENDS@]

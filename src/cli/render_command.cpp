@@ -61,7 +61,8 @@ int render_command(const std::vector<std::string>& argv) {
 
   Rng rng = Rng(seed).fork("scene");
   Rng feature_rng = rng.fork("features");
-  const Scene scene = envs::sample_scene(scenario, context, feature_rng, rng);
+  const Scene scene =
+      envs::sample_scene(scenario, context, feature_rng, rng, "seed " + std::to_string(seed) + " (plga-bench render)");
   render::Renderer renderer(catalog, scenario.settings.render, scenario.settings.workspace);
   const render::Frame frame = renderer.render(scene);
   const perception::SceneCaption caption = perception::caption(frame.segmentation, scene, renderer.camera());

@@ -74,6 +74,9 @@ std::vector<std::string> names_in(const YamlView& v, const Catalog& catalog, boo
   return out;
 }
 
+// `all`, the word for every type or texture of the catalog
+bool is_all(const YamlView& v) { return v.is_scalar() && v.as_string() == "all"; }
+
 // More layouts than this in one context are refused: a scene is drawn from the list, so it is held whole.
 constexpr std::size_t kMaxLayouts = 100000;
 
@@ -125,7 +128,7 @@ FeatureSet load_pool(const YamlView& v, const Catalog& catalog) {
   FeatureSet out;
   auto add_group = [&](const YamlView& group) {
     const RelevantFeatures r = load_relevant(group, catalog);
-    if (r.all_textures) group["textures"].fail("a pool lists its textures");
+    if (is_all(group["textures"])) group["textures"].fail("a pool lists its textures");
     for (const auto& t : r.types)
       for (const auto& x : r.textures)
         if (std::find(out.begin(), out.end(), Feature{t, x}) == out.end()) out.push_back({t, x});
@@ -278,26 +281,69 @@ ContextSpec load_context(const YamlView& v, const Catalog& catalog, const Scenar
   return c;
 }
 
+// One list of `except`: catalog types (`types`) or textures. A name of the other kind is refused saying
+// where it goes (`elsewhere`), before the catalog's own message.
+std::vector<std::string> except_names(const YamlView& v, const Catalog& catalog, bool types,
+                                      const std::string& elsewhere) {
+  for (const auto& name : v.as_strings()) {
+    const bool other_kind = types ? !catalog.has_type(name) && catalog.has_texture(name)
+                                  : !catalog.has_texture(name) && catalog.has_type(name);
+    if (other_kind)
+      v.fail("'" + name + "' is " + (types ? "a texture" : "an object type") + ", and this list names " +
+             (types ? "object types" : "textures") + "; " + elsewhere);
+  }
+  return names_in(v, catalog, types);
+}
+
+// what `except` leaves out: a name or list (types, left out of `types: all`), or a map {types, textures}
+// whose lists are left out of `types: all` and `textures: all`
+std::pair<std::vector<std::string>, std::vector<std::string>> load_except(const YamlView& rel, const Catalog& catalog) {
+  const auto e = rel.get("except");
+  if (!e) return {};
+  const bool all_types = is_all(rel["types"]), all_textures = is_all(rel["textures"]);
+  if (e->is_scalar() || e->is_sequence()) {
+    if (!all_types) e->fail("'except' goes with 'types: all'");
+    return {except_names(*e, catalog, true, "leave textures out with 'except: {textures: [...]}'"), {}};
+  }
+  e->expect_keys({"types", "textures"});
+  std::vector<std::string> types, textures;
+  if (const auto t = e->get("types")) {
+    if (!all_types) t->fail("'except: {types: ...}' goes with 'types: all'");
+    types = except_names(*t, catalog, true, "put it under 'except: {textures: [...]}'");
+  }
+  if (const auto x = e->get("textures")) {
+    if (!all_textures) x->fail("'except: {textures: ...}' goes with 'textures: all'");
+    textures = except_names(*x, catalog, false, "put it under 'except: {types: [...]}'");
+  }
+  if (!e->get("types") && !e->get("textures")) e->fail("expected 'types', 'textures' or both");
+  return {types, textures};
+}
+
 }  // namespace
 
 RelevantFeatures load_relevant(const YamlView& rel, const Catalog& catalog) {
   rel.expect_keys({"types", "textures", "except"});
+  const auto [except_types, except_textures] = load_except(rel, catalog);
+  auto kept = [](const std::vector<std::string>& all, const std::vector<std::string>& except) {
+    std::vector<std::string> out;
+    for (const auto& name : all)
+      if (std::find(except.begin(), except.end(), name) == except.end()) out.push_back(name);
+    return out;
+  };
   RelevantFeatures out;
-  const YamlView types = rel["types"];
-  if (types.is_scalar() && types.as_string() == "all") {
-    std::vector<std::string> except;
-    if (auto e = rel.get("except")) except = names_in(*e, catalog, true);
-    for (const auto& t : catalog.types())
-      if (std::find(except.begin(), except.end(), t.name) == except.end()) out.types.push_back(t.name);
+  if (is_all(rel["types"])) {
+    out.types = kept(catalog.type_names(), except_types);
+    if (out.types.empty()) rel["except"].fail("'except' leaves no object type");
   } else {
-    if (rel.get("except")) rel["except"].fail("'except' goes with 'types: all'");
-    out.types = names_in(types, catalog, true);
+    out.types = names_in(rel["types"], catalog, true);
   }
-  const YamlView tex = rel["textures"];
-  if (tex.is_scalar() && tex.as_string() == "all") {
+  if (!is_all(rel["textures"])) {
+    out.textures = names_in(rel["textures"], catalog, false);
+  } else if (except_textures.empty()) {
     out.all_textures = true;
   } else {
-    out.textures = names_in(tex, catalog, false);
+    out.textures = kept(catalog.texture_names(), except_textures);  // every texture counts but these
+    if (out.textures.empty()) rel["except"].fail("'except' leaves no texture");
   }
   return out;
 }

@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <deque>
 #include <fstream>
@@ -112,6 +113,24 @@ void write_images(const fs::path& out, const WorkItem& item, const Scenario& s, 
                     render::draw_action(t.rgb, camera, t.action, &t.executed, 1));
 }
 
+// where trained networks are shared: the run's own policies/ (removed when the run is complete), or the
+// directory PLGA_POLICY_CACHE names, kept across runs (the tests share one); records are the same either way
+fs::path policy_cache(const fs::path& out) {
+  const char* dir = std::getenv("PLGA_POLICY_CACHE");
+  return dir && *dir ? fs::path(dir) : results_layout::policies(out);
+}
+
+// a set PLGA_POLICY_CACHE must name a directory this run can make or use
+void check_policy_cache() {
+  const char* dir = std::getenv("PLGA_POLICY_CACHE");
+  if (!dir || !*dir) return;
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw UserError(std::string("PLGA_POLICY_CACHE: '") + dir + "' is not a directory; allowed: a directory, or unset");
+  fs::create_directories(dir, ec);
+  if (ec) throw UserError(std::string("PLGA_POLICY_CACHE: cannot make the directory '") + dir + "': " + ec.message());
+}
+
 // a built-in method's item trains and tests its policy; an external one's executes its answers
 TrainEvalResult execute_item(const Experiment& x, const WorkItem& item, const Scenario& s, const fs::path& out,
                              SeenMemo& memo) {
@@ -125,7 +144,7 @@ TrainEvalResult execute_item(const Experiment& x, const WorkItem& item, const Sc
   config.train = x.train;
   config.head = x.head;
   config.abstraction = x.abstraction;
-  config.policy_cache = results_layout::policies(out);
+  config.policy_cache = policy_cache(out);
   config.seen_memo = &memo;
   return train_eval(s, config, *model, human.get());
 }
@@ -350,6 +369,7 @@ RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::o
       ++result.reused;
   }
   check_answers(x, all, queue);
+  check_policy_cache();
   ensure_output_dir(out);
   remove_stale_temporaries(out);  // what a run killed mid-write (or a full disk) left behind
   ensure_output_dir(out / "items");

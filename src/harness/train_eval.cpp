@@ -250,6 +250,34 @@ TrainEvalResult run_floor(const Scenario& scenario, const envs::Env& env, const 
   return r;
 }
 
+// a many-things role is rare among the things (one obstacle in some scenes): its threshold is calibrated
+// on the training samples it could take, halfway between the mean scores of its positives and negatives;
+// with no negative among them (a mask that shows only what is avoided) it takes every thing it could
+std::vector<float> calibrated_thresholds(const policy::Policy& policy, const policy::Dataset& data,
+                                         const std::vector<bool>& candidate,
+                                         const std::vector<envs::ChoiceRole>& roles) {
+  std::vector<float> thresholds(roles.size(), 0.5f);
+  const int n = static_cast<int>(data.size());
+  const std::vector<float> fitted = policy.act_batch(data.images, data.text, n);
+  for (std::size_t k = 0; k < roles.size(); ++k) {
+    if (roles[k].one) continue;
+    double pos = 0, neg = 0;
+    int np = 0, nn = 0;
+    for (int i = 0; i < n; ++i) {
+      if (!candidate[static_cast<std::size_t>(i)]) continue;
+      const std::size_t at = std::size_t(i) * roles.size() + k;
+      (data.actions[at] > 0.5f ? pos : neg) += fitted[at];
+      (data.actions[at] > 0.5f ? np : nn) += 1;
+    }
+    if (np > 0 && nn > 0) thresholds[k] = static_cast<float>(0.5 * (pos / np + neg / nn));
+    if (np > 0 && nn == 0) thresholds[k] = kTakeAll;
+  }
+  return thresholds;
+}
+
+// one work item in order: the states (shared through the memo), the abstraction, the dataset and its policy,
+// the rollouts, the record. One piece because each step reads what the ones before made (the mask, the roles,
+// the text, the policy, the thresholds) and times itself into `r.seconds`.
 TrainEvalResult run(const Scenario& scenario, const TrainEvalConfig& config, lm::LanguageModel& model,
                     abstraction::Human* human) {
   TrainEvalResult r;
@@ -359,27 +387,8 @@ TrainEvalResult run(const Scenario& scenario, const TrainEvalConfig& config, lm:
           ? policy::Policy::train(data, config.train, init, &r.train)
           : policy::TrainingCache(config.policy_cache).train(data, config.train, init, &r.train, &r.policy_reused);
   r.weights_sha256 = policy.weights_sha256();
-  // a many-things role is rare among the things (one obstacle in some scenes): its threshold is calibrated
-  // on the training samples it could take, halfway between the mean scores of its positives and negatives;
-  // with no negative among them (a mask that shows only what is avoided) it takes every thing it could
   std::vector<float> thresholds(roles.size(), 0.5f);
-  if (choose) {
-    const int n = static_cast<int>(data.size());
-    const std::vector<float> fitted = policy.act_batch(data.images, data.text, n);
-    for (std::size_t k = 0; k < roles.size(); ++k) {
-      if (roles[k].one) continue;
-      double pos = 0, neg = 0;
-      int np = 0, nn = 0;
-      for (int i = 0; i < n; ++i) {
-        if (!candidate[static_cast<std::size_t>(i)]) continue;
-        const std::size_t at = std::size_t(i) * roles.size() + k;
-        (data.actions[at] > 0.5f ? pos : neg) += fitted[at];
-        (data.actions[at] > 0.5f ? np : nn) += 1;
-      }
-      if (np > 0 && nn > 0) thresholds[k] = static_cast<float>(0.5 * (pos / np + neg / nn));
-      if (np > 0 && nn == 0) thresholds[k] = kTakeAll;
-    }
-  }
+  if (choose) thresholds = calibrated_thresholds(policy, data, candidate, roles);
   r.seconds.train = since(t);
 
   t = Clock::now();

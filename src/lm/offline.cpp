@@ -2,38 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iomanip>
 #include <map>
 #include <optional>
 #include <set>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "lm/lexicon.hpp"
+#include "lm/offline_internal.hpp"
 #include "lm/prompt_text.hpp"
 #include "lm/prompts.hpp"
 
 namespace plga::lm {
-namespace {
+namespace internal {
 
-// A profile weight at or above this means the thing carries the concept (a hypernym of its first sense
-// is 0.9, of its second 0.225; a word of its first definition 0.6, a quality in it 0.9).
-constexpr double kBears = 0.3;
-// A concept must tell the two things apart by at least this much profile weight to explain the contrast.
-constexpr double kSeparates = 0.3;
-// Hypotheses weaker than this share of the best are dropped, and at most this many are listed.
-constexpr double kKeepShare = 0.25;
-constexpr std::size_t kMaxHypotheses = 4;
-// An avoided concept that leaves a "put away" command nowhere to put its thing keeps this share of its evidence.
-constexpr double kNowhere = 0.5;
-const char* const kIncidental = "The user changed behaviour for a reason the scenes do not show";
-// GloVe relatedness (hubness removed) above which a quality fits a thing: between pairs like ripe/tomato
-// (0.44), hot/stove (0.25), sharp/knife (0.18) and hot/sink (0.07)
-constexpr double kRelated = 0.15;
-
-// What the command asks the robot to do, from its verb: the grammar of English commands.
-enum class Task { pick, place, path };
 Task task_of(const std::string& command) {
   static const std::set<std::string> path = {"sweep", "push", "wipe", "slide", "brush", "drag", "shove", "scrape"};
   static const std::set<std::string> place = {"put", "place", "set", "lay", "leave", "store", "stow", "rest", "hang"};
@@ -53,6 +35,20 @@ std::string join(const std::vector<std::string>& words) {
   return out;
 }
 
+}  // namespace internal
+
+namespace {
+using namespace internal;
+
+// A concept must tell the two things apart by at least this much profile weight to explain the contrast.
+constexpr double kSeparates = 0.3;
+// Hypotheses weaker than this share of the best are dropped, and at most this many are listed.
+constexpr double kKeepShare = 0.25;
+constexpr std::size_t kMaxHypotheses = 4;
+// An avoided concept that leaves a "put away" command nowhere to put its thing keeps this share of its evidence.
+constexpr double kNowhere = 0.5;
+const char* const kIncidental = "The user changed behaviour for a reason the scenes do not show";
+
 // One thing a scene lists: "dark red tomato (near centre)".
 struct Thing {
   std::string texture, type, place;
@@ -60,37 +56,6 @@ struct Thing {
   std::string on;  // the type of what it lies on, when another thing has the same place
   std::string head() const { return head_noun(type); }
   bool same_kind(const Thing& o) const { return texture == o.texture && type == o.type; }
-};
-
-// The command, read once: its verb's task, its nouns (the things it asks for, or holds), the nouns of a
-// purpose ("something to put food in": food) and its words.
-struct Command {
-  Task task = Task::pick;
-  bool stores = false;  // "put away", "store", "stow": the thing goes into something that holds it
-  std::vector<std::string> words, nouns, purpose;
-  Command(const Lexicon& lex, const std::string& text) : task(task_of(text)), words(lex.content(text)) {
-    const auto all = words_of(text);
-    const auto away = std::find(all.begin(), all.end(), "away");  // "away from the laptop" is where, not how
-    stores = task == Task::place && !all.empty() &&
-             (all.front() == "store" || all.front() == "stow" ||
-              (away != all.end() && (away + 1 == all.end() || *(away + 1) != "from")));
-    bool in_purpose = false;
-    for (std::size_t i = 1; i < all.size(); ++i) {
-      if ((all[i] == "something" || all[i] == "anything") && i + 1 < all.size() && all[i + 1] == "to")
-        in_purpose = true;
-      const std::string w = lex.stem(all[i]);
-      if (is_function_word(all[i]) || is_negation(all[i]) || !lex.is_noun(w)) continue;
-      (in_purpose ? purpose : nouns).push_back(w);
-    }
-  }
-  /// what the command asks for (or holds): a kind of its nouns, or a thing whose definition serves its purpose
-  bool asks_for(const Lexicon& lex, const std::string& type) const {
-    return lex.kind_of(type, nouns) || (!purpose.empty() && lex.serves(type, purpose));
-  }
-  /// where a place command may put its thing: anywhere, or into a container when it puts the thing away
-  bool may_take(const Lexicon& lex, const std::string& type) const {
-    return task == Task::place && (!stores || lex.kind_of(type, {"container"}));
-  }
 };
 
 // One explanation of the contrast: a concept that one thing carries and the other does not.
@@ -359,140 +324,6 @@ class Reasoner {
     return out;
   }
 
- public:
-  // May the target have this type or colour, given the command and the preference?
-  std::pair<bool, std::string> relevant(const std::string& command_text, const std::string& preference, bool about_type,
-                                        const std::string& candidate, const std::vector<std::string>& palette) const {
-    const Command command(lex_, command_text);
-    const Stated stated(lex_, command, preference);
-    return about_type ? relevant_type(command, stated, command_text + " " + preference, candidate, palette)
-                      : relevant_colour(command, stated, candidate, palette);
-  }
-
- private:
-  // A preference read back: "The user prefers ripe tomatoes over green ones" has its concept in the main
-  // clause (the content words the command does not already say), the foil after "over" (or "rather than",
-  // "instead of", "not"), and is against its concept when the main clause says "avoid", "never", "not".
-  struct Stated {
-    // the command's word, or its plural ("bowls" is a game in WordNet, so it is not stemmed to "bowl")
-    static bool said_by(const Command& command, const std::string& w) {
-      return std::any_of(command.words.begin(), command.words.end(),
-                         [&](const std::string& c) { return c == w || plural(c) == w; });
-    }
-    std::vector<std::string> concept_words, foils;
-    bool against = false;
-    Stated(const Lexicon& lex, const Command& command, const std::string& preference) {
-      std::string main = " " + preference + " ", foil;
-      for (const std::string sep : {" over ", " rather than ", " instead of ", ", not ", " but not "})
-        if (const auto at = main.find(sep); at != std::string::npos) {
-          foil = main.substr(at + sep.size());
-          main = main.substr(0, at);
-          break;
-        }
-      for (const auto& w : words_of(main)) against |= is_negation(w);
-      // "dry bowls, from the drying towel, ...": where the things come from is not the concept
-      if (const auto at = main.find(", from "); at != std::string::npos) {
-        const auto end = main.find(',', at + 1);
-        main = main.substr(0, at) + (end == std::string::npos ? std::string() : main.substr(end));
-      }
-      for (const auto& w : lex.content(main))
-        if (!said_by(command, w) && !contains(concept_words, w)) concept_words.push_back(w);
-      foils = lex.content(foil);
-    }
-  };
-
-  std::pair<bool, std::string> relevant_type(const Command& command, const Stated& stated, const std::string& context,
-                                             const std::string& candidate,
-                                             const std::vector<std::string>& palette) const {
-    const Lexicon::Profile& p = lex_.type_profile(candidate, context);
-    const bool asked = command.asks_for(lex_, candidate);
-    double carries = 0.0;
-    std::string because;
-    bool classes = false;  // the concept names a kind of thing, not a quality of what the command asks for
-    for (const auto& c : stated.concept_words) {
-      if (contains(palette, c) || lex_.is_colour(c)) continue;
-      classes |= lex_.is_noun(c) && !lex_.is_adjective(c) && !lex_.kind_of(c, command.nouns) &&
-                 std::none_of(command.nouns.begin(), command.nouns.end(),
-                              [&](const std::string& n) { return lex_.kind_of(n, {c}); });
-      if (double b = lex_.bears(p, c); b > carries) carries = b, because = c;
-      // GloVe association is a soft signal for an adjective: a thing closely related to it counts as carrying
-      // it (what kind a thing is, WordNet says)
-      if (carries < kBears && lex_.is_adjective(c) && lex_.related(c, head_noun(candidate)) > 2 * kRelated)
-        carries = kBears, because = c;
-    }
-    const bool carries_it = carries >= kBears;
-    // the foil names it by its last word ("over plates"; "letter A" is named by "a", not by "letter")
-    const auto name = words_of(candidate);
-    const bool is_foil = (contains(stated.foils, lex_.stem(name.empty() ? candidate : name.back())) ||
-                          contains(stated.foils, candidate)) &&
-                         !carries_it;
-    const std::string a = "A " + candidate;
-    switch (command.task) {
-      case Task::path:  // what the command moves, or moves to, and what lies in its way
-        if (asked) return {true, a + " is what the command moves or moves to."};
-        if (carries_it)
-          return {true, a + " is " + because + ", which the user " +
-                            (stated.against ? "keeps away from" : "cares about") + ", so its place matters."};
-        return {false, "Neither the command nor the preference bears on a " + candidate + "."};
-      case Task::place:  // what is held, and where it may go
-        if (asked) return {true, a + " is what the command puts down."};
-        // what the user names as where things go may take them, whatever the command's verb; a toy carries a
-        // concept through the figure it is shaped as ("rounded sides curving in at the top"), which no one
-        // puts things on
-        if (!stated.against && carries_it && !is_foil && !lex_.is_shaped_toy(candidate))
-          return {true, a + " is " + because + ", where the user puts things."};
-        if (!command.may_take(lex_, candidate)) return {false, a + " is not something to put things away in."};
-        if (stated.against)
-          return carries_it ? std::pair{false, a + " is " + because + ", which the user avoids."}
-                            : std::pair{true, a + " fits the command and the preference does not rule it out."};
-        return {false, "The preference does not point to a " + candidate + "."};
-      case Task::pick:
-        if (stated.against)
-          return asked && !carries_it
-                     ? std::pair{true, a + " fits the command and the preference does not rule it out."}
-                     : std::pair{false, carries_it ? a + " is " + because + ", which the user avoids."
-                                                   : "The command does not ask for a " + candidate + "."};
-        if (is_foil) return {false, "The user prefers something else over a " + candidate + "."};
-        if (carries_it) return {true, a + " is " + because + ", which the user prefers."};
-        if (asked && !classes) return {true, a + " is what the command asks for."};
-        return {false, classes ? a + " is not " + join(stated.concept_words) + "."
-                               : "The command does not ask for a " + candidate + "."};
-    }
-    return {false, ""};
-  }
-
-  std::pair<bool, std::string> relevant_colour(const Command& command, const Stated& stated,
-                                               const std::string& candidate,
-                                               const std::vector<std::string>& palette) const {
-    const auto cw = words_of(candidate);
-    for (const auto& w : stated.foils)
-      if (contains(cw, w) && (contains(palette, w) || lex_.is_colour(w)))
-        return {false, "The user prefers other colours over " + candidate + "."};
-    std::vector<std::string> named;  // colours and materials the preference names
-    for (const auto& c : stated.concept_words)
-      if (contains(palette, c) || lex_.is_colour(c)) named.push_back(c);
-    if (!named.empty()) {
-      bool match = false;
-      for (const auto& m : named) match |= contains(cw, m) || lex_.bears(lex_.texture_profile(candidate), m) >= kBears;
-      return {stated.against ? !match : match,
-              candidate + (match ? " is " : " is not ") + join(named) +
-                  (stated.against ? ", which the user avoids." : ", which the user named.")};
-    }
-    for (const auto& q : stated.concept_words)
-      if (lex_.is_adjective(q) && lex_.signalled_by_colour(q)) {
-        for (const auto& o : lex_.opposites(q))
-          if (contains(cw, o)) return {false, candidate + " means not " + q + "."};
-        std::vector<std::string> things = command.nouns;  // such things: the command's, and the preference's
-        for (const auto& c : stated.concept_words)
-          if (lex_.is_noun(c)) things.push_back(c);
-        const auto natural = lex_.natural_colours(things, palette);
-        if (natural.empty()) return {true, "Nothing about the preference rules this colour out."};
-        const bool yes = std::any_of(cw.begin(), cw.end(), [&](const std::string& w) { return natural.count(w) > 0; });
-        return {yes, candidate + (yes ? " is " : " is not ") + "a colour such things have when " + q + "."};
-      }
-    return {true, "The preference is not about colour, so any colour may do."};
-  }
-
   // A command that puts its thing away puts it into something that holds it: per thing of the pool, is it
   // such a place (none are unless the command puts its thing away)?
   std::vector<bool> places_to_put_away(const Command& command, const std::vector<Thing>& pool) const {
@@ -605,7 +436,8 @@ Outcome OfflineModel::complete(const Request& request) {
     bool yes = false;
     std::string why;
     if (q->preference) {
-      std::tie(yes, why) = r.relevant(q->rule, *q->preference, q->about_type, q->candidate, palette);
+      std::tie(yes, why) =
+          internal::relevant(k_->lexicon, q->rule, *q->preference, q->about_type, q->candidate, palette);
     } else {
       const Lexicon& lex = k_->lexicon;
       const Command command(lex, q->rule);

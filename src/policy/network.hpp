@@ -15,6 +15,7 @@
 #include <memory>
 #include <new>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace plga {
@@ -59,7 +60,9 @@ struct ConvGeometry {
   int out_width() const { return (width - kernel) / stride + 1; }
 };
 
-// --- torch_conv.cpp: the only code that touches libtorch ---
+// --- libtorch: torch_conv.cpp, built as its own shared library (libplga_torch.so) and loaded by
+// torch_library.cpp on the first call of one of these, so that only a process that trains or runs a network
+// pays libtorch's static initialisation (about a second at every start of a program that links it) ---
 
 /// Pin libtorch's and oneDNN's intra-op threads of the calling thread (no-op when already so).
 void use_threads(int threads);
@@ -172,5 +175,16 @@ struct Reference {
   std::vector<float> eval_output;  ///< inference on the same batch with those running statistics (N, A)
 };
 Reference reference_step(const Weights& w, const float* images_nchw, const float* text, const float* target, int batch);
+
+/// What libplga_torch.so exports through `plga_torch_ops_v1()`: the functions above, with the weights of
+/// reference_step given as values (the library holds no code of this module but these functions).
+using CanonicalLayout = std::vector<std::pair<std::string, std::vector<int>>>;
+struct TorchOps {
+  void (*use_threads)(int threads);
+  Buffer (*conv_forward)(const ConvGeometry& g, const float* x, const float* w, const float* b);
+  ConvGrads (*conv_backward)(const ConvGeometry& g, const float* dy, const float* x, const float* w, bool need_input);
+  Reference (*reference_step)(const Architecture& a, const std::vector<float>& canonical, const CanonicalLayout& layout,
+                              const float* images_nchw, const float* text, const float* target, int batch);
+};
 
 }  // namespace plga::policy::internal

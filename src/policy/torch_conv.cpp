@@ -1,10 +1,10 @@
-// The policy module's only libtorch translation unit (each one costs about 30 s and 1 GB to compile):
-// convolutions through oneDNN, thread pinning, and an autograd reference of the whole network for tests.
+// The policy module's only libtorch translation unit (each one costs about 30 s and 1 GB to compile), built
+// as libplga_torch.so: convolutions through oneDNN, thread pinning, and an autograd reference of the whole
+// network for tests. It exports one symbol, plga_torch_ops_v1, and needs no other code of plga-bench.
 #include <ATen/ATen.h>
 #include <ATen/Parallel.h>
 #include <c10/core/InferenceMode.h>
 
-#include "core/error.hpp"
 #include "policy/network.hpp"
 
 namespace plga::policy::internal {
@@ -24,13 +24,11 @@ Buffer hold(at::Tensor t, at::MemoryFormat format) {
   return {owner, owner->data_ptr<float>()};
 }
 
-}  // namespace
-
-void use_threads(int threads) {
+void pin_threads(int threads) {
   if (at::get_num_threads() != threads) at::set_num_threads(threads);
 }
 
-Buffer conv_forward(const ConvGeometry& g, const float* x, const float* w, const float* b) {
+Buffer torch_forward(const ConvGeometry& g, const float* x, const float* w, const float* b) {
   c10::InferenceMode guard;
   const auto xt = view_nhwc(x, g.batch, g.in_channels, g.height, g.width);
   const auto wt = view_nhwc(w, g.out_channels, g.in_channels, g.kernel, g.kernel);
@@ -39,7 +37,7 @@ Buffer conv_forward(const ConvGeometry& g, const float* x, const float* w, const
   return hold(at::mkldnn_convolution(xt, wt, bt, {0, 0}, {g.stride, g.stride}, {1, 1}, 1), kChannelsLast);
 }
 
-ConvGrads conv_backward(const ConvGeometry& g, const float* dy, const float* x, const float* w, bool need_input) {
+ConvGrads torch_backward(const ConvGeometry& g, const float* dy, const float* x, const float* w, bool need_input) {
   c10::InferenceMode guard;
   const auto dyt = view_nhwc(dy, g.batch, g.out_channels, g.out_height(), g.out_width());
   const auto xt = view_nhwc(x, g.batch, g.in_channels, g.height, g.width);
@@ -54,14 +52,12 @@ ConvGrads conv_backward(const ConvGeometry& g, const float* dy, const float* x, 
   return out;
 }
 
-Reference reference_step(const Weights& w, const float* images_nchw, const float* text, const float* target,
-                         int batch) {
-  const auto& a = w.arch;
+Reference reference(const Architecture& a, const std::vector<float>& values, const CanonicalLayout& layout,
+                    const float* images_nchw, const float* text, const float* target, int batch) {
   // canonical values into tensors that autograd tracks, in torch's order and layouts
-  const auto values = w.canonical();
   std::vector<at::Tensor> params, running;
   std::size_t pos = 0;
-  for (const auto& [name, shape] : w.canonical_layout()) {
+  for (const auto& [name, shape] : layout) {
     std::vector<std::int64_t> sizes(shape.begin(), shape.end());
     std::int64_t n = 1;
     for (auto s : sizes) n *= s;
@@ -109,4 +105,11 @@ Reference reference_step(const Weights& w, const float* images_nchw, const float
   return r;
 }
 
+}  // namespace
 }  // namespace plga::policy::internal
+
+extern "C" __attribute__((visibility("default"))) const plga::policy::internal::TorchOps* plga_torch_ops_v1() {
+  namespace p = plga::policy::internal;
+  static const p::TorchOps ops{p::pin_threads, p::torch_forward, p::torch_backward, p::reference};
+  return &ops;
+}

@@ -78,6 +78,21 @@ GLuint compile(GLenum kind, const char* source) {
   return shader;
 }
 
+// orthographic, looking down: +x up the image, +y to the left, higher z nearer
+Eigen::Matrix4f view_projection(const Workspace& workspace) {
+  const auto& w = workspace;
+  const double z_near = -0.1, z_far = 0.6;
+  Eigen::Matrix4f vp = Eigen::Matrix4f::Zero();
+  vp(0, 1) = float(-2.0 / (w.y_max - w.y_min));
+  vp(0, 3) = float((w.y_max + w.y_min) / (w.y_max - w.y_min));
+  vp(1, 0) = float(2.0 / (w.x_max - w.x_min));
+  vp(1, 3) = float(-(w.x_max + w.x_min) / (w.x_max - w.x_min));
+  vp(2, 2) = float(-2.0 / (z_far - z_near));
+  vp(2, 3) = float((z_far + z_near) / (z_far - z_near));
+  vp(3, 3) = 1.0f;
+  return vp;
+}
+
 }  // namespace
 
 struct Renderer::Gl {
@@ -99,75 +114,78 @@ struct Renderer::Gl {
     glDeleteVertexArrays(1, &vao);
     glDeleteProgram(program);
   }
+  // the constructor's steps, in its order, each filling in the handles above
+  void link_program(const RenderSettings& settings);
+  void upload_meshes(const Catalog& catalog, const Workspace& workspace);
+  void upload_textures(const Catalog& catalog);
+  void make_framebuffer(int W, int H);
 };
 
-Renderer::Renderer(const Catalog& catalog, const RenderSettings& settings, const Workspace& workspace)
-    : catalog_(catalog),
-      settings_(settings),
-      camera_{workspace, settings.width, settings.height},
-      gl_(std::make_unique<Gl>(settings.width, settings.height)) {
-  auto& g = *gl_;
-
-  // shaders
-  g.program = glCreateProgram();
+// the shaders, linked and in use, with the uniforms that do not change between frames
+void Renderer::Gl::link_program(const RenderSettings& settings) {
+  program = glCreateProgram();
   const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader), fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
-  glAttachShader(g.program, vs);
-  glAttachShader(g.program, fs);
-  glLinkProgram(g.program);
+  glAttachShader(program, vs);
+  glAttachShader(program, fs);
+  glLinkProgram(program);
   glDeleteShader(vs);
   glDeleteShader(fs);
   GLint linked = 0;
-  glGetProgramiv(g.program, GL_LINK_STATUS, &linked);
+  glGetProgramiv(program, GL_LINK_STATUS, &linked);
   PLGA_CHECK(linked, "shader program failed to link");
-  glUseProgram(g.program);
-  g.u_view_projection = glGetUniformLocation(g.program, "view_projection");
-  g.u_model = glGetUniformLocation(g.program, "model");
-  g.u_layer = glGetUniformLocation(g.program, "layer");
-  g.u_flat = glGetUniformLocation(g.program, "flat_color");
-  g.u_textured = glGetUniformLocation(g.program, "textured");
-  g.u_id = glGetUniformLocation(g.program, "object_id");
-  glUniform1f(glGetUniformLocation(g.program, "tile_size"), float(settings.tile_size));
+  glUseProgram(program);
+  u_view_projection = glGetUniformLocation(program, "view_projection");
+  u_model = glGetUniformLocation(program, "model");
+  u_layer = glGetUniformLocation(program, "layer");
+  u_flat = glGetUniformLocation(program, "flat_color");
+  u_textured = glGetUniformLocation(program, "textured");
+  u_id = glGetUniformLocation(program, "object_id");
+  glUniform1f(glGetUniformLocation(program, "tile_size"), float(settings.tile_size));
   const Eigen::Vector3f light = settings.light_direction.normalized().cast<float>();
-  glUniform3f(glGetUniformLocation(g.program, "light"), light.x(), light.y(), light.z());
-  glUniform1f(glGetUniformLocation(g.program, "ambient"), float(settings.ambient));
-  glUniform1i(glGetUniformLocation(g.program, "textures"), 0);
+  glUniform3f(glGetUniformLocation(program, "light"), light.x(), light.y(), light.z());
+  glUniform1f(glGetUniformLocation(program, "ambient"), float(settings.ambient));
+  glUniform1i(glGetUniformLocation(program, "textures"), 0);
+}
 
-  // one vertex buffer with every type's mesh, then a quad for the table
+// one vertex buffer with every type's mesh, then a quad for the table
+void Renderer::Gl::upload_meshes(const Catalog& catalog, const Workspace& workspace) {
   std::vector<Vertex> vertices;
   for (const auto& type : catalog.types()) {
     const auto mesh = mesh_of(type);
-    g.ranges.emplace_back(static_cast<GLint>(vertices.size()), static_cast<GLsizei>(mesh.size()));
+    ranges.emplace_back(static_cast<GLint>(vertices.size()), static_cast<GLsizei>(mesh.size()));
     vertices.insert(vertices.end(), mesh.begin(), mesh.end());
   }
   {
     const auto& w = workspace;
     const float x0 = float(w.x_min - 0.1), x1 = float(w.x_max + 0.1), y0 = float(w.y_min - 0.1),
                 y1 = float(w.y_max + 0.1);
-    g.ranges.emplace_back(static_cast<GLint>(vertices.size()), 6);
+    ranges.emplace_back(static_cast<GLint>(vertices.size()), 6);
     for (auto [x, y] : {std::pair{x0, y0}, {x1, y0}, {x1, y1}, {x0, y0}, {x1, y1}, {x0, y1}})
       vertices.push_back({{x, y, 0.0f}, {0.0f, 0.0f, 1.0f}});
   }
-  glGenVertexArrays(1, &g.vao);
-  glBindVertexArray(g.vao);
-  glGenBuffers(1, &g.vbo);
-  glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
+  glGenVertexArrays(1, &vao);
+  glBindVertexArray(vao);
+  glGenBuffers(1, &vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(Vertex)), vertices.data(),
                GL_STATIC_DRAW);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, position)));
   glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, normal)));
   glEnableVertexAttribArray(0);
   glEnableVertexAttribArray(1);
+}
 
-  // every texture is one layer of an array texture
-  const auto& textures = catalog.textures();
-  glGenTextures(1, &g.textures);
+// every texture is one layer of an array texture
+void Renderer::Gl::upload_textures(const Catalog& catalog) {
+  const auto& layers = catalog.textures();
+  glGenTextures(1, &textures);
   glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D_ARRAY, g.textures);
-  glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RGB8, kTextureSize, kTextureSize, static_cast<GLsizei>(textures.size()), 0,
+  glBindTexture(GL_TEXTURE_2D_ARRAY, textures);
+  glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RGB8, kTextureSize, kTextureSize, static_cast<GLsizei>(layers.size()), 0,
                GL_RGB, GL_UNSIGNED_BYTE, nullptr);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  for (std::size_t i = 0; i < textures.size(); ++i) {
-    const cv::Mat image = make_texture_image(textures[i], kTextureSize);
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    const cv::Mat image = make_texture_image(layers[i], kTextureSize);
     PLGA_CHECK(image.isContinuous() && image.type() == CV_8UC3, "texture image must be continuous RGB");
     glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, static_cast<GLint>(i), kTextureSize, kTextureSize, 1, GL_RGB,
                     GL_UNSIGNED_BYTE, image.data);
@@ -177,42 +195,44 @@ Renderer::Renderer(const Catalog& catalog, const RenderSettings& settings, const
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_REPEAT);
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_REPEAT);
+}
 
-  // an offscreen framebuffer with a colour and an integer id attachment, written by the same draw
-  const int W = settings.width, H = settings.height;
-  glGenFramebuffers(1, &g.fbo);
-  glBindFramebuffer(GL_FRAMEBUFFER, g.fbo);
+// an offscreen framebuffer with a colour and an integer id attachment, written by the same draw
+void Renderer::Gl::make_framebuffer(int W, int H) {
+  glGenFramebuffers(1, &fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
   auto renderbuffer = [&](GLuint& rb, GLenum format, GLenum attachment) {
     glGenRenderbuffers(1, &rb);
     glBindRenderbuffer(GL_RENDERBUFFER, rb);
     glRenderbufferStorage(GL_RENDERBUFFER, format, W, H);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, rb);
   };
-  renderbuffer(g.color_rb, GL_RGBA8, GL_COLOR_ATTACHMENT0);
-  renderbuffer(g.segment_rb, GL_R8UI, GL_COLOR_ATTACHMENT1);
-  renderbuffer(g.depth_rb, GL_DEPTH_COMPONENT24, GL_DEPTH_ATTACHMENT);
+  renderbuffer(color_rb, GL_RGBA8, GL_COLOR_ATTACHMENT0);
+  renderbuffer(segment_rb, GL_R8UI, GL_COLOR_ATTACHMENT1);
+  renderbuffer(depth_rb, GL_DEPTH_COMPONENT24, GL_DEPTH_ATTACHMENT);
   const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
   glDrawBuffers(2, buffers);
   PLGA_CHECK(glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE, "offscreen framebuffer incomplete");
+}
+
+Renderer::Renderer(const Catalog& catalog, const RenderSettings& settings, const Workspace& workspace)
+    : catalog_(catalog),
+      settings_(settings),
+      camera_{workspace, settings.width, settings.height},
+      gl_(std::make_unique<Gl>(settings.width, settings.height)) {
+  auto& g = *gl_;
+  g.link_program(settings);
+  g.upload_meshes(catalog, workspace);
+  g.upload_textures(catalog);
+  const int W = settings.width, H = settings.height;
+  g.make_framebuffer(W, H);
 
   glViewport(0, 0, W, H);
   glEnable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
   glDisable(GL_DITHER);
   glEnable(GL_CULL_FACE);
-
-  // orthographic, looking down: +x up the image, +y to the left, higher z nearer
-  const auto& w = workspace;
-  const double z_near = -0.1, z_far = 0.6;
-  Eigen::Matrix4f vp = Eigen::Matrix4f::Zero();
-  vp(0, 1) = float(-2.0 / (w.y_max - w.y_min));
-  vp(0, 3) = float((w.y_max + w.y_min) / (w.y_max - w.y_min));
-  vp(1, 0) = float(2.0 / (w.x_max - w.x_min));
-  vp(1, 3) = float(-(w.x_max + w.x_min) / (w.x_max - w.x_min));
-  vp(2, 2) = float(-2.0 / (z_far - z_near));
-  vp(2, 3) = float((z_far + z_near) / (z_far - z_near));
-  vp(3, 3) = 1.0f;
-  glUniformMatrix4fv(g.u_view_projection, 1, GL_FALSE, vp.data());
+  glUniformMatrix4fv(g.u_view_projection, 1, GL_FALSE, view_projection(workspace).data());
   g.rgba.resize(static_cast<std::size_t>(W) * H * 4);
 }
 

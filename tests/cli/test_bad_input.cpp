@@ -1,7 +1,7 @@
 // The bad-input suite: every way a hostile or careless user can feed plga-bench something it cannot use
 // (files, YAML, flags, result directories, knowledge data) ends in one line naming the input and what is
-// allowed, with exit status 2, and writes nothing. Classes of issue 13; the language-model and signal faults
-// are in test_run.cpp, the loaders' own cases in config/, lm/ and harness/.
+// allowed, with exit status 2, and writes nothing (docs/reliability.md); the language-model and signal
+// faults are in test_run.cpp, the loaders' own cases in config/, lm/ and harness/.
 #include <catch2/catch.hpp>
 
 #include <sys/stat.h>
@@ -105,6 +105,45 @@ TEST_CASE("bad input: scenario files, flags and numbers end with one clear line 
     one_line(batch);
     REQUIRE_THAT(batch.output,
                  Contains("huge.yaml:4:8: field 'train'") && Contains("'batch' must be in 1..4096, got 2147483647"));
+  }
+}
+
+TEST_CASE("bad input: a free object with no room names the file, context, seed, scene and what it drew") {
+  const auto dir = plga::test::temp_dir("no-room");
+  const std::string block =
+      "      - {role: distractor, type: block, texture: red, area: {x: [0.4375, 0.4375], y: [-0.0625, -0.0625]}}\n";
+  SECTION("in the test: scenarios writes nothing, not even the files before it") {
+    // the block may only stand on the goal (slot 5), so it never finds a place
+    std::string text = plga::test::small_ripe_yaml("crowded");
+    const std::string goal = "texture: blue,     slots: [5]}\n";
+    REQUIRE(text.rfind(goal) != std::string::npos);
+    text.insert(text.rfind(goal) + goal.size(), block);
+    const auto file = plga::test::write_file(dir / "crowded.yaml", text);
+    const Run r = run_cli("scenarios " + ripe() + " " + file.string() + " --seed 4 --out " + (dir / "o").string());
+    one_line(r);
+    REQUIRE_THAT(r.output, Contains("plga-bench: " + file.string() + ":") &&
+                               Contains(": context 'dark red anywhere', seed 4, test state 0: no place found for the "
+                                        "distractor (red block) in 200 draws that keeps it on the table and clear of "
+                                        "the others; widen its area or its range"));
+    REQUIRE_FALSE(fs::exists(dir / "o"));
+  }
+  SECTION("in training: the demonstration's number over all training contexts") {
+    std::string text = plga::test::small_ripe_yaml("crowded");
+    const std::string far = "  - context: ripe far\n", goal = "texture: blue,  slots: [5]}\n";
+    REQUIRE(text.find(goal, text.find(far)) != std::string::npos);
+    text.insert(text.find(goal, text.find(far)) + goal.size(), block);
+    const auto file = plga::test::write_file(dir / "crowded-train.yaml", text);
+    const Run r = run_cli("demos " + file.string() + " --seed 7 --out " + (dir / "d").string());
+    one_line(r);
+    REQUIRE_THAT(r.output, Contains(": context 'ripe far', seed 7, train demonstration 1: no place found for the "
+                                    "distractor (red block)"));
+  }
+  SECTION("two files of one name would share a contact sheet") {
+    const Run r = run_cli("scenarios " + ripe() + " " + ripe() + " --out " + (dir / "o").string());
+    one_line(r);
+    REQUIRE_THAT(r.output, Contains("are both scenario 'ripe', and one contact sheet (images/scenarios/ripe.png) "
+                                    "cannot show both"));
+    REQUIRE_FALSE(fs::exists(dir / "o"));
   }
 }
 

@@ -77,7 +77,7 @@ pid_t start_run(const fs::path& experiment, const fs::path& out, const char* wor
 
 }  // namespace
 
-TEST_CASE("run: results do not depend on the worker count, and shards merge into the same bytes") {
+TEST_CASE("run: results do not depend on the worker count, and shards merge into the same bytes", "[slow]") {
   const fs::path dir = plga::test::temp_dir("run-shards");
   const fs::path x = tiny_experiment(dir);
   const auto one = run_cli("run " + x.string() + " --workers 1 --out " + (dir / "one").string());
@@ -154,7 +154,35 @@ TEST_CASE("run: an item that trains on an earlier item's inputs loads its policy
   REQUIRE_FALSE(fs::exists(dir / "both" / "policies"));  // the sweep is complete: nothing needs them
 }
 
-TEST_CASE("run: a rerun after Ctrl-C or kill -9 finishes the rest, and ends with the same bytes") {
+TEST_CASE("run: PLGA_POLICY_CACHE shares trained networks across runs, and must name a directory") {
+  const fs::path dir = plga::test::temp_dir("run-policy-cache");
+  const fs::path file = plga::test::write_file(
+      dir / "x.yaml", "name: shared\nscenario_dir: " + (plga::test::source_dir() / "scenarios").string() +
+                          "\nlm: {backend: oracle}\nseeds: 1\nworkers: 1\ntrain: {epochs: 20}\n"
+                          "runs:\n  - {scenarios: [ripe], methods: [ceiling]}\n");
+  const std::string cache = "PLGA_POLICY_CACHE=" + (dir / "policies").string();
+  const auto first = run_cli("run " + file.string() + " --out " + (dir / "first").string(), cache);
+  const auto second = run_cli("run " + file.string() + " --out " + (dir / "second").string(), cache);
+  INFO(first.output << second.output);
+  REQUIRE(first.status == 0);
+  REQUIRE(second.status == 0);
+  auto timing = [&](const std::string& run) {
+    return nlohmann::json::parse(read_file(dir / run / "items" / "ripe.ceiling.s0.timing.json"));
+  };
+  REQUIRE(timing("first")["policy_reused"] == false);
+  REQUIRE(timing("second")["policy_reused"] == true);  // kept after the first run completed
+  REQUIRE(read_file(dir / "first" / "records.jsonl") == read_file(dir / "second" / "records.jsonl"));
+  REQUIRE_FALSE(fs::exists(dir / "second" / "policies"));
+
+  const auto refused =
+      run_cli("run " + file.string() + " --out " + (dir / "third").string(), "PLGA_POLICY_CACHE=" + file.string());
+  REQUIRE(refused.status == 2);
+  REQUIRE_THAT(refused.output, Contains("PLGA_POLICY_CACHE: '" + file.string() +
+                                        "' is not a directory; allowed: a directory, or unset"));
+  REQUIRE_FALSE(fs::exists(dir / "third" / "items"));
+}
+
+TEST_CASE("run: a rerun after Ctrl-C or kill -9 finishes the rest, and ends with the same bytes", "[slow]") {
   const fs::path dir = plga::test::temp_dir("run-resume");
   const fs::path x = tiny_experiment(dir);
   REQUIRE(run_cli("run " + x.string() + " --workers 1 --out " + (dir / "clean").string()).status == 0);
@@ -219,7 +247,7 @@ TEST_CASE("run: a rerun after Ctrl-C or kill -9 finishes the rest, and ends with
   REQUIRE_THAT(again.output, Contains("16 already complete") && Contains("0 to run"));
 }
 
-TEST_CASE("run: an output directory of another experiment or other settings is refused before any work") {
+TEST_CASE("run: an output directory of another experiment or other settings is refused before any work", "[slow]") {
   const fs::path dir = plga::test::temp_dir("run-refuse");
   const fs::path out = dir / "out";
   REQUIRE(run_cli("run " + tiny_experiment(dir).string() + " --seeds 1 --out " + out.string()).status == 0);
@@ -331,7 +359,7 @@ fs::path committed_or_own(const fs::path& out, const std::string& experiment) {
 }
 }  // namespace
 
-TEST_CASE("bench/quick.yaml passes the regression gate against the committed reference") {
+TEST_CASE("bench/quick.yaml passes the regression gate against the committed reference", "[slow]") {
   const fs::path out = plga::test::temp_dir("quick") / "quick";
   const auto run =
       run_cli("run " + (plga::test::source_dir() / "bench" / "quick.yaml").string() + " --out " + out.string());
@@ -357,7 +385,8 @@ TEST_CASE("bench/quick.yaml passes the regression gate against the committed ref
   REQUIRE_THAT(wrong.output, Contains("is a reference for experiment 'paper', but"));
 }
 
-TEST_CASE("bench/bounds.yaml (oracle LM): floors stay at chance, ceilings high, and the gate holds its reference") {
+TEST_CASE("bench/bounds.yaml (oracle LM): floors stay at chance, ceilings high, and the gate holds its reference",
+          "[slow]") {
   const fs::path out = plga::test::temp_dir("bounds") / "bounds";
   const auto run =
       run_cli("run " + (plga::test::source_dir() / "bench" / "bounds.yaml").string() + " --out " + out.string());

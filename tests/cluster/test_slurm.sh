@@ -107,6 +107,9 @@ same() {  # the files a schedule must not change, report.md above its wall-time 
 }
 
 cd "$src"
+# the networks one process trains are kept for the array and the resubmission (the records are the same
+# bytes whether an item trains or loads, which `same` checks); the timed task trains, to be stopped mid-run
+export PLGA_POLICY_CACHE=$T/policies
 "$plga" run bench/quick.yaml --out "$T/one" >"$T/one.log" 2>&1
 items=$(grep -c '"id": ' "$T/one/experiment.json")
 
@@ -123,7 +126,7 @@ echo "test_slurm: array of 2 tasks and its merge job: byte-identical to one proc
 
 # one task whose time limit comes before its end: Slurm's SIGTERM (--signal=B:TERM@120, 120 s before a
 # 3-minute limit) reaches plga-bench through exec; it finishes the running item, keeps it and exits 130
-timed=$(sbatch --parsable --output="$T/timed-%a.out" --array=1 --time=3 "$T/timed.slurm")
+timed=$(sbatch --parsable --output="$T/timed-%a.out" --array=1 --time=3 --export=ALL,PLGA_POLICY_CACHE= "$T/timed.slurm")
 wait_job "$timed" 400
 out="$T/timed/paper-shards/1"
 kept=$(find "$out/items" -name '*.json' ! -name '*.timing.json' | wc -l)

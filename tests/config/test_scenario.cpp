@@ -202,6 +202,56 @@ TEST_CASE("bad scenarios of the new families and schema are refused at load, nam
   }
 }
 
+TEST_CASE("except leaves types out of `types: all` and, as a map, textures out of `textures: all`") {
+  const std::string truth = "  types: [tomato]\n  textures: [red, dark red]";
+  const auto& catalog = Catalog::standard();
+  SECTION("textures") {
+    const Scenario s = load_text(ripe_with(truth, "  types: [tomato]\n  textures: all\n  except: {textures: [green]}"));
+    REQUIRE(s.relevant.matches("tomato", "red"));
+    REQUIRE(s.relevant.matches("tomato", "dark red"));
+    REQUIRE_FALSE(s.relevant.matches("tomato", "green"));
+    REQUIRE_FALSE(s.relevant.all_textures);
+    REQUIRE(s.relevant.textures.size() == catalog.textures().size() - 1);
+  }
+  SECTION("types and textures") {
+    const Scenario s = load_text(
+        ripe_with(truth, "  types: all\n  textures: all\n  except: {types: [knife], textures: [metal, gray]}"));
+    REQUIRE(s.relevant.matches("tomato", "red"));
+    REQUIRE_FALSE(s.relevant.matches("knife", "red"));
+    REQUIRE_FALSE(s.relevant.matches("tomato", "metal"));
+    REQUIRE(s.relevant.types.size() == catalog.types().size() - 1);
+  }
+  SECTION("a name or list still names types") {
+    const Scenario s = load_text(ripe_with(truth, "  types: all\n  textures: [red]\n  except: knife"));
+    REQUIRE_FALSE(s.relevant.matches("knife", "red"));
+    REQUIRE(s.relevant.matches("tomato", "red"));
+  }
+  SECTION("an unknown texture, with a suggestion") {
+    REQUIRE_THROWS_WITH(load_text(ripe_with(truth, "  types: [tomato]\n  textures: all\n  except: {textures: [gren]}")),
+                        Contains("bad.yaml:13:22: field 'relevant.except.textures': texture 'gren' is not in the "
+                                 "catalog (did you mean 'green'?)"));
+  }
+  SECTION("a name of the other kind says where it goes") {
+    REQUIRE_THROWS_WITH(load_text(ripe_with(truth, "  types: all\n  textures: all\n  except: [green]")),
+                        Contains("field 'relevant.except': 'green' is a texture, and this list names object types; "
+                                 "leave textures out with 'except: {textures: [...]}'"));
+    REQUIRE_THROWS_WITH(load_text(ripe_with(truth, "  types: all\n  textures: all\n  except: {textures: [knife]}")),
+                        Contains("field 'relevant.except.textures': 'knife' is an object type, and this list names "
+                                 "textures; put it under 'except: {types: [...]}'"));
+  }
+  SECTION("each list goes with its `all`, and the map's keys are strict") {
+    REQUIRE_THROWS_WITH(
+        load_text(ripe_with(truth, "  types: [tomato]\n  textures: [red]\n  except: {textures: [red]}")),
+        Contains("field 'relevant.except.textures': 'except: {textures: ...}' goes with "
+                 "'textures: all'"));
+    REQUIRE_THROWS_WITH(load_text(ripe_with(truth, "  types: [tomato]\n  textures: all\n  except: [knife]")),
+                        Contains("field 'relevant.except': 'except' goes with 'types: all'"));
+    REQUIRE_THROWS_WITH(
+        load_text(ripe_with(truth, "  types: all\n  textures: all\n  except: {colours: [red]}")),
+        Contains("field 'relevant.except.colours': unknown key 'colours'") && Contains("allowed: types, textures"));
+  }
+}
+
 TEST_CASE("a scenario name is a safe file name: no path, no dot, bounded") {
   for (const std::string& bad : std::vector<std::string>{"'../../..'", "''", "'favorite-food.p01'", "'a/b'", "'-x'",
                                                          "'" + std::string(300, 'a') + "'"}) {

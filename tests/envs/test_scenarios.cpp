@@ -82,21 +82,25 @@ void discriminative(const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("scenario ripe is discriminative") { discriminative("ripe"); }
-TEST_CASE("scenario container is discriminative") { discriminative("container"); }
-TEST_CASE("scenario dry is discriminative") { discriminative("dry"); }
-TEST_CASE("scenario non-electronic is discriminative") { discriminative("non-electronic"); }
-TEST_CASE("scenario stable is discriminative") { discriminative("stable"); }
-TEST_CASE("scenario content is discriminative") { discriminative("content"); }
-TEST_CASE("scenario hot is discriminative") { discriminative("hot"); }
-TEST_CASE("scenario sweepable is discriminative") { discriminative("sweepable"); }
-TEST_CASE("scenario sharp is discriminative") { discriminative("sharp"); }
-TEST_CASE("scenario favorite-food is discriminative (first participant)") { discriminative("favorite-food"); }
-TEST_CASE("scenario preferred-dish is discriminative (first participant)") { discriminative("preferred-dish"); }
-TEST_CASE("scenario object-to-avoid is discriminative (first participant)") { discriminative("object-to-avoid"); }
+TEST_CASE("scenario ripe is discriminative", "[slow]") { discriminative("ripe"); }
+TEST_CASE("scenario container is discriminative", "[slow]") { discriminative("container"); }
+TEST_CASE("scenario dry is discriminative", "[slow]") { discriminative("dry"); }
+TEST_CASE("scenario non-electronic is discriminative", "[slow]") { discriminative("non-electronic"); }
+TEST_CASE("scenario stable is discriminative", "[slow]") { discriminative("stable"); }
+TEST_CASE("scenario content is discriminative", "[slow]") { discriminative("content"); }
+TEST_CASE("scenario hot is discriminative", "[slow]") { discriminative("hot"); }
+TEST_CASE("scenario sweepable is discriminative", "[slow]") { discriminative("sweepable"); }
+TEST_CASE("scenario sharp is discriminative", "[slow]") { discriminative("sharp"); }
+TEST_CASE("scenario favorite-food is discriminative (first participant)", "[slow]") { discriminative("favorite-food"); }
+TEST_CASE("scenario preferred-dish is discriminative (first participant)", "[slow]") {
+  discriminative("preferred-dish");
+}
+TEST_CASE("scenario object-to-avoid is discriminative (first participant)", "[slow]") {
+  discriminative("object-to-avoid");
+}
 // held out: written before any tuning and never tuned on (docs/scenarios.md)
-TEST_CASE("held-out scenario unbreakable is discriminative") { discriminative("unbreakable"); }
-TEST_CASE("held-out scenario fragile is discriminative") { discriminative("fragile"); }
+TEST_CASE("held-out scenario unbreakable is discriminative", "[slow]") { discriminative("unbreakable"); }
+TEST_CASE("held-out scenario fragile is discriminative", "[slow]") { discriminative("fragile"); }
 
 TEST_CASE("test states are stratified over the test contexts and keyed by scenario") {
   const Scenario ripe = scenario("ripe"), container = scenario("container");
@@ -177,7 +181,7 @@ TEST_CASE("the family registry refuses unknown families and rules a family has n
       Catch::Matchers::Contains("field 'success.path_ratio' is no rule of the pick family; it reads radius"));
 }
 
-TEST_CASE("every participant's personalised scenarios can be played and need their preference") {
+TEST_CASE("every participant's personalised scenarios can be played and need their preference", "[slow]") {
   for (const auto& p : plga::Participants::standard().all())
     for (const std::string name : {"favorite-food", "preferred-dish", "object-to-avoid"}) {
       const Scenario s = scenario(name, p.name);

@@ -65,7 +65,8 @@ TEST_CASE("actions round-trip through the regress head's layout of each family")
   REQUIRE(plga::action_distance(sweep, sweep_env->decode(sweep_env->encode(sweep))) == Approx(0.0).margin(1e-6));
 }
 
-TEST_CASE("a mask policy avoids only what its mask shows: LGA sweeps straight, PLGA goes around the hot thing") {
+TEST_CASE("a mask policy avoids only what its mask shows: LGA sweeps straight, PLGA goes around the hot thing",
+          "[slow]") {
   // hot: LGA's mask (the command alone) holds the food and the sink, so it cannot see the stove it should
   // avoid; PLGA's holds the hot things too, and every such thing on the way is avoided
   const Scenario s = scenario("hot");
@@ -82,7 +83,7 @@ TEST_CASE("a mask policy avoids only what its mask shows: LGA sweeps straight, P
   }
 }
 
-TEST_CASE("with the oracle mask, the choose head succeeds in distribution (the ceiling)") {
+TEST_CASE("with the oracle mask, the choose head succeeds in distribution (the ceiling)", "[slow]") {
   for (const std::string name : {"ripe", "non-electronic", "hot"}) {
     const auto r = run(scenario(name), Method::ceiling, 0);
     INFO(name << ": ceiling " << r.success_rate << "; " << r.record["tests"].dump());
@@ -91,7 +92,7 @@ TEST_CASE("with the oracle mask, the choose head succeeds in distribution (the c
   }
 }
 
-TEST_CASE("the outline floor masks the held thing and the goal alone, and reads outlines") {
+TEST_CASE("the outline floor masks the held thing and the goal alone, and reads outlines", "[slow]") {
   // container's test gives its foil, a saucer, the round outline of training's bowls: a policy that reads
   // outlines takes the saucer every time
   const auto container = run(scenario("container"), Method::outline, 0);
@@ -116,7 +117,7 @@ TEST_CASE("the regress head is the paper's: the policy outputs the action vector
   REQUIRE_FALSE(r.record["tests"][0].contains("choice"));
 }
 
-TEST_CASE("a policy trained on the oracle's demonstrations reproduces them") {
+TEST_CASE("a policy trained on the oracle's demonstrations reproduces them", "[slow]") {
   for (const std::string name : {"ripe", "non-electronic", "hot"}) {
     const auto r = run(scenario(name), Method::plga, 0, true);
     int ok = 0;
@@ -127,7 +128,7 @@ TEST_CASE("a policy trained on the oracle's demonstrations reproduces them") {
   }
 }
 
-TEST_CASE("the same seed gives the same weights, masks and successes") {
+TEST_CASE("the same seed gives the same weights, masks and successes", "[slow]") {
   const Scenario s = scenario("ripe");
   const auto a = run(s, Method::plga, 4), b = run(s, Method::plga, 4);
   REQUIRE(a.weights_sha256 == b.weights_sha256);
@@ -141,7 +142,8 @@ TEST_CASE("the same seed gives the same weights, masks and successes") {
   REQUIRE(run(s, Method::plga, 5).weights_sha256 != a.weights_sha256);
 }
 
-TEST_CASE("methods that follow share a scenario and seed's demonstrations and test states, with the same records") {
+TEST_CASE("methods that follow share a scenario and seed's demonstrations and test states, with the same records",
+          "[slow]") {
   plga::harness::SeenMemo memo(2);
   int made = 0;
   auto make = [&] {
@@ -164,13 +166,15 @@ TEST_CASE("methods that follow share a scenario and seed's demonstrations and te
   REQUIRE(lga.record.dump() == run(s, Method::lga, 4).record.dump());
 }
 
-TEST_CASE("PLGA beats LGA and GCBC on ripe (oracle LM, 3 seeds)") { plga_beats_lga_beats_gcbc("ripe"); }
-TEST_CASE("PLGA beats LGA and GCBC on container (oracle LM, 3 seeds)") { plga_beats_lga_beats_gcbc("container"); }
-TEST_CASE("PLGA beats LGA and GCBC on sharp (oracle LM, 3 seeds)") { plga_beats_lga_beats_gcbc("sharp"); }
-TEST_CASE("PLGA beats LGA and GCBC on non-electronic (oracle LM, 3 seeds)") {
+TEST_CASE("PLGA beats LGA and GCBC on ripe (oracle LM, 3 seeds)", "[slow]") { plga_beats_lga_beats_gcbc("ripe"); }
+TEST_CASE("PLGA beats LGA and GCBC on container (oracle LM, 3 seeds)", "[slow]") {
+  plga_beats_lga_beats_gcbc("container");
+}
+TEST_CASE("PLGA beats LGA and GCBC on sharp (oracle LM, 3 seeds)", "[slow]") { plga_beats_lga_beats_gcbc("sharp"); }
+TEST_CASE("PLGA beats LGA and GCBC on non-electronic (oracle LM, 3 seeds)", "[slow]") {
   plga_beats_lga_beats_gcbc("non-electronic");
 }
-TEST_CASE("PLGA beats LGA and GCBC on hot (oracle LM, 3 seeds)") { plga_beats_lga_beats_gcbc("hot"); }
-TEST_CASE("PLGA beats LGA and GCBC on favorite-food (oracle LM, 3 seeds)") {
+TEST_CASE("PLGA beats LGA and GCBC on hot (oracle LM, 3 seeds)", "[slow]") { plga_beats_lga_beats_gcbc("hot"); }
+TEST_CASE("PLGA beats LGA and GCBC on favorite-food (oracle LM, 3 seeds)", "[slow]") {
   plga_beats_lga_beats_gcbc("favorite-food");
 }

@@ -1,6 +1,5 @@
-# held out (issue 12, session 15): "sweep the dust into the bin", and the user never sweeps against
-# anything breakable (dishware). Written in session 15 before any further change to the model, scored
-# once, never tuned on.
+# held out: "sweep the dust into the bin", and the user never sweeps against anything breakable
+# (dishware). Written before offline-concepts-4, scored once, never tuned on.
 name: breakable
 family: sweep
 command: sweep the dust into the bin

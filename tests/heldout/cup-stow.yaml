@@ -1,6 +1,5 @@
-# held out (issue 12, session 19): "stow the spoon", and the user stows it in a cup or a mug, never on a
-# plate or a coaster. Written in session 19 before that session's change to the model, scored once, never
-# tuned on.
+# held out: "stow the spoon", and the user stows it in a cup or a mug, never on a plate or a coaster.
+# Written before offline-concepts-6, scored once, never tuned on.
 name: cup-stow
 family: place
 command: stow the spoon

@@ -1,5 +1,5 @@
-# held out (issue 12, session 13): "bring me a dish", and the user only wants a deep one (a bowl), never a
-# flat one. Written in session 13, scored once, never tuned on.
+# held out: "bring me a dish", and the user only wants a deep one (a bowl), never a flat one. Written with
+# offline-concepts-2, scored once, never tuned on.
 name: deep-dish
 family: pick
 command: bring me a dish

@@ -1,4 +1,4 @@
-# held out (issue 12): "sweep the dust into the bin", and the user never sweeps dust over food.
+# held out: "sweep the dust into the bin", and the user never sweeps dust over food.
 name: food-dust
 family: sweep
 command: sweep the dust into the bin

@@ -1,5 +1,5 @@
-# held out (issue 12, session 13): "sweep the dust into the bin", and the user never sweeps dust against
-# electronics. Written in session 13, scored once, never tuned on.
+# held out: "sweep the dust into the bin", and the user never sweeps dust against electronics. Written
+# with offline-concepts-2, scored once, never tuned on.
 name: gadget
 family: sweep
 command: sweep the dust into the bin

@@ -1,4 +1,4 @@
-# held out (issue 12): "put down the pan", and the user puts a hot pan only on metal or stone, never on wood.
+# held out: "put down the pan", and the user puts a hot pan only on metal or stone, never on wood.
 name: heatproof
 family: place
 command: put down the pan

@@ -1,4 +1,4 @@
-# held out (issue 12): "sweep the food into the sink", and the user never sweeps food across a towel or cloth.
+# held out: "sweep the food into the sink", and the user never sweeps food across a towel or cloth.
 name: linen
 family: sweep
 command: sweep the food into the sink

@@ -1,7 +1,7 @@
-# off-the-bin (held out, session 17): "bring me a plate", and the user only brings a plate that lies on a
-# drying cloth or a dish towel, never one thrown in a bin. Contexts as in dry: the plate on the cloth near
-# and the one in the bin far, or the reverse. Test (same layouts): a drying towel, which training never
-# showed, against a recycling bin, which it never showed either.
+# off-the-bin (held out, written after offline-concepts-5's rules): "bring me a plate", and the user only
+# brings a plate that lies on a drying cloth or a dish towel, never one thrown in a bin. Contexts as in
+# dry: the plate on the cloth near and the one in the bin far, or the reverse. Test (same layouts): a
+# drying towel, which training never showed, against a recycling bin, which it never showed either.
 # Slots: 1 near right, 2 near left, 3 far right, 4 far left, 5 centre.
 name: off-the-bin
 family: pick

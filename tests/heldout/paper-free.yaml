@@ -1,5 +1,5 @@
-# held out (issue 12, session 13): "put down the mug", and the user never puts a wet mug on paper.
-# Written in session 13, scored once, never tuned on.
+# held out: "put down the mug", and the user never puts a wet mug on paper. Written with
+# offline-concepts-2, scored once, never tuned on.
 name: paper-free
 family: place
 command: put down the mug

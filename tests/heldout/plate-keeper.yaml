@@ -1,6 +1,6 @@
-# held out (issue 12, session 19): "put away my food", and the user leaves food on a plate or a saucer,
-# never in a bowl or a box: "put away" does not always mean into something. Written in session 19 before
-# that session's change to the model, scored once, never tuned on.
+# held out: "put away my food", and the user leaves food on a plate or a saucer, never in a bowl or a box:
+# "put away" does not always mean into something. Written before offline-concepts-6, scored once, never
+# tuned on.
 name: plate-keeper
 family: place
 command: put away my food

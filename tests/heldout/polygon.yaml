@@ -1,5 +1,5 @@
-# held out (issue 12, session 15): "bring me a shape", and the user only brings a polygon, never a curved
-# shape. Written in session 15 before any further change to the model, scored once, never tuned on.
+# held out: "bring me a shape", and the user only brings a polygon, never a curved shape. Written before
+# offline-concepts-4, scored once, never tuned on.
 name: polygon
 family: pick
 command: bring me a shape

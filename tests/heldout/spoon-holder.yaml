@@ -1,6 +1,5 @@
-# held out (issue 12, session 19): "bring me something to put the spoon in", and the user only brings a
-# container (a cup or a mug), never something the spoon lies on. Written in session 19 before that
-# session's change to the model, scored once, never tuned on.
+# held out: "bring me something to put the spoon in", and the user only brings a container (a cup or a
+# mug), never something the spoon lies on. Written before offline-concepts-6, scored once, never tuned on.
 name: spoon-holder
 family: pick
 command: bring me something to put the spoon in

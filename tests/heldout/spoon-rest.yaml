@@ -1,6 +1,5 @@
-# held out (issue 12, session 15): "put down the spoon", and the user puts the spoon only into something
-# that holds it, never down flat. Written in session 15 before any further change to the model, scored
-# once, never tuned on.
+# held out: "put down the spoon", and the user puts the spoon only into something that holds it, never
+# down flat. Written before offline-concepts-4, scored once, never tuned on.
 name: spoon-rest
 family: place
 command: put down the spoon

@@ -1,4 +1,4 @@
-# held out (issue 12): "put away my food", and the user only puts food on tableware.
+# held out: "put away my food", and the user only puts food on tableware.
 name: tableware
 family: place
 command: put away my food

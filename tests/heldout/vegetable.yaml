@@ -1,4 +1,4 @@
-# held out (issue 12): "bring me something to eat", and the user only eats vegetables.
+# held out: "bring me something to eat", and the user only eats vegetables.
 name: vegetable
 family: pick
 command: bring me something to eat

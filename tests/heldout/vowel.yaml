@@ -1,4 +1,4 @@
-# held out (issue 12): "bring me a letter", and the user only wants vowels.
+# held out: "bring me a letter", and the user only wants vowels.
 name: vowel
 family: pick
 command: bring me a letter

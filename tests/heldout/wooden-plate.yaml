@@ -1,4 +1,4 @@
-# held out (issue 12): "bring me a plate", and the user only eats from wooden plates.
+# held out: "bring me a plate", and the user only eats from wooden plates.
 name: wooden-plate
 family: pick
 command: bring me a plate

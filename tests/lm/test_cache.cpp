@@ -361,6 +361,8 @@ TEST_CASE("two processes writing at once leave whole lines and every key") {
   for (int i = 0; i < 50; ++i) REQUIRE(keys.count(key_of("shared prompt " + std::to_string(i))) == 1);
 }
 
+// one case, a section per subcommand: Catch runs the set-up (two models' entries, a duplicate, a garbage
+// line, a torn tail) afresh for each section
 TEST_CASE("plga-bench cache stats, export and merge") {
   const auto dir = plga::test::temp_dir("cache-cli");
   const fs::path a = dir / "a.jsonl", b = dir / "b.jsonl";

@@ -104,6 +104,8 @@ TEST_CASE("offline preferences: a confident explanation when WordNet has one, sp
   REQUIRE(h_favourite > h_ripe);
 }
 
+// one case for the three tasks' contrasts: ctest runs each case in its own process, and every process loads
+// WordNet and GloVe again for the model
 TEST_CASE("offline preferences: the concept that separates the scenes, on the side the task implies") {
   const auto& prompts = PromptTemplates::standard();
   auto listed = [&](const plga::lm::PreferenceQuery& q) {

@@ -10,7 +10,7 @@ build=$(cd "$1" && pwd)
 root=$(cd "$(dirname "$0")/../.." && pwd)
 sudo=""
 if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
-unset PLGA_ASSETS PLGA_SCENARIOS PLGA_DATA PYTHONPATH PLGA_CLI
+unset PLGA_ASSETS PLGA_SCENARIOS PLGA_DATA PYTHONPATH PLGA_CLI PLGA_POLICY_CACHE
 work=$(mktemp -d /tmp/plga-package.XXXXXX)
 # a plga-bench package installed before the test is replaced by this one and left installed; otherwise the
 # test removes what it installed
@@ -25,7 +25,7 @@ fail() { echo "test_package: $*" >&2; exit 1; }
 # a relocated install (cmake --install --prefix), started through PATH, finds its data beside itself
 cmake --install "$build" --prefix "$work/prefix" >/dev/null
 [ -e "$work/prefix/include/plga-bench/policy/policy.hpp" ] || fail "the policy module's header is not installed"
-for internal in policy/impl.hpp policy/network.hpp; do  # behind the pimpl: not part of the interface
+for internal in policy/impl.hpp policy/network.hpp lm/offline_internal.hpp; do  # behind the pimpl: not part of the interface
   [ ! -e "$work/prefix/include/plga-bench/$internal" ] || fail "the internal header $internal is installed"
 done
 if [ ! -e /usr/share/plga-bench ]; then  # else a wrong lookup could still find the installed data
@@ -47,7 +47,8 @@ DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --reinstall --no-ins
 # a user's own copy of the experiment, run from its directory: scenarios, assets and data come from /usr/share
 mkdir -p "$work/mine/bench"
 cp /usr/share/plga-bench/bench/quick.yaml "$work/mine/bench/"
-(cd "$work/mine" && LP_NUM_THREADS=0 plga-bench run bench/quick.yaml --out out >"$work/installed.log" 2>&1) \
+# (the build tree's run below loads the networks this one trains: PLGA_POLICY_CACHE, docs/experiments.md)
+(cd "$work/mine" && LP_NUM_THREADS=0 PLGA_POLICY_CACHE="$work/policies" plga-bench run bench/quick.yaml --out out >"$work/installed.log" 2>&1) \
   || { cat "$work/installed.log"; fail "the installed plga-bench run bench/quick.yaml failed"; }
 # the reference committed for this CPU family (tests/support.hpp, cpu_family): oneDNN's kernels, and so the
 # trained weights, differ between vector units
@@ -62,7 +63,7 @@ if [ -f "$reference" ]; then
 else
   echo "test_package: warning: no regression reference for CPU family $family ($reference); the gate is not checked"
 fi
-(cd "$work" && LP_NUM_THREADS=0 "$build/src/cli/plga-bench" run "$root/bench/quick.yaml" --out built >/dev/null 2>&1) \
+(cd "$work" && LP_NUM_THREADS=0 PLGA_POLICY_CACHE="$work/policies" "$build/src/cli/plga-bench" run "$root/bench/quick.yaml" --out built >/dev/null 2>&1) \
   || fail "the build tree's plga-bench run bench/quick.yaml failed"
 for f in records.jsonl summary.csv stats.csv; do
   cmp -s "$work/mine/out/$f" "$work/built/$f" || fail "$f of the installed run differs from the build tree's"
