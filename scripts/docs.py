@@ -198,19 +198,29 @@ def region_training_peer(pub):
 
 def lm_eval_table(pub, rel):
     report = load(pub, rel)
-    rows, f1s, exact = [], [], 0
+    rows, f1s, floors, lgas, exact, generic, sure = [], [], [], [], 0, 0, 0
     for r in report["results"]:
         plga = r["plga"]
         f1 = plga.get("f1")
         if f1 is not None:
             f1s.append(f1)
+            floors.append(r["floor"].get("f1") or 0.0)
+            lgas.append(r["lga"].get("f1") or 0.0)
             exact += bool(plga.get("exact"))
+        if r["scenario"] in GENERIC and r.get("entropy_bits") is not None:
+            generic += 1
+            sure += r["entropy_bits"] < 1.0
         rows.append([r["scenario"], r.get("top_preference", "-"), num(r.get("top_score")), num(r.get("entropy_bits")),
                      num(plga.get("precision")), num(plga.get("recall")), num(f1), "yes" if plga.get("exact") else "no",
                      num(r["lga"].get("f1")), num(r["floor"].get("f1"))])
     models = sorted({f"{r['backend']} {r['model']}".strip() for r in report["results"]})
-    tail = (f"\nMean PLGA F1 {sum(f1s) / len(f1s):.2f} over {len(f1s)} scenarios, exact relevant set on {exact}; "
-            f"model {', '.join(models)}, prompts {report['prompts']}.\n") if f1s else ""
+    mean = lambda xs: sum(xs) / len(xs)
+    tail = ""
+    if f1s:
+        tail = (f"\nMean PLGA F1 {mean(f1s):.3f} over {len(f1s)} scenarios, against a floor (the command-only "
+                f"answers) of {mean(floors):.2f} and LGA's own {mean(lgas):.2f}; the exact relevant set on {exact}")
+        tail += f"; entropy below 1 bit on {sure} of {generic} generic scenarios" if generic else ""
+        tail += f". Model {', '.join(models)}, prompts {report['prompts']}.\n"
     return table(["scenario", "top preference", "p", "H bits", "PLGA P", "R", "F1", "exact", "LGA F1", "floor F1"],
                  rows) + tail
 

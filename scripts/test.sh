@@ -37,9 +37,9 @@ stage ctest ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --output-
 stage package "$root/tests/package/test_package.sh" "$build"
 
 [ "${PLGA_TEST_SANITIZE:-1}" = 0 ] && exit 0
-# the asan preset of CMakePresets.json (clang, build-asan/) with the libFuzzer targets; a sanitizer report
-# fails the test it happens in
+# the asan preset of CMakePresets.json (clang, build-asan/) with the libFuzzer targets, only what the lane runs
+# (the executables of the tests labelled sanitize, the fuzzers); a sanitizer report fails the test it happens in
 cd "$root"
 stage asan-build bash -c "cmake --preset asan -DPLGA_FUZZ=ON -DPLGA_FUZZ_SECONDS='${PLGA_FUZZ_SECONDS:-150}' >/dev/null \
-  && cmake --build --preset asan -j'$(nproc)'"
+  && cmake --build --preset asan --target plga_sanitize_lane -j'$(nproc)'"
 stage asan-ctest ctest --preset asan --output-junit "$asan/ctest.xml"

@@ -4,6 +4,9 @@ include(Catch)
 add_library(plga_test_main STATIC main.cpp)
 target_link_libraries(plga_test_main PUBLIC Catch2::Catch2)
 
+# what the sanitized lane of scripts/test.sh builds: the executables of the tests labelled sanitize, the fuzzers
+add_custom_target(plga_sanitize_lane)
+
 # plga_test(name SOURCES... DEPS... [SANITIZE]): one test executable, its Catch2 cases registered with ctest.
 # A case tagged [slow] is labelled `slow`, every other `fast` (ctest -L fast: the edit loop); SANITIZE
 # labels the executable's cases `sanitize` too: those the sanitized lane of scripts/test.sh runs.
@@ -17,6 +20,7 @@ function(plga_test name)
   catch_discover_tests(${name} TEST_SPEC "~[slow]" TEST_LIST ${name}_fast PROPERTIES LABELS fast ENVIRONMENT "LP_NUM_THREADS=0")
   catch_discover_tests(${name} TEST_SPEC "[slow]" TEST_LIST ${name}_slow PROPERTIES LABELS slow ENVIRONMENT "LP_NUM_THREADS=0")
   if(T_SANITIZE)  # read after the discovered lists (a label list cannot pass through catch_discover_tests)
+    add_dependencies(plga_sanitize_lane ${name})
     set(file ${CMAKE_CURRENT_BINARY_DIR}/${name}_sanitize.cmake)
     file(WRITE ${file} "foreach(speed fast slow)\n  if(${name}_\${speed})\n"
                        "    set_tests_properties(\${${name}_\${speed}} PROPERTIES LABELS \"\${speed};sanitize\")\n"
@@ -80,6 +84,7 @@ if(PLGA_FUZZ)
     add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.sh $<TARGET_FILE:${name}>
              ${PLGA_FUZZ_EACH} ${F_SEEDS})
     set_tests_properties(${name} PROPERTIES TIMEOUT 900 LABELS "sanitize;fuzz" ENVIRONMENT "LP_NUM_THREADS=0")
+    add_dependencies(plga_sanitize_lane ${name})
   endfunction()
   plga_fuzz(fuzz_scenario DEPS plga::config SEEDS ${PROJECT_SOURCE_DIR}/scenarios ${CMAKE_CURRENT_SOURCE_DIR}/data ${corpus}/scenario)
   plga_fuzz(fuzz_experiment DEPS plga::harness SEEDS ${PROJECT_SOURCE_DIR}/bench ${corpus}/experiment)
