@@ -28,8 +28,7 @@ DOCS = ["README.md", "docs/results.md", "docs/performance.md", "docs/lm.md", "do
         "docs/testing.md"]
 MARK = re.compile(r"<!-- generated: ([a-z0-9-]+) -->\n(.*?)<!-- end generated: \1 -->\n", re.S)
 # the published kinds: what `publish` copies, and from where
-SWEEPS = {"paper": "bench/paper.yaml, offline language model",
-          "paper-oracle": "bench/paper-oracle.yaml, oracle language model (an upper bound: it reads the truth)"}
+SWEEPS = {"quick": "<= 90 s", "paper": "<= 15 min", "paper-oracle": "", "bounds": ""}  # name: its time target
 FIGURES = {  # docs image <- published file
     "docs/images/paper_oracle_success_generic.png": "paper-oracle/figures/success_generic.png",
     "docs/images/paper_offline_success_generic.png": "paper/figures/success_generic.png",
@@ -145,30 +144,52 @@ def region_verdicts(pub):
 
 def region_sweep_timing(pub):
     rows = []
-    for name in SWEEPS:
+    machines = set()
+    for name, target in SWEEPS.items():
         s, m = load(pub, f"{name}/summary.json"), load(pub, f"{name}/machine.json")
         t = s["timing"]
         stages = " / ".join(num(t[k]["mean_s"]) for k in ("demos", "render", "lm", "train", "eval"))
         rows.append([f"`bench/{name}.yaml`", s["context"]["items"], f"{s['context']['wall_seconds']:.0f} s",
-                     f"{num(t['total']['mean_s'])} s ({stages})", t["policies_reused"], m["cpu"]])
-    return table(["experiment", "items", "wall time", "per item (demos / render / LM / training / evaluation)",
-                  "items that loaded a policy", "machine"], rows)
+                     f"{num(t['total']['mean_s'])} s ({stages})", t["policies_reused"], target])
+        machines.add(origin(m, s))
+    return (table(["experiment", "items", "wall time", "per item (demos / render / LM / training / evaluation)",
+                   "items that loaded a policy", "target"], rows)
+            + "".join(f"\n{m}." for m in sorted(machines)) + " Each run alone on the machine, 2 workers.\n")
+
+
+PERF = {  # benchmark: what it measures, its target
+    "BM_BulletStep10Objects": ("Bullet steps, 10-object scene", ""),
+    "BM_RenderRgbSegRipe": ("RGB + segmentation frame at 128 x 256, ripe scene (4 objects)", ">= 1,000 frames/s"),
+    "BM_RenderRgbSeg10Objects": ("RGB + segmentation frame at 128 x 256, 10 objects", ""),
+    "BM_CaptionAndMask": ("caption + mask of a rendered scene", ""),
+    "BM_PickAndPlacePrimitive": ("pick-and-place primitive, fresh world, until at rest", ">= 50/s"),
+    "BM_EpisodeObserveStepObserve": ("episode: observe, ground, execute on a fresh world, observe", ""),
+    "BM_OfflineAbstractionAnswer": ("offline model: an abstraction answer", ""),
+    "BM_OfflinePreferenceAnswer": ("offline model: a preference answer, the scene's profiles built", ""),
+    "BM_OfflinePreferenceAnswerCold": ("offline model: the first preference answer of a scene", ""),
+    "BM_OfflineLoadKnowledge": ("offline model: loading WordNet and the vectors", ""),
+}
+
+
+def duration(b):
+    t = b["real_time"] * {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[b.get("time_unit", "ns")]
+    return f"{t * 1e6:.0f} µs" if t < 1e-3 else (f"{t * 1e3:.2f} ms" if t < 1 else f"{t:.2f} s"), t
 
 
 def region_perf_micro(pub):
     perf, m = load(pub, "perf/plga-perf.json"), load(pub, "perf/machine.json")
     rows = []
     for b in perf["benchmarks"]:
-        if b.get("aggregate_name", "median") != "median":
+        if b.get("aggregate_name") != "median":
             continue
-        name = b.get("run_name", b["name"])
-        unit = b.get("time_unit", "ns")
-        extra = f"{b['items_per_second']:,.0f} items/s" if "items_per_second" in b else ""
-        rows.append([f"`{name}`", f"{b['real_time']:.3g} {unit}", extra])
+        name = b.get("run_name", b["name"]).split("/")[0]
+        what, target = PERF.get(name, (name, ""))
+        text, seconds = duration(b)
+        rows.append([what, f"{text} ({1 / seconds:,.0f}/s)", target, f"`{name}`"])
     c = perf["context"]
-    return (table(["benchmark", "time per iteration (median)", "rate"], rows)
-            + f"\n`plga-perf --benchmark_repetitions=3`, {c.get('library_build_type', '')} libbenchmark; "
-            f"{origin(m)}.\n")
+    return (table(["what", "median time (rate)", "target", "benchmark"], rows)
+            + f"\n`plga-perf --benchmark_repetitions=3`, one core, {c.get('num_cpus', '')} CPUs at "
+            f"{c.get('mhz_per_cpu', '')} MHz; {origin(m)}.\n")
 
 
 def region_python_overhead(pub):
@@ -252,11 +273,16 @@ def region_test_profile(pub):
 
 def region_tree_stats(pub):
     t = load(pub, "tree-stats.json")
-    rows = [[f"`{a['area']}`", a["files"], a["lines"], a.get("commits", "")] for a in t["areas"]]
-    big = ", ".join(f"`{f['file']}` {f['lines']}" for f in t["largest"][:8])
-    return (table(["area", "files", "lines", "commits touching it"], rows)
-            + f"\nLargest files: {big}. {t['commits']} commits in all; {t['readme_share'] * 100:.0f}% of them touch "
-            f"README.md. Measured by `scripts/tree_stats.py --json` at {t['commit']}.\n")
+    c = t["commits"]
+    touched = {**c["by_area"], **c["by_src_module"]}
+    rows = [[f"`{name}`", m["files"], m["lines"], touched.get(name, ""),
+             ", ".join(f"`{f['path'].rsplit('/', 1)[-1]}` {f['lines']}" for f in m["largest"])]
+            for name, m in sorted(t["modules"].items())]
+    return (table(["module", "files", "lines", "commits touching it", "largest files (lines)"], rows)
+            + f"\n{t['totals']['files']} source files, {t['totals']['lines']} lines (limits: "
+            f"{t['limits']['file_lines']} lines a file, {t['limits']['function_lines']} a function without a comment "
+            f"saying why); {c['total']} commits, {c['readme_share'] * 100:.0f}% of them touching README.md. "
+            f"`scripts/tree_stats.py --json` at {t.get('commit', 'the published commit')}.\n")
 
 
 REGIONS = {
@@ -362,12 +388,13 @@ def machine():
 
 def cmd_publish(kind, src):
     pub = ROOT / "results/published"
+    pub.mkdir(parents=True, exist_ok=True)
     src = Path(src)
     if kind in SWEEPS:
         dst = pub / kind
-        need = ["summary.json", "summary.csv", "stats.csv", "report.md", "figures/success_generic.png"]
-        if kind == "paper":
-            need += ["figures/panel_ripe.png"]
+        need = ["summary.json", "summary.csv", "stats.csv", "report.md"]
+        if kind in ("paper", "paper-oracle"):
+            need += ["figures/success_generic.png"] + (["figures/panel_ripe.png"] if kind == "paper" else [])
         for rel in need:
             if not (src / rel).is_file():
                 sys.exit(f"docs: publish {kind}: {src / rel} is missing (is the run finished?)")
@@ -382,9 +409,14 @@ def cmd_publish(kind, src):
         dst.parent.mkdir(parents=True, exist_ok=True)
         shutil.copyfile(src, dst)
         (dst.parent / "machine.json").write_text(json.dumps(machine(), indent=1) + "\n")
-    elif kind in ("test-time", "tree-stats", "report-png"):
-        dst = pub / {"test-time": "test-time.json", "tree-stats": "tree-stats.json",
-                     "report-png": "paper/report.png"}[kind]
+    elif kind == "tree-stats":  # measured now, on this tree
+        out = subprocess.run([sys.executable, str(ROOT / "scripts/tree_stats.py"), "--json"], capture_output=True,
+                             text=True, check=True).stdout
+        stats = json.loads(out)
+        stats["commit"] = machine()["commit"]
+        (pub / "tree-stats.json").write_text(json.dumps(stats, indent=1) + "\n")
+    elif kind in ("test-time", "report-png"):
+        dst = pub / {"test-time": "test-time.json", "report-png": "paper/report.png"}[kind]
         if kind != "report-png":
             json.loads(Path(src).read_text())
         shutil.copyfile(src, dst)
@@ -411,7 +443,7 @@ def cmd_self_test():
             print("self-test: check fails on an unedited copy:\n" + out.getvalue())
             return 1
         readme = (tmp / "README.md").read_text()
-        edited = re.sub(r"(<!-- generated: headline -->\n(?:.*\n){2}\| ripe \| )\d\.\d\d", r"\g<1>0.99", readme, 1)
+        edited = re.sub(r"(<!-- generated: headline -->\n(?:.*\n){2}\| ripe \| )\d\.\d\d", r"\g<1>9.99", readme, 1)
         if edited == readme:
             print("self-test: found no headline row for ripe to edit")
             return 1

@@ -1,4 +1,4 @@
-plga_module(core SOURCES core/rng.cpp core/error.cpp core/io.cpp core/types.cpp core/hash.cpp
+plga_module(core SOURCES core/rng.cpp core/error.cpp core/io.cpp core/types.cpp core/hash.cpp core/json.cpp
             DEPS nlohmann_json::nlohmann_json Eigen3::Eigen OpenSSL::Crypto)
 target_compile_definitions(plga_core PRIVATE
   PLGA_BUILD_TYPE="${CMAKE_BUILD_TYPE}" PLGA_INSTALL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}/plga-bench" PLGA_VERSION="${PROJECT_VERSION}")
@@ -46,7 +46,7 @@ plga_module(abstraction SOURCES abstraction/relevance.cpp abstraction/preference
 plga_module(harness SOURCES harness/train_eval.cpp harness/external.cpp harness/experiment.cpp harness/runner.cpp
             harness/run_dir.cpp harness/record.cpp harness/pool.cpp DEPS plga::abstraction plga::perception plga::envs plga::policy)
 # a run directory read back: summaries, statistics, figures, the report, merge and check
-plga_module(results SOURCES results/results.cpp results/report.cpp results/document.cpp results/stats.cpp
+plga_module(results SOURCES results/results.cpp results/check.cpp results/report.cpp results/document.cpp results/stats.cpp
             results/figures.cpp
             DEPS plga::harness plga::render)
 target_link_libraries(plga_results PRIVATE Boost::headers)

@@ -12,6 +12,7 @@
 #include "cli/commands.hpp"
 #include "core/error.hpp"
 #include "core/hash.hpp"
+#include "core/io.hpp"
 #include "envs/demos.hpp"
 #include "envs/registry.hpp"
 #include "perception/mask.hpp"
@@ -120,9 +121,11 @@ int export_command(const std::vector<std::string>& argv) {
   const std::string features_name = args.get("features").value_or("relevant");
   const RelevantFeatures relevant = features_named(features_name, scenario);
   const std::filesystem::path out = args.require("out");
-  if (out.has_parent_path() && !std::filesystem::is_directory(out.parent_path()))
+  constexpr std::string_view allowed = "a file name (the HDF5 file to write) in an existing directory";
+  if (out.has_parent_path() &&
+      !std::filesystem::is_directory(path_status(out.parent_path(), "export: flag --out: directory", allowed)))
     throw UserError("export: flag --out: directory '" + out.parent_path().string() + "' does not exist");
-  if (std::filesystem::is_directory(out))
+  if (std::filesystem::is_directory(path_status(out, "export: flag --out", allowed)))
     throw UserError("export: flag --out: '" + out.string() + "' is a directory; give a file name");
 
   const auto env = envs::make_env(scenario, catalog);

@@ -32,8 +32,9 @@ const std::vector<Command>& commands() {
       join the directories of --shard runs into one, byte-identical to a single run, and report
 )"},
       {"check", plga::cli::check_command,
-       R"(  plga-bench check RUN_DIR --against REFERENCE
-      exit 1, naming scenario and method, when a success rate is outside the reference's tolerance
+       R"(  plga-bench check RUN_DIR --against REFERENCE [--allow-unchecked]
+      exit 1, naming scenario and method, when a success rate is outside the reference's tolerance, a
+      cell has errored items, or a cell of the run is not in the reference (--allow-unchecked: a warning)
   plga-bench check RUN_DIR --write-reference FILE [--tolerance T]
       make a reference from a finished run (default tolerance 0.21: one test trial in five)
 )"},

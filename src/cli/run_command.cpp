@@ -1,6 +1,6 @@
 // plga-bench run EXPERIMENT [--out DIR] [--workers N] [--seeds S] [--shard K/N] [--retry-failed]
 // plga-bench merge DIR... --out DIR
-// plga-bench check RUN_DIR --against REFERENCE | --write-reference FILE [--tolerance T]
+// plga-bench check RUN_DIR --against REFERENCE [--allow-unchecked] | --write-reference FILE [--tolerance T]
 #include <iomanip>
 #include <iostream>
 
@@ -18,6 +18,8 @@ namespace plga::cli {
 namespace fs = std::filesystem;
 
 namespace {
+
+constexpr std::string_view kResultsDirAllowed = "a results directory written by plga-bench run or merge";
 
 void print_summary(const results::Aggregate& a, const fs::path& out) {
   std::cout << "success (mean +- SE over items):\n";
@@ -74,6 +76,14 @@ int merge_command(const std::vector<std::string>& argv) {
   const Args args("merge", argv, {"out"});
   std::vector<fs::path> inputs(args.positional().begin(), args.positional().end());
   const fs::path out = args.require("out");
+  for (const fs::path& in : inputs)
+    if (fs::is_directory(path_status(in, "merge: input", kResultsDirAllowed)))
+      (void)path_status(in / "experiment.json", "merge: input file", kResultsDirAllowed);
+  // held until the report is written: a run or another merge into OUT meanwhile is refused
+  const harness::RunDirLock lock(out, {"merge", "", "", 1, 1});
+  if (!lock.unsupported().empty())
+    std::cerr << "warning: " << (out / ".lock").string() << " cannot be locked (" << lock.unsupported()
+              << "): nothing keeps a run out of " << out.string() << " while this merge lasts\n";
   const std::size_t have = results::merge_results(inputs, out);
   const results::Aggregate a = results::aggregate(out);  // UserError naming what is missing
   results::write_results(out, a);
@@ -83,10 +93,13 @@ int merge_command(const std::vector<std::string>& argv) {
 }
 
 int check_command(const std::vector<std::string>& argv) {
-  const Args args("check", argv, {"against", "write-reference", "tolerance"});
+  const Args args("check", argv, {"against", "write-reference", "tolerance"}, {"allow-unchecked"});
   const fs::path run = args.one_positional("results directory");
+  if (fs::is_directory(path_status(run, "check: results directory", kResultsDirAllowed)))
+    (void)path_status(run / "summary.json", "check: results file", kResultsDirAllowed);
   if (auto file = args.get("write-reference")) {
     if (args.get("against")) throw UserError("check: give --against or --write-reference, not both");
+    if (args.has("allow-unchecked")) throw UserError("check: --allow-unchecked goes with --against");
     double tolerance = 0.21;
     if (auto t = args.get("tolerance")) {
       // parsed whole: "0.2abc" and "nan" are refused, not read as 0.2 or a comparison that never fails
@@ -106,7 +119,9 @@ int check_command(const std::vector<std::string>& argv) {
   if (args.get("tolerance"))
     throw UserError("check: --tolerance goes with --write-reference (a reference states its own)");
   const fs::path reference = args.require("against");
-  const std::vector<std::string> problems = results::check_against(run, reference);
+  const results::CheckOutcome outcome = results::check_against(run, reference, args.has("allow-unchecked"));
+  for (const auto& w : outcome.warnings) std::cout << "warning: " << w << "\n";
+  const std::vector<std::string>& problems = outcome.problems;
   if (problems.empty()) {
     std::cout << "check passed: " << run.string() << " matches " << reference.string() << "\n";
     return 0;

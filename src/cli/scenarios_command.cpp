@@ -75,7 +75,9 @@ std::string files_given(const std::vector<std::string>& files) {
     if (one_dir)
       for (const auto& e : fs::directory_iterator(dir.empty() ? fs::path(".") : dir, ec)) {
         const std::string name = e.path().filename().string();
-        if (e.path().extension() == ".yaml" && name.front() != '.' && e.is_regular_file()) present.push_back(name);
+        std::error_code unreadable;  // a symlink loop among the files is not one of them
+        if (e.path().extension() == ".yaml" && name.front() != '.' && e.is_regular_file(unreadable))
+          present.push_back(name);
       }
     std::sort(given.begin(), given.end());
     std::sort(present.begin(), present.end());

@@ -9,11 +9,15 @@
 namespace plga {
 
 Participants Participants::load_dir(const std::filesystem::path& dir, const Catalog& catalog) {
-  if (!std::filesystem::is_directory(dir))
+  if (!std::filesystem::is_directory(
+          path_status(dir, "participants directory", "a directory of participant .yaml files")))
     throw UserError("participants directory '" + dir.string() + "' does not exist");
   std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(dir))
-    if (entry.path().extension() == ".yaml") files.push_back(entry.path());
+  std::error_code ec;
+  for (auto it = std::filesystem::directory_iterator(dir, ec); !ec && it != std::filesystem::directory_iterator();
+       it.increment(ec))
+    if (it->path().extension() == ".yaml") files.push_back(it->path());
+  if (ec) throw UserError(path_error(dir, "participants directory", ec, "a directory of participant .yaml files"));
   std::sort(files.begin(), files.end());
   if (files.empty()) throw UserError("participants directory '" + dir.string() + "' holds no .yaml file");
 

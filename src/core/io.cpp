@@ -5,6 +5,7 @@
 #include <sys/utsname.h>
 #include <unistd.h>
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -37,11 +38,32 @@ std::size_t remove_stale_temporaries(const fs::path& dir) {
   return removed;
 }
 
+std::string path_error(const fs::path& path, std::string_view what, const std::error_code& error,
+                       std::string_view allowed) {
+  std::string why = error.value() == ELOOP ? "too many levels of symbolic links (a symlink loop?)" : error.message();
+  if (!why.empty()) why[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(why[0])));
+  return std::string(what) + " '" + path.string() + "': " + why + "; allowed: " + std::string(allowed);
+}
+
+fs::file_status path_status(const fs::path& path, std::string_view what, std::string_view allowed) {
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  // not_found comes with its error code (ENOENT, ENOTDIR): nothing is there, which the caller judges
+  if (ec && status.type() != fs::file_type::not_found) throw UserError(path_error(path, what, ec, allowed));
+  return status;
+}
+
+bool path_exists(const fs::path& path, std::string_view what, std::string_view allowed) {
+  return fs::exists(path_status(path, what, allowed));
+}
+
 void ensure_output_dir(const fs::path& dir) {
+  // a symlink loop, or a parent it may not search: one line naming the path
+  (void)path_status(dir, "output directory", "a directory, or a path where one can be made");
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw UserError("output directory '" + dir.string() + "' cannot be created: " + ec.message());
-  if (!fs::is_directory(dir)) throw UserError("output path '" + dir.string() + "' exists and is not a directory");
+  if (!fs::is_directory(dir, ec)) throw UserError("output path '" + dir.string() + "' exists and is not a directory");
   if (::access(dir.c_str(), W_OK) != 0)
     throw UserError("output directory '" + dir.string() + "' is not writable: " + std::strerror(errno));
 }
@@ -69,12 +91,12 @@ void write_json_atomic(const fs::path& path, const nlohmann::json& value) {
 
 std::string read_text_file(const fs::path& path, std::string_view what, std::uintmax_t max_bytes) {
   const std::string name = std::string(what) + " '" + path.string() + "'";
-  std::error_code ec;
-  const fs::file_status status = fs::status(path, ec);
-  if (ec || !fs::exists(status)) throw UserError(name + " cannot be read: " + (ec ? ec.message() : "no such file"));
+  const fs::file_status status = path_status(path, what, "a regular file");
+  if (!fs::exists(status)) throw UserError(name + " cannot be read: no such file");
   if (fs::is_directory(status)) throw UserError(name + " is a directory; give a file");
   if (!fs::is_regular_file(status))
     throw UserError(name + " is not a regular file (a device, FIFO or socket); give a file");
+  std::error_code ec;
   const std::uintmax_t size = fs::file_size(path, ec);
   if (!ec && size > max_bytes)
     throw UserError(name + " is " + std::to_string(size) + " bytes; at most " + std::to_string(max_bytes) +
@@ -134,6 +156,11 @@ std::string line_column(std::string_view text, std::size_t offset) {
 
 nlohmann::json build_info() {
   return {{"git_revision", PLGA_GIT_REVISION}, {"build_type", PLGA_BUILD_TYPE}, {"version", PLGA_VERSION}};
+}
+
+std::string host_name() {
+  char name[256] = {};
+  return ::gethostname(name, sizeof name - 1) == 0 ? std::string(name) : std::string("unknown");
 }
 
 std::string cpu_family() {

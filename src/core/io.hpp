@@ -6,8 +6,23 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
+#include <system_error>
 
 namespace plga {
+
+/// The one line for a path the file system cannot resolve: "WHAT 'PATH': too many levels of symbolic links (a
+/// symlink loop?); allowed: ALLOWED" for ELOOP, the error's own words for any other (permission denied, file
+/// name too long).
+std::string path_error(const std::filesystem::path& path, std::string_view what, const std::error_code& error,
+                       std::string_view allowed);
+
+/// What is at `path`, symlinks followed: file_type::not_found when nothing is (or a component is no
+/// directory). A symlink loop or another error of the file system is a UserError with path_error's line.
+std::filesystem::file_status path_status(const std::filesystem::path& path, std::string_view what,
+                                         std::string_view allowed);
+
+/// Whether anything is at `path`, with path_status's errors.
+bool path_exists(const std::filesystem::path& path, std::string_view what, std::string_view allowed);
 
 /// Create `dir` (and parents) and prove it writable; a UserError names the directory and the reason.
 void ensure_output_dir(const std::filesystem::path& dir);
@@ -47,6 +62,9 @@ nlohmann::json build_info();
 /// libtorch's oneDNN picks its convolution kernels by it, so weights, and success rates, differ between
 /// families (the physics and the renders do not).
 std::string cpu_family();
+
+/// This machine's host name ("unknown" when it has none), as records and lock files name it.
+std::string host_name();
 
 /// SHA-256 of a file's bytes: identifies the exact assets an output was made with.
 std::string file_sha256(const std::filesystem::path& path);

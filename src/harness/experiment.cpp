@@ -117,11 +117,16 @@ void visit(Limits& l, V&& v) {
 fs::path scenario_path(const YamlView& v, const fs::path& base, const fs::path& scenario_dir) {
   const std::string text = v.as_string();
   const fs::path path = (text.ends_with(".yaml") ? base / text : scenario_dir / (text + ".yaml")).lexically_normal();
-  if (fs::is_regular_file(path)) return path;
+  try {
+    if (fs::is_regular_file(path_status(path, "scenario file", "a scenario .yaml file"))) return path;
+  } catch (const UserError& e) {
+    v.fail(e.what());
+  }
   std::vector<std::string> known;
-  if (fs::is_directory(scenario_dir))
-    for (const auto& e : fs::directory_iterator(scenario_dir))
-      if (e.path().extension() == ".yaml") known.push_back(e.path().stem().string());
+  std::error_code ec;
+  if (fs::is_directory(scenario_dir, ec))
+    for (auto it = fs::directory_iterator(scenario_dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
+      if (it->path().extension() == ".yaml") known.push_back(it->path().stem().string());
   std::sort(known.begin(), known.end());
   v.fail(
       "scenario '" + text + "' is not known (no file " + path.string() + ")" +
@@ -228,9 +233,14 @@ Experiment load_experiment(const fs::path& file, const ExperimentOverrides& over
   // without scenario_dir: the scenarios beside bench/ (the source tree, share/plga-bench), else the installed ones
   // (an experiment file of one's own, anywhere)
   fs::path scenario_dir = base / ".." / "scenarios";
-  if (auto v = root.get("scenario_dir"))
+  if (auto v = root.get("scenario_dir")) {
     scenario_dir = base / v->as_string();
-  else if (std::error_code ec; !fs::is_directory(scenario_dir, ec)) {
+    try {
+      (void)path_status(scenario_dir, "scenario_dir", "a directory of scenario .yaml files");
+    } catch (const UserError& e) {
+      v->fail(e.what());
+    }
+  } else if (std::error_code ec; !fs::is_directory(scenario_dir, ec)) {
     try {
       scenario_dir = scenarios_dir();
     } catch (const UserError&) {  // no installed ones either: a scenario named by its path still loads
@@ -382,7 +392,8 @@ nlohmann::json Experiment::item_config(const WorkItem& item) const {
       {"backend", lm.backend}, {"model", lm.model}, {"base_url", lm::url_without_credentials(lm.base_url)}};
   if (lm.backend == "offline") {
     // the offline model's knowledge: answers from another lexicon are other answers
-    if (fs::exists(lm::Embeddings::standard_path().string() + ".sha256"))
+    if (path_exists(lm::Embeddings::standard_path().string() + ".sha256", "vector checksum",
+                    "a file made by plga-bench data prepare, or none"))
       model["vectors_sha256"] =
           read_text_file(lm::Embeddings::standard_path().string() + ".sha256", "vector checksum", 4096);
     model["wordnet_sha256"] = lm::WordNet::standard().sha256();

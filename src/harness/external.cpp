@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "core/hash.hpp"
 #include "core/io.hpp"
+#include "core/json.hpp"
 #include "envs/demos.hpp"
 #include "envs/registry.hpp"
 #include "harness/record.hpp"
@@ -120,12 +121,16 @@ std::string scenario_sha256(const Scenario& scenario) { return sha256_hex(plga::
 Answers read_answers(const fs::path& file, const Scenario& scenario, const std::string& method, std::uint64_t seed,
                      std::size_t states) {
   const std::string where = file.string();
-  if (!fs::exists(file))
+  if (!path_exists(file, "answers file", "a JSON file written by plga_bench.evaluate or plga_bench.run"))
     throw UserError(where + ": no answers file for this item; write it with plga_bench.evaluate(..., name=\"" + method +
                     "\", out=DIR) or plga_bench.run(..., policies={\"" + method + "\": policy})");
+  const std::string text = read_text_file(file, "answers file", kMaxAnswersBytes);
+  // the answers are copied and serialised for their digest: their depth is bounded before they are parsed
+  if (const std::size_t at = json_too_deep_at(text); at != std::string::npos)
+    throw UserError(where + ":" + line_column(text, at) + ": " + json_too_deep_message());
   json j;
   try {
-    j = json::parse(read_text_file(file, "answers file", kMaxAnswersBytes));
+    j = json::parse(text);
   } catch (const json::parse_error& e) {
     throw UserError(where + ": not valid JSON (at byte " + std::to_string(e.byte) +
                     "); an answers file is a JSON object as plga_bench.evaluate writes it");
@@ -186,7 +191,8 @@ Answers read_answers(const fs::path& file, const Scenario& scenario, const std::
 
 std::string answers_digest(const fs::path& file, const Scenario& scenario, const std::string& method,
                            std::uint64_t seed) {
-  if (!fs::exists(file)) return "missing";
+  if (!path_exists(file, "answers file", "a JSON file written by plga_bench.evaluate or plga_bench.run"))
+    return "missing";
   try {
     return read_answers(file, scenario, method, seed, envs::test_scenes(scenario, seed).size()).sha256;
   } catch (const std::exception& e) {

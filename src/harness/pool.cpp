@@ -76,6 +76,8 @@ WorkerPool::Worker WorkerPool::fork_worker() {
         ::close(w.to);
         ::close(w.from);
       }
+    // the parent's lock stays held: flock(2) releases it on LOCK_UN or the last descriptor closed
+    for (int fd : close_in_workers_) ::close(fd);
     ::close(down[1]);
     ::close(up[0]);
     child_main(work_, down[0], up[1], parent_);

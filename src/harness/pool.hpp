@@ -56,6 +56,10 @@ class WorkerPool {
   /// The items being run now, in worker order.
   std::vector<std::size_t> running() const;
 
+  /// A descriptor the workers must not hold (the run directory's lock): each worker closes its copy when
+  /// it starts, so none keeps the lock however long it outlives the parent.
+  void close_in_workers(int fd) { close_in_workers_.push_back(fd); }
+
  private:
   struct Worker {
     pid_t pid = -1;
@@ -72,6 +76,7 @@ class WorkerPool {
   std::ostream& log_;
   pid_t parent_;
   std::vector<Worker> workers_;
+  std::vector<int> close_in_workers_;
 };
 
 }  // namespace plga::harness

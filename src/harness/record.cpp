@@ -1,6 +1,7 @@
 #include "harness/record.hpp"
 
 #include "core/error.hpp"
+#include "core/json.hpp"
 
 namespace plga::harness {
 using nlohmann::json;
@@ -30,6 +31,8 @@ ItemRecord ItemRecord::parse(json record, const std::filesystem::path& file) {
   using T = json::value_t;
   const FileShape shape{file};
   if (!record.is_object()) shape.refuse("it is not a JSON object");
+  // `written` is dumped and compared, both recursive: a value parsed elsewhere is bounded here too
+  if (json_deeper_than(record)) shape.refuse(json_too_deep_message());
   ItemRecord r;
   r.scenario = shape.need(record, "scenario", T::string);
   r.method = shape.need(record, "method", T::string);

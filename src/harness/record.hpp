@@ -49,7 +49,8 @@ struct ItemRecord {
   std::string item;                                       ///< the item id of the runner's header
   nlohmann::json written;
 
-  /// UserError naming `file` and the field when the record lacks one plga writes or has the wrong type.
+  /// UserError naming `file` and the field when the record lacks one plga writes or has the wrong type, or
+  /// when it nests deeper than kMaxJsonDepth (core/json.hpp).
   static ItemRecord parse(nlohmann::json record, const std::filesystem::path& file);
 };
 

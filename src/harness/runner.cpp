@@ -23,6 +23,7 @@
 #include "core/error.hpp"
 #include "core/hash.hpp"
 #include "core/io.hpp"
+#include "core/json.hpp"
 #include "envs/demos.hpp"
 #include "harness/external.hpp"
 #include "harness/pool.hpp"
@@ -82,11 +83,6 @@ struct StopSignals {
   StopSignals& operator=(const StopSignals&) = delete;
 };
 
-std::string host_name() {
-  char name[256] = {};
-  return ::gethostname(name, sizeof name - 1) == 0 ? std::string(name) : std::string("unknown");
-}
-
 std::string clock_text(double seconds) {
   const long s = static_cast<long>(seconds + 0.5);
   std::ostringstream out;
@@ -124,9 +120,10 @@ fs::path policy_cache(const fs::path& out) {
 void check_policy_cache() {
   const char* dir = std::getenv("PLGA_POLICY_CACHE");
   if (!dir || !*dir) return;
-  std::error_code ec;
-  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+  const fs::file_status status = path_status(dir, "PLGA_POLICY_CACHE", "a directory, or unset");
+  if (fs::exists(status) && !fs::is_directory(status))
     throw UserError(std::string("PLGA_POLICY_CACHE: '") + dir + "' is not a directory; allowed: a directory, or unset");
+  std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw UserError(std::string("PLGA_POLICY_CACHE: cannot make the directory '") + dir + "': " + ec.message());
 }
@@ -184,18 +181,26 @@ void run_item(const Experiment& x, const WorkItem& item, const fs::path& out, Se
   write_json_atomic(results_layout::record(out, item.id()), record);
 }
 
+// what a run directory's files and the answers files are, for a path the file system cannot resolve
+constexpr std::string_view kRunFileAllowed = "a file plga-bench run writes (or none)";
+constexpr std::string_view kAnswersAllowed = "a JSON file written by plga_bench.evaluate or plga_bench.run (or none)";
+
 nlohmann::json read_json_or_null(const fs::path& file) {
-  if (!fs::exists(file)) return nullptr;
-  const nlohmann::json j = nlohmann::json::parse(read_text_file(file, "record"), nullptr, false);
-  return j.is_discarded() ? nlohmann::json(nullptr) : j;
+  if (!path_exists(file, "record", kRunFileAllowed)) return nullptr;
+  const std::string text = read_text_file(file, "record");
+  if (json_too_deep_at(text) != std::string::npos) return nullptr;  // not a record of ours: it reruns
+  nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_discarded()) return nullptr;
+  return j;
 }
 
 // refuse slicing OUT's items another way than before: shard 2/2 over a directory that shard 2/4 began runs
 // a slice that overlaps the other shards' and misses some items (a job array resubmitted with another count)
 void check_shard_count(const fs::path& out, const Shard& shard) {
-  if (shard.whole() || !fs::exists(out / "runs.jsonl")) return;
+  if (shard.whole() || !path_exists(out / "runs.jsonl", "run log", kRunFileAllowed)) return;
   std::istringstream lines(read_text_file(out / "runs.jsonl", "run log"));
   for (std::string line; std::getline(lines, line);) {
+    if (json_too_deep_at(line) != std::string::npos) continue;  // not a line of ours, as a torn one
     const nlohmann::json run = nlohmann::json::parse(line, nullptr, false);
     if (!run.is_object() || !run.contains("shard") || !run["shard"].is_string()) continue;
     const std::string before = run["shard"];
@@ -214,9 +219,11 @@ void check_shard_count(const fs::path& out, const Shard& shard) {
 void check_out_dir(const Experiment& x, const fs::path& out, const std::vector<WorkItem>& all) {
   const fs::path saved = out / "experiment.json";
   nlohmann::json before;
-  if (fs::exists(saved)) {
-    before = nlohmann::json::parse(read_text_file(saved, "experiment file"), nullptr, false);
-    if (before.is_discarded() || !before.is_object() || !before.contains("name") || !before["name"].is_string())
+  if (path_exists(saved, "experiment file", kRunFileAllowed)) {
+    const std::string text = read_text_file(saved, "experiment file");
+    if (json_too_deep_at(text) == std::string::npos) before = nlohmann::json::parse(text, nullptr, false);
+    if (before.is_null() || before.is_discarded() || !before.is_object() || !before.contains("name") ||
+        !before["name"].is_string())
       throw UserError(saved.string() + " is not an experiment file written by plga-bench; give another --out");
     if (before["name"] != x.name)
       throw UserError(out.string() + " holds results of experiment '" + before["name"].get<std::string>() + "', not '" +
@@ -226,6 +233,7 @@ void check_out_dir(const Experiment& x, const fs::path& out, const std::vector<W
   for (const WorkItem& item : all) {
     const nlohmann::json r = read_json_or_null(results_layout::record(out, item.id()));
     if (!r.is_object()) continue;  // rerun it
+    const bool answers = !item.built_in && path_exists(x.answers_file(item), "answers file", kAnswersAllowed);
     if (r.contains("config_sha256") && r["config_sha256"] == config_sha256(x, item)) continue;
     std::string fields;
     for (const char* key : {"lm", "human", "train", "policy", "abstraction"})
@@ -234,7 +242,7 @@ void check_out_dir(const Experiment& x, const fs::path& out, const std::vector<W
       for (const auto& old : before.value("runs", nlohmann::json::array()))
         if (old["scenario"] == run["scenario"] && old.value("scenario_sha256", "") != run.value("scenario_sha256", ""))
           fields += (fields.empty() ? "scenario " : ", scenario ") + run["scenario"].get<std::string>();
-    if (!item.built_in && !fs::exists(x.answers_file(item)))
+    if (!item.built_in && !answers)
       throw UserError(out.string() + " holds a record of " + item.id() + " made from the answers file " +
                       x.answers_file(item).string() + ", which is missing now; restore it, or give another --out");
     if (!item.built_in)
@@ -333,7 +341,7 @@ void check_answers(const Experiment& x, const std::vector<WorkItem>& all, const 
     if (item.built_in) continue;
     ++external;
     const fs::path file = x.answers_file(item);
-    if (!fs::exists(file)) {
+    if (!path_exists(file, "answers file", kAnswersAllowed)) {
       if (missing++ == 0) first_missing = file.string();
       continue;
     }
@@ -356,9 +364,16 @@ RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::o
   const auto start = Clock::now();
   const fs::path out = options.out;
   const std::vector<WorkItem> all = x.items();
+  const nlohmann::json effective = x.to_json();
+  RunOutcome result;
+  // before any check of OUT: what another run writes there meanwhile would not be checked
+  result.lock = std::make_shared<const RunDirLock>(
+      out, RunDirUse{"run", x.name, sha256_hex(effective.dump()), options.shard.index, options.shard.count});
+  if (!result.lock->unsupported().empty())
+    log << "warning: " << (out / ".lock").string() << " cannot be locked (" << result.lock->unsupported()
+        << "): nothing keeps another run out of " << out.string() << " while this one lasts" << std::endl;
   check_out_dir(x, out, all);
   check_shard_count(out, options.shard);
-  RunOutcome result;
   std::deque<std::size_t> queue;
   for (const WorkItem& item : all) {
     if (!options.shard.has(item)) continue;
@@ -374,7 +389,7 @@ RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::o
   remove_stale_temporaries(out);  // what a run killed mid-write (or a full disk) left behind
   ensure_output_dir(out / "items");
   ensure_output_dir(out / "images");
-  write_json_atomic(out / "experiment.json", x.to_json());
+  write_json_atomic(out / "experiment.json", effective);
   // make the language model once before any work: a bad endpoint, a missing replay cache or missing data
   // is refused here, and the offline model's lexicon, loaded now, is shared by every forked worker
   // (an experiment of external methods only needs none)
@@ -405,6 +420,7 @@ RunOutcome run_experiment(const Experiment& x, const RunOptions& options, std::o
         }
       },
       log);
+  if (result.lock->fd() >= 0) pool.close_in_workers(result.lock->fd());
   if (!queue.empty())
     for (int i = 0; i < result.workers; ++i) pool.spawn();
 

@@ -5,16 +5,20 @@
 //   OUT/items/ID.timing.json    its wall seconds per stage, renderer and host (not deterministic)
 //   OUT/images/ID.*.png         observation, policy input and executed action of test 0
 //   OUT/runs.jsonl              one line per invocation: how long, how many workers, which shard, what ran
+//   OUT/.lock                   while a run lasts: its lock and who holds it (RunDirLock, run_dir.hpp)
 // Workers are forked before anything touches OpenGL or libtorch; an item whose worker dies becomes a
 // recorded failure and the worker is replaced.
 #include <cstddef>
 #include <filesystem>
 #include <iosfwd>
+#include <memory>
 #include <string>
 
 #include "harness/experiment.hpp"
 
 namespace plga::harness {
+
+class RunDirLock;
 
 /// Shard K of N (1-based): the items whose index is K-1 modulo N.
 struct Shard {
@@ -46,9 +50,12 @@ struct RunOutcome {
   bool complete = false;  ///< every item of the experiment (all shards) has a record in OUT
   int workers = 0;        ///< the experiment's `workers`, or one per usable core when it is 0
   double wall_seconds = 0;
+  /// OUT's lock (harness/run_dir.hpp), held while this outcome lives: the caller writes the report under it
+  std::shared_ptr<const RunDirLock> lock;
 };
 
-/// Check OUT (refusing results of a different experiment or item settings, before any work starts), then
+/// Lock OUT (refusing it while another run or merge uses it), check it (refusing results of a different
+/// experiment or item settings, before any work starts), then
 /// run every item of the shard that has no record yet. Ctrl-C (SIGINT) or SIGTERM: no new items start, the
 /// running ones finish and are kept; a second signal abandons them. Progress and messages go to `log`.
 RunOutcome run_experiment(const Experiment& experiment, const RunOptions& options, std::ostream& log);

@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "core/hash.hpp"
 #include "core/io.hpp"
+#include "core/json.hpp"
 
 namespace plga::lm {
 namespace fs = std::filesystem;
@@ -226,6 +227,7 @@ std::optional<CacheLine> parse_cache_line(std::string_view line, bool with_reque
     payload.resize(request_at);
     payload += '}';
   }
+  if (json_too_deep_at(payload) != std::string::npos) return std::nullopt;  // the request is copied below
   const nlohmann::json j = nlohmann::json::parse(payload, nullptr, /*allow_exceptions=*/false);
   if (!j.is_object()) return std::nullopt;
   try {

@@ -64,8 +64,8 @@ struct CacheLine {
   std::optional<nlohmann::json> request;  ///< only when parse_cache_line(..., true)
 };
 
-/// Parse and check one line (without its '\n'); nullopt if it is not JSON, fails the checksum or lacks a
-/// field. Never throws.
+/// Parse and check one line (without its '\n'); nullopt if it is not JSON, nests deeper than kMaxJsonDepth
+/// (core/json.hpp), fails the checksum or lacks a field. Never throws.
 std::optional<CacheLine> parse_cache_line(std::string_view line, bool with_request = false);
 
 /// The append-only store behind CachedModel. Loading reads the file once into a key -> reply map; entries

@@ -126,11 +126,13 @@ std::size_t convert_wink_embeddings(const std::filesystem::path& json, const std
 
 Embeddings Embeddings::load(const std::filesystem::path& file) {
   const std::string rebuild = " (run scripts/build.sh, which runs `plga-bench data prepare`)";
-  if (!std::filesystem::exists(file)) throw UserError("embeddings '" + file.string() + "' are missing" + rebuild);
+  if (!path_exists(file, "embeddings", "a file made by plga-bench data prepare"))
+    throw UserError("embeddings '" + file.string() + "' are missing" + rebuild);
   const std::string bytes = read_text_file(file, "embeddings");
-  const std::string sum = std::filesystem::exists(file.string() + ".sha256")
-                              ? read_text_file(file.string() + ".sha256", "embeddings checksum", 4096)
-                              : std::string();
+  const std::string sum =
+      path_exists(file.string() + ".sha256", "embeddings checksum", "a file made by plga-bench data prepare")
+          ? read_text_file(file.string() + ".sha256", "embeddings checksum", 4096)
+          : std::string();
   const std::string expected = sum.substr(0, sum.find_first_of(" \n"));
   if (expected.empty() || expected != sha256_hex(bytes))
     throw UserError("embeddings '" + file.string() + "' do not match their checksum" + rebuild);

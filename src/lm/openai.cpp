@@ -18,6 +18,7 @@
 
 #include "core/error.hpp"
 #include "core/io.hpp"
+#include "core/json.hpp"
 
 namespace plga::lm {
 
@@ -83,8 +84,10 @@ std::string scrub(std::string text, const std::string& secret) {
 }
 
 // a body as it may be shown: a JSON body decoded first (an echo of the key as "sk\u002d..." is the key),
-// then scrubbed
+// then scrubbed; a body nested too deep to decode is not shown at all, as it could hide an escaped key
 std::string scrub_body(const std::string& body, const std::string& secret) {
+  if (json_too_deep_at(body) != std::string::npos)
+    return "(a body nested deeper than " + std::to_string(kMaxJsonDepth) + " levels, not shown)";
   const json j = json::parse(body, nullptr, false);
   if (j.is_discarded()) return scrub(body, secret);
   return scrub(j.dump(-1, ' ', false, json::error_handler_t::replace), secret);
@@ -506,6 +509,8 @@ std::string url_without_credentials(const std::string& url) {
 
 ChatReply read_chat_reply(const std::string& body, const std::string& secret, const std::string& default_model) {
   ChatReply out;
+  // dumped, copied and compared recursively below: the depth is bounded before anything is parsed
+  if (json_too_deep_at(body) != std::string::npos) return out.error = "is " + json_too_deep_message(), out;
   const std::string shown = excerpt(scrub_body(body, secret));
   const json j = json::parse(body, nullptr, false);
   if (j.is_discarded()) return out.error = "is not JSON: " + (shown.empty() ? "(empty body)" : shown), out;

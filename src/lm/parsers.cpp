@@ -133,7 +133,7 @@ std::optional<PreferenceList> parse_preferences(std::string_view reply) {
   // try every '[' as the start of a list, balanced up to its matching ']', outermost first
   for (std::size_t start = reply.find('['); start != std::string_view::npos; start = reply.find('[', start + 1)) {
     int depth = 0;
-    bool in_string = false;
+    bool in_string = false, single_quote = false;
     char quote = 0;
     std::size_t end = std::string_view::npos;
     for (std::size_t i = start; i < reply.size(); ++i) {
@@ -147,8 +147,12 @@ std::optional<PreferenceList> parse_preferences(std::string_view reply) {
       }
       if (c == '"')
         in_string = true, quote = c;
-      else if (c == '[')
-        ++depth;
+      else if (c == '\'')
+        single_quote = true;
+      // deeper than a list ([[text, score], ...]) with no single quote before it, which the Python reading
+      // could make a string: neither reading of this candidate is a list
+      else if (c == '[' && ++depth > 2 && !single_quote)
+        break;
       else if (c == ']' && --depth == 0) {
         end = i;
         break;

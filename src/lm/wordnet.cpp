@@ -45,7 +45,7 @@ class Fields {
 const char* const kReinstall = " (reinstall it: apt-get install --reinstall wordnet-base)";
 
 std::string read_all(const std::filesystem::path& file) {
-  if (!std::filesystem::exists(file))
+  if (!path_exists(file, "WordNet file", "a file of wordnet-base in /usr/share/wordnet or $PLGA_WORDNET"))
     throw UserError("WordNet file '" + file.string() + "' is missing (install wordnet-base, or set PLGA_WORDNET)");
   return read_text_file(file, "WordNet file", std::uintmax_t(64) << 20);
 }

@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "core/hash.hpp"
 #include "core/io.hpp"
+#include "core/json.hpp"
 #include "policy/impl.hpp"
 
 namespace plga::policy {
@@ -52,6 +53,8 @@ Policy Policy::load(const std::filesystem::path& file) {
   if (bytes.compare(0, kMagic.size(), kMagic) != 0) throw bad("not a policy file (no 'PLGA-POLICY 1' first line)");
   const std::size_t eol = bytes.find('\n', kMagic.size());
   if (eol == std::string::npos) throw bad("truncated header");
+  if (json_too_deep_at(std::string_view(bytes).substr(kMagic.size(), eol - kMagic.size())) != std::string::npos)
+    throw bad("header: " + json_too_deep_message());  // the tensor list is dumped into messages below
   nlohmann::json header;
   internal::Architecture arch;
   std::size_t floats = 0;

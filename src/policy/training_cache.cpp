@@ -6,6 +6,7 @@
 
 #include "core/hash.hpp"
 #include "core/io.hpp"
+#include "core/json.hpp"
 
 namespace plga::policy {
 namespace {
@@ -59,7 +60,7 @@ Policy TrainingCache::train(const Dataset& data, const TrainSettings& settings, 
   *reused = false;
   if (fs::exists(facts)) {
     try {
-      TrainReport r = report_from(nlohmann::json::parse(read_text_file(facts, "training report")));
+      TrainReport r = report_from(read_json_file(facts, "training report"));
       Policy p = Policy::load(weights);
       if (report) *report = std::move(r);
       *reused = true;

@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "core/io.hpp"
+#include "core/json.hpp"
 #include "harness/run_dir.hpp"
 #include "results/report.hpp"
 
@@ -26,12 +27,6 @@ const Cell* Aggregate::cell(const std::string& scenario, const std::string& meth
 }
 
 namespace {
-
-nlohmann::json read_json(const fs::path& file, const std::string& what) {
-  const nlohmann::json j = nlohmann::json::parse(read_text_file(file, what), nullptr, false);
-  if (j.is_discarded()) throw UserError(file.string() + " is not valid JSON (" + what + ")");
-  return j;
-}
 
 // numbers in CSV and text: fixed digits, so the bytes do not depend on the platform's shortest repr
 std::string fixed(double v, int digits = 4) {
@@ -73,7 +68,7 @@ std::string first_difference(const json& a, const json& b) {
 }
 
 json read_experiment(const fs::path& file) {
-  const json e = read_json(file, "experiment");
+  const json e = read_json_file(file, "experiment");
   const harness::FileShape shape{file};
   using T = json::value_t;
   if (!e.is_object()) shape.refuse("it is not a JSON object");
@@ -119,7 +114,7 @@ json read_experiment(const fs::path& file) {
 
 // a timing file, with the fields the context reads
 json read_timing(const fs::path& file) {
-  const json t = read_json(file, "timing");
+  const json t = read_json_file(file, "timing");
   const harness::FileShape shape{file};
   shape.need(t, "build", json::value_t::object);
   shape.need(t, "seconds", json::value_t::object);
@@ -150,7 +145,7 @@ Aggregate aggregate_unchecked(const fs::path& out) {
       missing.push_back(id);
       continue;
     }
-    a.records.push_back(harness::ItemRecord::parse(read_json(record, "record"), record));
+    a.records.push_back(harness::ItemRecord::parse(read_json_file(record, "record"), record));
     const fs::path timing = results_layout::timing(out, id);
     a.timings.push_back(fs::exists(timing) ? read_timing(timing) : nlohmann::json(nullptr));
   }
@@ -245,8 +240,8 @@ Aggregate aggregate_unchecked(const fs::path& out) {
   if (fs::exists(out / "runs.jsonl")) {
     std::istringstream lines(read_text_file(out / "runs.jsonl", "run log"));
     for (std::string line; std::getline(lines, line);) {
-      const json run = json::parse(line, nullptr, false);
-      if (run.is_discarded() || run.value("ran", 0) == 0) continue;  // a torn line, or a rerun with nothing left
+      const json run = json_too_deep_at(line) == std::string::npos ? json::parse(line, nullptr, false) : json();
+      if (!run.is_object() || run.value("ran", 0) == 0) continue;  // a torn line, or a rerun with nothing left
       ++invocations;
       workers.insert(run.value("workers", 0));
       wall_seconds += run.value("wall_seconds", 0.0);
@@ -398,7 +393,7 @@ std::size_t merge_unchecked(const std::vector<fs::path>& inputs, const fs::path&
   }
   ensure_output_dir(out);
   if (fs::exists(out / "experiment.json"))
-    if (const std::string key = first_difference(read_json(out / "experiment.json", "experiment"), experiment);
+    if (const std::string key = first_difference(read_json_file(out / "experiment.json", "experiment"), experiment);
         !key.empty())
       throw UserError("merge: " + out.string() + " holds a different experiment (its '" + key +
                       "' differs); give another --out");
@@ -413,7 +408,7 @@ std::size_t merge_unchecked(const std::vector<fs::path>& inputs, const fs::path&
     for (const fs::path& in : inputs) {
       const fs::path record = results_layout::record(in, id);
       if (!fs::exists(record)) continue;
-      nlohmann::json r = harness::ItemRecord::parse(read_json(record, "record"), record).written;
+      nlohmann::json r = harness::ItemRecord::parse(read_json_file(record, "record"), record).written;
       if (chosen && r != *chosen)
         throw UserError("merge: " + id + " has two different records (" + record.string() +
                         " and another input); rerun that item in one place");
@@ -449,98 +444,6 @@ std::size_t merge_unchecked(const std::vector<fs::path>& inputs, const fs::path&
 std::size_t merge_results(const std::vector<fs::path>& inputs, const fs::path& out) {
   return translating_json_errors(inputs.empty() ? out : inputs.front(), "merge",
                                  [&] { return merge_unchecked(inputs, out); });
-}
-
-namespace {
-nlohmann::json make_reference_unchecked(const fs::path& out, double tolerance) {
-  if (!(tolerance >= 0 && tolerance <= 1)) throw UserError("--tolerance must be in [0, 1], got " + fixed(tolerance));
-  const nlohmann::json summary = read_json(out / "summary.json", "summary");
-  nlohmann::json cells = nlohmann::json::array();
-  double total = 0;
-  for (const auto& c : summary["cells"]) {
-    cells.push_back({{"scenario", c["scenario"]}, {"method", c["method"]}, {"success", c["mean"]}, {"n", c["n"]}});
-    total += c["mean"].get<double>();
-  }
-  const double overall = cells.empty() ? 0.0 : total / static_cast<double>(cells.size());
-  return {{"schema_version", kRecordSchemaVersion},
-          {"experiment", summary["experiment"]},
-          {"tolerance", tolerance},
-          // one flipped trial per cell passes the per-cell tolerance; a broad slide shows in the mean of all cells
-          {"overall", {{"success", overall}, {"tolerance", std::min(tolerance, 0.05)}}},
-          {"made_from",
-           {{"git_revisions", summary["context"]["git_revisions"]},
-            {"hosts", summary["context"]["hosts"]},
-            {"language_models", summary["context"]["language_models"]}}},
-          {"cells", cells}};
-}
-}  // namespace
-
-nlohmann::json make_reference(const fs::path& out, double tolerance) {
-  return translating_json_errors(out, "check --write-reference",
-                                 [&] { return make_reference_unchecked(out, tolerance); });
-}
-
-namespace {
-std::vector<std::string> check_summary(const fs::path& out, const fs::path& reference) {
-  if (!fs::exists(out / "summary.json"))
-    throw UserError("check: " + (out / "summary.json").string() + " does not exist; is " + out.string() +
-                    " a finished run?");
-  // not const: a missing field reads as null and fails as a type error, which check_against reports
-  nlohmann::json summary = read_json(out / "summary.json", "summary");
-  nlohmann::json ref = read_json(reference, "reference");
-  for (const char* key : {"experiment", "tolerance", "cells"})
-    if (!ref.contains(key))
-      throw UserError("check: " + reference.string() + " has no field '" + key +
-                      "'; is it a reference written by plga-bench check --write-reference?");
-  if (ref["experiment"] != summary["experiment"])
-    throw UserError("check: " + reference.string() + " is a reference for experiment '" +
-                    ref["experiment"].get<std::string>() + "', but " + out.string() + " ran '" +
-                    summary["experiment"].get<std::string>() + "'");
-  const double default_tolerance = ref.at("tolerance");
-  std::vector<std::string> problems;
-  for (const auto& want : ref["cells"]) {
-    const std::string s = want.at("scenario"), m = want.at("method");
-    const double tolerance = want.value("tolerance", default_tolerance), expected = want.at("success");
-    const nlohmann::json* got = nullptr;
-    for (const auto& c : summary["cells"])
-      if (c["scenario"] == s && c["method"] == m) got = &c;
-    if (!got) {
-      problems.push_back(s + " " + m + ": missing from the run (the reference expects success " + fixed(expected, 2) +
-                         ")");
-      continue;
-    }
-    const double actual = (*got)["mean"];
-    if (std::abs(actual - expected) > tolerance + 1e-9)
-      problems.push_back(s + " " + m + ": success " + fixed(actual, 2) + ", reference " + fixed(expected, 2) + " +- " +
-                         fixed(tolerance, 2) +
-                         (actual < expected ? " (regression)" : " (better: update the reference)"));
-    if ((*got).value("errors", 0) > 0)
-      problems.push_back(s + " " + m + ": " + std::to_string((*got)["errors"].get<int>()) +
-                         " item(s) failed with an error (see records.jsonl)");
-  }
-  if (ref.contains("overall") && !summary["cells"].empty()) {
-    double total = 0;
-    for (const auto& c : summary["cells"]) total += c["mean"].get<double>();
-    const double actual = total / static_cast<double>(summary["cells"].size()),
-                 expected = ref.at("overall").at("success");
-    const double tolerance = ref.at("overall").at("tolerance");
-    if (std::abs(actual - expected) > tolerance + 1e-9)
-      problems.push_back("overall: mean success over all cells " + fixed(actual, 3) + ", reference " +
-                         fixed(expected, 3) + " +- " + fixed(tolerance, 3) +
-                         (actual < expected ? " (regression)" : " (better: update the reference)"));
-  }
-  return problems;
-}
-
-}  // namespace
-
-std::vector<std::string> check_against(const fs::path& out, const fs::path& reference) {
-  try {
-    return check_summary(out, reference);
-  } catch (const json::exception& e) {  // a field missing or of the wrong type
-    throw UserError("check: " + reference.string() + " or " + (out / "summary.json").string() +
-                    " is not in the shape plga-bench writes (docs/results.md): " + e.what());
-  }
 }
 
 }  // namespace plga::results

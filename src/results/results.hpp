@@ -82,10 +82,20 @@ void write_results(const std::filesystem::path& out, const Aggregate& results);
 /// and return how many items OUT has; OUT may be one of the inputs.
 std::size_t merge_results(const std::vector<std::filesystem::path>& inputs, const std::filesystem::path& out);
 
-/// The regression gate: every (scenario, method) of `reference` must be in OUT's summary.json within the
-/// reference's tolerance. Returns the problems, one line each ("ripe plga: success 0.20, reference 0.60 +-
-/// 0.21"); empty = pass. UserError for unreadable files or a reference from another experiment.
-std::vector<std::string> check_against(const std::filesystem::path& out, const std::filesystem::path& reference);
+/// What the regression gate found, one line each.
+struct CheckOutcome {
+  std::vector<std::string> problems;  ///< "ripe plga: success 0.20, reference 0.60 +- 0.21"; empty = pass
+  std::vector<std::string> warnings;  ///< what passes but is not checked (with allow_unchecked)
+};
+
+/// The regression gate (results/check.cpp): every (scenario, method) of `reference` must be in OUT's
+/// summary.json within the reference's tolerance, no cell of the run may have errored items, and every cell
+/// of the run must be in the reference (with `allow_unchecked`, a cell that is not is a warning). UserError
+/// for unreadable files, a reference from another experiment, or one whose fields are not as
+/// docs/results.md states (tolerances and successes in [0, 1], n a positive integer, cells non-empty and
+/// each scenario x method once), naming the file and the field.
+CheckOutcome check_against(const std::filesystem::path& out, const std::filesystem::path& reference,
+                           bool allow_unchecked = false);
 
 /// A reference from OUT's summary: every cell's success with `tolerance`.
 nlohmann::json make_reference(const std::filesystem::path& out, double tolerance);

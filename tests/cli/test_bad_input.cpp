@@ -8,6 +8,7 @@
 #include <algorithm>
 
 #include "core/hash.hpp"
+#include "lm/http_server.hpp"
 #include "support.hpp"
 
 using Catch::Matchers::Contains;
@@ -289,7 +290,8 @@ TEST_CASE("bad input: result directories that plga did not write are refused by 
   REQUIRE_FALSE(fs::exists(dir / "escape"));
 
   plga::test::write_file(dir / "merged" / "summary.json", R"({"experiment": "x", "cells": 3})");
-  plga::test::write_file(dir / "ref.json", R"({"experiment": "x", "tolerance": 0.1, "cells": [{"scenario": "s"}]})");
+  plga::test::write_file(dir / "ref.json", R"({"schema_version": 1, "experiment": "x", "tolerance": 0.1, )"
+                                           R"("cells": [{"scenario": "s", "method": "plga", "success": 1, "n": 1}]})");
   const Run check = run_cli("check " + (dir / "merged").string() + " --against " + (dir / "ref.json").string());
   one_line(check);
   REQUIRE_THAT(check.output,
@@ -298,6 +300,74 @@ TEST_CASE("bad input: result directories that plga did not write are refused by 
   const Run device = run_cli("check " + (dir / "merged").string() + " --against /dev/zero");
   one_line(device);
   REQUIRE_THAT(device.output, Contains("reference '/dev/zero' is not a regular file"));
+}
+
+TEST_CASE("bad input: JSON nested 200 000 deep is refused where it enters, never a crash") {
+  const auto dir = plga::test::temp_dir("deep");
+  const std::string deep = std::string(200000, '[') + std::string(200000, ']');  // 400 KB
+  const std::string limit = ": JSON nested deeper than 64 levels; allowed: at most 64";
+  SECTION("a language model's reply: a recorded failure of lm ask and lm eval") {
+    plga::test::HttpServer server;
+    server.set_default(plga::test::HttpResponse{200, {}, deep});
+    const std::string backend = " --backend openai --base-url " + server.url("/v1") + " --retries 0";
+    const Run ask = run_cli("lm ask" + backend + " --user hello");
+    INFO(ask.output);
+    REQUIRE(ask.status == 1);
+    REQUIRE_THAT(ask.output, Contains("failed (body): the reply from " + server.url("/v1/chat/completions") +
+                                      " is JSON nested deeper than 64 levels; allowed: at most 64"));
+    const Run eval = run_cli("lm eval " + ripe() + backend + " --json " + (dir / "eval.json").string());
+    INFO(eval.output);
+    REQUIRE(eval.status == 1);
+    REQUIRE_THAT(eval.output, Contains("question(s) got no answer"));
+    const auto result = nlohmann::json::parse(plga::test::read_file(dir / "eval.json"))["results"][0];
+    REQUIRE_THAT(result["preference_failure"].get<std::string>(), Contains("nested deeper than 64 levels"));
+  }
+  SECTION("an answers file: run refuses it before any work") {
+    fs::create_directories(dir / "answers");
+    const auto answers = plga::test::write_file(
+        dir / "answers" / "ripe.mine.s0.json",
+        R"({"method": "mine", "scenario": "ripe", "participant": "", "seed": 0, "tests": [{"answer": )" + deep + "}]}");
+    const auto x = plga::test::write_file(
+        dir / "deep.yaml", "name: deep\nscenario_dir: " + (plga::test::source_dir() / "scenarios").string() +
+                               "\nseeds: 1\nexternal:\n  mine: {answers: answers}\n"
+                               "runs:\n  - {scenarios: [ripe], methods: [mine]}\n");
+    const Run r = run_cli("run " + x.string() + " --out " + (dir / "out").string());
+    one_line(r);
+    REQUIRE_THAT(r.output, Contains(answers.string() + ":1:") && Contains(limit));
+    REQUIRE_FALSE(fs::exists(dir / "out" / "items"));
+  }
+  SECTION("a run directory given to merge, a reference and a summary given to check") {
+    fs::create_directories(dir / "shard" / "items");
+    const auto experiment = plga::test::write_file(dir / "shard" / "experiment.json", deep);
+    const Run merge = run_cli("merge " + (dir / "shard").string() + " --out " + (dir / "merged").string());
+    one_line(merge);
+    REQUIRE_THAT(merge.output, Contains("experiment '" + experiment.string() + "':1:65" + limit));
+    plga::test::write_file(
+        experiment,
+        R"({"name": "x", "seeds": [0], "abstraction": {"epsilon": 1}, "lm": {}, "human": "simulated", )"
+        R"("items": [{"id": "s.plga.s0", "scenario": "s", "method": "plga", "seed": 0, "participant": ""}], )"
+        R"("runs": [{"scenario": "s", "family": "pick", "personal": false, "participants": [], )"
+        R"("methods": ["plga"], "effective": {"counts": {"test_states": 5}}}]})");
+    const auto record = plga::test::write_file(
+        dir / "shard" / "items" / "s.plga.s0.json",
+        R"({"scenario": "s", "method": "plga", "success_rate": 1, "tests": [], "extra": )" + deep + "}");
+    const Run records = run_cli("merge " + (dir / "shard").string() + " --out " + (dir / "merged").string());
+    one_line(records);
+    REQUIRE_THAT(records.output, Contains("record '" + record.string() + "':1:") && Contains(limit));
+    REQUIRE_FALSE(fs::exists(dir / "merged" / "items" / "s.plga.s0.json"));
+
+    const auto reference = plga::test::write_file(dir / "ref.json", deep);
+    plga::test::write_file(dir / "shard" / "summary.json", R"({"experiment": "x", "cells": []})");
+    const Run ref = run_cli("check " + (dir / "shard").string() + " --against " + reference.string());
+    one_line(ref);
+    REQUIRE_THAT(ref.output, Contains("reference '" + reference.string() + "':1:65" + limit));
+    plga::test::write_file(reference, R"({"schema_version": 1, "experiment": "x", "tolerance": 0.1, )"
+                                      R"("cells": [{"scenario": "s", "method": "plga", "success": 1, "n": 1}]})");
+    const auto summary = plga::test::write_file(dir / "shard" / "summary.json", "{\"cells\": " + deep + "}");
+    const Run sum = run_cli("check " + (dir / "shard").string() + " --against " + reference.string());
+    one_line(sum);
+    REQUIRE_THAT(sum.output, Contains("summary '" + summary.string() + "':1:74" + limit));
+  }
 }
 
 TEST_CASE("bad input: damaged knowledge data is refused with how to repair it, never a smaller lexicon") {
@@ -323,4 +393,59 @@ TEST_CASE("bad input: damaged knowledge data is refused with how to repair it, n
     REQUIRE_THAT(r.output, Contains("are not a plga embeddings file: the word list is cut short") &&
                                Contains("plga-bench data prepare"));
   }
+}
+
+TEST_CASE("bad input: a symlink loop where a path is expected is refused by name, never an internal error") {
+  const auto dir = plga::test::temp_dir("loops");
+  // a -> b -> a: every lookup through either ends in ELOOP
+  const auto loop = [&](const fs::path& a, const fs::path& b) {
+    fs::create_symlink(b, a);
+    fs::create_symlink(a, b);
+    return a;
+  };
+  const fs::path a = loop(dir / "a", dir / "b");
+  const std::string looped = "': too many levels of symbolic links (a symlink loop?); allowed: ";
+  const auto experiment = [&](const std::string& name, const std::string& extra, const std::string& methods) {
+    return plga::test::write_file(dir / (name + ".yaml"), "name: " + name + "\n" + extra +
+                                                              "lm: {backend: oracle}\nseeds: 1\ntrain: {epochs: 1}\n"
+                                                              "runs:\n  - {scenarios: [ripe], methods: [" +
+                                                              methods + "]}\n");
+  };
+  const std::string scenarios = "scenario_dir: " + (plga::test::source_dir() / "scenarios").string() + "\n";
+  const auto refused = [&](const Run& r, const std::string& what, const fs::path& path) {
+    one_line(r);
+    REQUIRE_THAT(r.output, Contains(what + " '" + path.string() + looped));
+  };
+  SECTION("--out") {
+    refused(run_cli("run " + experiment("out", scenarios, "ceiling").string() + " --out " + a.string()),
+            "output directory", a);
+  }
+  SECTION("scenario_dir") {
+    const Run r =
+        run_cli("run " + experiment("dir", "scenario_dir: a\n", "ceiling").string() + " --out " + (dir / "o").string());
+    refused(r, "scenario_dir", dir / "a");
+    REQUIRE_THAT(r.output, Contains("dir.yaml:2:") && Contains("field 'scenario_dir'"));
+  }
+  SECTION("an answers file") {
+    fs::create_directories(dir / "answers");
+    const fs::path file = loop(dir / "answers" / "ripe.mine.s0.json", dir / "answers" / "other.json");
+    const Run r =
+        run_cli("run " + experiment("answers", scenarios + "external:\n  mine: {answers: answers}\n", "mine").string() +
+                " --out " + (dir / "o").string());
+    refused(r, "answers file", file);
+  }
+  SECTION("the export path") {
+    refused(run_cli("export " + ripe() + " --format hdf5 --out " + a.string()), "export: flag --out", a);
+  }
+  SECTION("the vectors and WordNet directories") {
+    refused(run_cli("lm eval " + ripe(), "PLGA_DATA=" + a.string()), "embeddings", a / "glove-100d.bin");
+    const Run r = run_cli("lm eval " + ripe(), "PLGA_WORDNET=" + a.string());
+    one_line(r);
+    REQUIRE_THAT(r.output, Contains("WordNet file '" + a.string() + "/") && Contains(looped));
+  }
+  SECTION("a merge input, and a run directory to check") {
+    refused(run_cli("merge " + a.string() + " --out " + (dir / "o").string()), "merge: input", a);
+    refused(run_cli("check " + a.string() + " --against " + ripe()), "check: results directory", a);
+  }
+  REQUIRE_FALSE(fs::exists(dir / "o"));
 }

@@ -2,8 +2,12 @@
 // interruptions, refusals before any work, and the regression gate on bench/quick.yaml.
 #include <catch2/catch.hpp>
 
+#include <fcntl.h>
+#include <sys/file.h>
+
 #include <csignal>
 #include <numeric>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -180,6 +184,25 @@ TEST_CASE("run: PLGA_POLICY_CACHE shares trained networks across runs, and must 
   REQUIRE_THAT(refused.output, Contains("PLGA_POLICY_CACHE: '" + file.string() +
                                         "' is not a directory; allowed: a directory, or unset"));
   REQUIRE_FALSE(fs::exists(dir / "third" / "items"));
+}
+
+TEST_CASE("run: a record or run log nested too deep to be ours is run again, never a crash") {
+  const fs::path dir = plga::test::temp_dir("run-deep-record");
+  const fs::path file = plga::test::write_file(
+      dir / "x.yaml", "name: deep\nscenario_dir: " + (plga::test::source_dir() / "scenarios").string() +
+                          "\nlm: {backend: oracle}\nseeds: 1\nworkers: 1\ntrain: {epochs: 20}\n"
+                          "runs:\n  - {scenarios: [ripe], methods: [ceiling]}\n");
+  const fs::path out = dir / "out";
+  REQUIRE(run_cli("run " + file.string() + " --out " + out.string()).status == 0);
+  const std::string record = read_file(out / "items" / "ripe.ceiling.s0.json");
+  std::string deep(200000, '[');
+  deep.append(200000, ']');
+  plga::test::write_file(out / "items" / "ripe.ceiling.s0.json", deep);
+  plga::test::write_file(out / "runs.jsonl", deep + "\n");
+  const auto again = run_cli("run " + file.string() + " --out " + out.string() + " --shard 1/2");
+  INFO(again.output);
+  REQUIRE(again.status == 0);
+  REQUIRE(read_file(out / "items" / "ripe.ceiling.s0.json") == record);
 }
 
 TEST_CASE("run: a rerun after Ctrl-C or kill -9 finishes the rest, and ends with the same bytes", "[slow]") {
@@ -409,4 +432,130 @@ TEST_CASE("bench/bounds.yaml (oracle LM): floors stay at chance, ceilings high, 
   INFO(check.output);
   REQUIRE(check.status == 0);
   REQUIRE_THAT(check.output, Contains("check passed"));
+}
+
+namespace {
+// one item of ripe: the ceiling with the oracle model (quick, nothing to wait for), or, given a model, LGA
+// asking it
+fs::path one_item(const fs::path& dir, const std::string& name, const std::string& lm = "") {
+  return plga::test::write_file(
+      dir / (name + ".yaml"), "name: " + name + "\nscenario_dir: " + (plga::test::source_dir() / "scenarios").string() +
+                                  "\nlm: " + (lm.empty() ? "{backend: oracle}" : lm) +
+                                  "\nseeds: 1\nworkers: 1\ntrain: {epochs: 20}\nruns:\n"
+                                  "  - {scenarios: [ripe], methods: [" +
+                                  (lm.empty() ? "ceiling" : "lga") + "]}\n");
+}
+
+std::vector<std::string> listing(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) names.push_back(fs::relative(e.path(), dir).string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+}  // namespace
+
+TEST_CASE("run: a directory another run holds is refused at once and untouched, and free when it ends") {
+  const fs::path dir = plga::test::temp_dir("run-lock");
+  const fs::path out = dir / "out", x = one_item(dir, "mine");
+  fs::create_directories(out);
+  // a live run, as this process plays it: the lock on OUT/.lock and its line
+  const int fd = ::open((out / ".lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  REQUIRE(fd >= 0);
+  REQUIRE(::flock(fd, LOCK_EX | LOCK_NB) == 0);
+  const std::string holder = R"({"pid": 4242, "host": "node7", "started": "2030-01-02T03:04:05Z", "command": "run", )"
+                             R"("experiment": "other", "experiment_sha256": "", "shard": 1, "shards": 1})"
+                             "\n";
+  REQUIRE(::write(fd, holder.data(), holder.size()) == static_cast<ssize_t>(holder.size()));
+  const std::string busy = "plga-bench: " + out.string() +
+                           " is in use by another plga-bench run (pid 4242 on node7, started 2030-01-02T03:04:05Z); "
+                           "wait for it or choose another --out\n";
+  for (const std::string& command :
+       {"run " + x.string() + " --out " + out.string(), "run " + x.string() + " --shard 2/3 --out " + out.string(),
+        "merge " + out.string() + " --out " + out.string()}) {
+    INFO(command);
+    const auto r = run_cli(command);
+    REQUIRE(r.status == 2);
+    REQUIRE(r.output == busy);
+    REQUIRE(listing(out) == std::vector<std::string>{".lock"});  // nothing written
+    REQUIRE(read_file(out / ".lock") == holder);
+  }
+  // the holder ends; its line stays, as a killed process leaves it, and blocks nothing
+  ::close(fd);
+  const auto after = run_cli("run " + x.string() + " --out " + out.string());
+  INFO(after.output);
+  REQUIRE(after.status == 0);
+  REQUIRE(count_records(out) == 1);
+  REQUIRE_FALSE(fs::exists(out / ".lock"));  // a run that ends removes its lock file
+}
+
+TEST_CASE("run: a killed run's lock goes with it, and its workers never hold it", "[slow]") {
+  // a server that takes connections and never answers: the run's item waits for its model
+  const int server = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t len = sizeof addr;
+  REQUIRE(::bind(server, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0);
+  REQUIRE(::getsockname(server, reinterpret_cast<sockaddr*>(&addr), &len) == 0);
+  REQUIRE(::listen(server, 16) == 0);
+  const fs::path dir = plga::test::temp_dir("run-lock-kill");
+  const fs::path out = dir / "out";
+  const std::string silent =
+      "{backend: openai, model: m, base_url: 'http://127.0.0.1:" + std::to_string(ntohs(addr.sin_port)) +
+      "/v1', retries: 0, timeout: 120}";
+  const pid_t pid = start_run(one_item(dir, "held", silent), out, "1");
+  bool locked = false;
+  for (int i = 0; i < 3000 && !locked; ++i) {
+    locked = read_file(out / ".lock").find("\"pid\":" + std::to_string(pid) + ",") != std::string::npos;
+    if (!locked) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  REQUIRE(locked);
+  const auto other = run_cli("run " + one_item(dir, "other").string() + " --out " + out.string());
+  INFO(other.output);
+  REQUIRE(other.status == 2);
+  REQUIRE_THAT(other.output,
+               Contains(out.string() + " is in use by another plga-bench run (pid " + std::to_string(pid) + " on ") &&
+                   Contains("; wait for it or choose another --out"));
+  // the worker closed its copy of the lock's descriptor
+  const std::string children = "/proc/" + std::to_string(pid) + "/task/" + std::to_string(pid) + "/children";
+  for (int i = 0; i < 500 && read_file(children).empty(); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  std::istringstream workers(read_file(children));
+  int seen = 0;
+  for (long worker; workers >> worker; ++seen) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator("/proc/" + std::to_string(worker) + "/fd", ec))
+      CHECK_FALSE(fs::equivalent(e.path(), out / ".lock", ec));
+  }
+  CHECK(seen == 1);
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ::close(server);
+  REQUIRE(fs::exists(out / ".lock"));  // left behind, and no one holds it
+  // the same experiment, now with a model that answers: nothing stands in its way
+  const auto rerun = run_cli("run " + one_item(dir, "held").string() + " --out " + out.string());
+  INFO(rerun.output);
+  REQUIRE(rerun.status == 0);
+  REQUIRE_FALSE(fs::exists(out / ".lock"));
+}
+
+TEST_CASE("run: two experiments started together into one directory: one runs, the other is refused", "[slow]") {
+  const fs::path dir = plga::test::temp_dir("run-lock-race");
+  const fs::path out = dir / "out";
+  const pid_t a = start_run(one_item(dir, "first"), out, "1");
+  const pid_t b = start_run(one_item(dir, "second"), out, "1");
+  int sa = 0, sb = 0;
+  ::waitpid(a, &sa, 0);
+  ::waitpid(b, &sb, 0);
+  REQUIRE((WIFEXITED(sa) && WIFEXITED(sb)));
+  const std::set<int> statuses = {WEXITSTATUS(sa), WEXITSTATUS(sb)};
+  REQUIRE(statuses == std::set<int>{0, 2});  // in use, or (when the first was done) another experiment's
+  const std::string winner = WEXITSTATUS(sa) == 0 ? "first" : "second";
+  REQUIRE(nlohmann::json::parse(read_file(out / "experiment.json"))["name"] == winner);
+  REQUIRE(count_records(out) == 1);
+  REQUIRE(fs::exists(out / "items" / "ripe.ceiling.s0.json"));
+  const std::string loser = winner == "first" ? "second" : "first";
+  REQUIRE_THAT(read_file(out / "runs.jsonl"),
+               Contains("\"experiment\":\"" + winner + "\"") && !Contains("\"experiment\":\"" + loser + "\""));
 }

@@ -127,12 +127,25 @@ TEST_CASE("an answers file for another item is refused, naming the file, the fie
                Contains("is 'mmmm") && Contains("...', but this item's is 'mine'"));
   json unsplit = good;
   unsplit.erase("split");
-  const std::string deep =
-      std::string(100000, '[') + std::string(100000, ']');  // written as text: dump() would recurse
-  const fs::path nested = plga::test::write_file(plga::test::temp_dir("answers") / "nested.json",
-                                                 "{\"split\": " + deep + ", " + unsplit.dump().substr(1));
-  REQUIRE_THROWS_WITH(plga::harness::read_answers(nested, s, "mine", 0, good["tests"].size()),
+  const auto with_split = [&](const std::string& name, std::size_t depth) {
+    const std::string nested = std::string(depth, '[') + std::string(depth, ']');  // as text: dump() recurses
+    return plga::test::write_file(plga::test::temp_dir("answers") / name,
+                                  "{\"split\": " + nested + ", " + unsplit.dump().substr(1));
+  };
+  REQUIRE_THROWS_WITH(plga::harness::read_answers(with_split("nested.json", 63), s, "mine", 0, good["tests"].size()),
                       Contains("field 'split' is a JSON array; a run judges the test states"));
+  // deeper than any answer: refused before it is parsed, naming where the 65th level opens
+  const fs::path deep = with_split("deep.json", 100000);
+  REQUIRE_THROWS_WITH(plga::harness::read_answers(deep, s, "mine", 0, good["tests"].size()),
+                      Equals(deep.string() + ":1:74: JSON nested deeper than 64 levels; allowed: at most 64"));
+  // a deep answer, which the digest serialises and the record copies
+  std::string text = good.dump();
+  const std::string first = "\"answer\":";
+  REQUIRE(text.find(first) != std::string::npos);
+  text.insert(text.find(first) + first.size(), std::string(200000, '[') + std::string(200000, ']') + ",\"was\":");
+  const fs::path answer = plga::test::write_file(plga::test::temp_dir("answers") / "deep-answer.json", text);
+  REQUIRE_THROWS_WITH(plga::harness::read_answers(answer, s, "mine", 0, good["tests"].size()),
+                      Contains(answer.string() + ":1:") && Contains(": JSON nested deeper than 64 levels"));
   REQUIRE_THAT(with("method", 5), Contains("field 'method' must be the method's name"));
   REQUIRE_THAT(refusal(json::array()), Contains("not a JSON object"));
   const fs::path torn = plga::test::write_file(plga::test::temp_dir("answers") / "torn.json", "{\"method\": \"mi");

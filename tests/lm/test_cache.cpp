@@ -528,6 +528,31 @@ TEST_CASE("a failed inner outcome is returned as it is and never stored") {
   REQUIRE(plga::lm::parse_cache_line(lines[0])->key == key_of("fine"));
 }
 
+TEST_CASE("cache: a line nested deeper than 64 levels is an invalid line, even with its checksum right") {
+  Request request;
+  request.messages = {{"user", "PROMPT"}};
+  plga::lm::Reply reply;
+  reply.text = "REPLY";
+  const std::string line = plga::lm::cache_line({std::string(64, 'a'), "test", "m", request, reply});
+  const std::string payload = line.substr(0, line.find(",\"sha256\":\"")) + "}";
+  const auto signed_line = [](const std::string& text) {
+    return text.substr(0, text.size() - 1) + ",\"sha256\":\"" + plga::sha256_hex(text) + "\"}";
+  };
+  REQUIRE(plga::lm::parse_cache_line(signed_line(payload), true).has_value());
+  const std::string deep = std::string(200000, '[') + std::string(200000, ']');
+  const auto with = [&](const std::string& field) {
+    std::string text = payload;
+    const std::string quoted = "\"" + field + "\"";
+    REQUIRE(text.find(quoted) != std::string::npos);
+    return signed_line(text.replace(text.find(quoted), quoted.size(), deep));
+  };
+  // a deep request is refused where it is read, and a loaded cache, which skips requests, keeps the reply
+  REQUIRE_FALSE(plga::lm::parse_cache_line(with("PROMPT"), true).has_value());
+  REQUIRE(plga::lm::parse_cache_line(with("PROMPT"), false)->reply.text == "REPLY");
+  REQUIRE_FALSE(plga::lm::parse_cache_line(with("REPLY"), false).has_value());
+  REQUIRE_FALSE(plga::lm::parse_cache_line(with("REPLY"), true).has_value());
+}
+
 // hidden ([.]): run by hand with `test_lm "[perf]"` to time loading a 100k-entry cache
 TEST_CASE("loading 100k entries", "[.][perf]") {
   const auto dir = plga::test::temp_dir("cache-perf");

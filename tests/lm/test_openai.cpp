@@ -255,6 +255,51 @@ TEST_CASE("openai: malformed, empty and truncated bodies are body failures") {
   CHECK_THAT(fails(truncated), Catch::Contains("truncated"));
 }
 
+TEST_CASE("openai: a reply nested 200 000 deep is a body failure, not a crash, whatever its status") {
+  ::setenv("PLGA_TEST_OPENAI_KEY", "sk-test-DEEP-789", 1);
+  HttpServer server;
+  auto c = local_config(server);
+  c.api_key_env = "PLGA_TEST_OPENAI_KEY";
+  OpenAiModel lm(c);
+  ::unsetenv("PLGA_TEST_OPENAI_KEY");
+  const std::string deep = std::string(200000, '[') + std::string(200000, ']');  // 400 KB, under the bound
+  const std::string limit = "is JSON nested deeper than 64 levels; allowed: at most 64";
+  const auto fails = [&](HttpResponse response) {
+    server.push(std::move(response));
+    const Outcome out = lm.complete(question("q"));
+    REQUIRE_FALSE(out.ok());
+    CHECK(out.failure.attempts == 1);
+    return out.failure;
+  };
+  SECTION("the whole body") {
+    const auto f = fails(HttpResponse{200, {}, deep});
+    CHECK(f.kind == "body");
+    CHECK_THAT(f.message, Catch::Equals("the reply from " + server.url("/v1/chat/completions") + " " + limit));
+  }
+  SECTION("a valid completion with a deep extra field") {
+    std::string body = completion("Final answer: yes");
+    body.insert(1, "\"extra\":" + deep + ",");
+    const auto f = fails(HttpResponse{200, {}, body});
+    CHECK(f.kind == "body");
+    CHECK_THAT(f.message, Catch::EndsWith(limit));
+  }
+  SECTION("an error status, whose body is then not shown: it could hide an escaped key") {
+    const auto f = fails(HttpResponse{400, {}, R"({"key":"sk\u002dtest\u002dDEEP\u002d789","x":)" + deep + "}"});
+    CHECK(f.kind == "http");
+    CHECK_THAT(f.message,
+               Catch::Contains("HTTP 400 from") && Catch::Contains("(a body nested deeper than 64 levels, not shown)"));
+    CHECK(f.message.find("DEEP") == std::string::npos);
+  }
+  SECTION("64 levels are a reply like any other") {
+    std::string body = completion("Final answer: yes");
+    body.insert(1, "\"extra\":" + std::string(63, '[') + std::string(63, ']') + ",");
+    server.push(HttpResponse{200, {}, body});
+    const Outcome out = lm.complete(question("q"));
+    REQUIRE(out.ok());
+    CHECK(out.reply->text == "Final answer: yes");
+  }
+}
+
 TEST_CASE("openai: a reply over max_reply_bytes is refused as too_large") {
   HttpServer server;
   auto c = local_config(server);

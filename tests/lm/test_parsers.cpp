@@ -139,3 +139,19 @@ TEST_CASE("the paper's prompts are filled slot by slot and versioned") {
                                              Contains("[[\"answer\", score], [\"answer\", score], ...]"));
   REQUIRE(pref.template_version == t.version() + "/preference");
 }
+
+TEST_CASE("preference lists: a reply nested 200 000 deep is read in one pass, and the lists in it still found") {
+  const std::string deep = std::string(200000, '[') + std::string(200000, ']');
+  REQUIRE_FALSE(parse_preferences(deep).has_value());
+  REQUIRE_FALSE(parse_preferences(std::string(400000, '[')).has_value());
+  const auto after = parse_preferences(deep + " [[\"ripe fruit\", 0.7], [\"red things\", 0.3]]");
+  REQUIRE(after);
+  REQUIRE(after->items.size() == 2);
+  const auto inside = parse_preferences(std::string(100, '[') + "[\"ripe fruit\", 1]" + std::string(100, ']'));
+  REQUIRE(inside);
+  REQUIRE(inside->items[0].first == "ripe fruit");
+  // brackets in a Python string deepen the scan, not the list its reading gives
+  const auto quoted = parse_preferences("[['a [b] c', 0.5], ['d', 0.5]]");
+  REQUIRE(quoted);
+  REQUIRE(quoted->items[0].first == "a [b] c");
+}
