@@ -80,7 +80,8 @@ def origin(machine, summary=None):
     if summary:
         revs = summary["context"].get("git_revisions", [])
         rev = ", ".join(revs) or rev
-    return f"{machine['cpu']} ({machine['cores']} cores, {machine['os']}), {machine['date']}, build {rev}"
+    family = f", CPU family {machine['family']}" if machine.get("family") else ""
+    return f"{machine['cpu']} ({machine['cores']} cores{family}, {machine['os']}), {machine['date']}, build {rev}"
 
 
 # ---- the regions: each returns its markdown from results/published ----
@@ -258,7 +259,8 @@ def region_test_time(pub):
     t = load(pub, "test-time.json")
     stages = ", ".join(f"{s['name']} {s['seconds']:.0f} s" for s in t["stages"])
     return (f"From a clean clone, `scripts/test.sh` took {t['total_seconds'] / 60:.0f} minutes "
-            f"({t['total_seconds']:.0f} s: {stages}) on {t['machine']['cpu']} ({t['machine']['cores']} cores), "
+            f"({t['total_seconds']:.0f} s: {stages}) on {t['machine']['cpu']} ({t['machine']['cores']} cores"
+            f"{', CPU family ' + t['machine']['family'] if t['machine'].get('family') else ''}), "
             f"build {t['commit']}.\n")
 
 
@@ -379,11 +381,17 @@ def machine():
         osname = re.search(r'PRETTY_NAME="([^"]+)"', Path("/etc/os-release").read_text()).group(1)
     except (OSError, AttributeError):
         pass
-    commit = subprocess.run(["git", "-C", str(ROOT), "describe", "--always", "--dirty"], capture_output=True,
-                            text=True).stdout.strip()
+    # the build that measured: the binary's own revision (BUILD_DIR, default build/), else the tree's
+    cli = Path(os.environ.get("BUILD_DIR", ROOT / "build")) / "src/cli/plga-bench"
+    version = subprocess.run([str(cli), "--version"], capture_output=True, text=True).stdout if cli.exists() else ""
+    m = re.search(r"\(git ([0-9a-z-]+),", version)
+    commit = m.group(1) if m else subprocess.run(["git", "-C", str(ROOT), "describe", "--always", "--dirty"],
+                                                 capture_output=True, text=True).stdout.strip()
     date = subprocess.run(["date", "-u", "+%Y-%m-%d"], capture_output=True, text=True).stdout.strip()
-    return {"cpu": cpu, "cores": os.cpu_count(), "os": osname, "arch": platform.machine(), "date": date,
-            "commit": commit}
+    flags = Path("/proc/cpuinfo").read_text() if Path("/proc/cpuinfo").exists() else ""
+    family = platform.machine() + ("-avx512" if " avx512f" in flags else "-avx2" if " avx2" in flags else "")
+    return {"cpu": cpu, "cores": os.cpu_count(), "family": family, "os": osname, "arch": platform.machine(),
+            "date": date, "commit": commit}
 
 
 def cmd_publish(kind, src):

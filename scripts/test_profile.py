@@ -50,6 +50,11 @@ def cpu():
     return "unknown CPU"
 
 
+def family():
+    flags = Path("/proc/cpuinfo").read_text() if Path("/proc/cpuinfo").exists() else ""
+    return os.uname().machine + ("-avx512" if " avx512f" in flags else "-avx2" if " avx2" in flags else "")
+
+
 def main(argv):
     if len(argv) < 2:
         sys.exit(__doc__)
@@ -68,7 +73,7 @@ def main(argv):
     commit = subprocess.run(["git", "-C", str(ROOT), "describe", "--always", "--dirty"], capture_output=True,
                             text=True).stdout.strip()
     profile = {"total_seconds": sum(s["seconds"] for s in stages), "stages": stages, "commit": commit,
-               "machine": {"cpu": cpu(), "cores": os.cpu_count()}, "tests": runs}
+               "machine": {"cpu": cpu(), "cores": os.cpu_count(), "family": family()}, "tests": runs}
     out.write_text(json.dumps(profile, indent=1) + "\n")
     print("test.sh: time per stage")
     for s in stages:

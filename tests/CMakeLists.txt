@@ -99,9 +99,11 @@ endif()
 find_program(PLGA_PYTHON3 python3 REQUIRED)
 add_test(NAME docs_scenario_keys COMMAND ${PLGA_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_scenario_keys.py ${PROJECT_SOURCE_DIR})
 add_test(NAME docs_scenario_keys_self_test COMMAND ${PLGA_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_scenario_keys.py --self-test ${PROJECT_SOURCE_DIR})
+add_test(NAME docs_generated COMMAND ${PLGA_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/docs.py check)
+add_test(NAME docs_generated_self_test COMMAND ${PLGA_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/docs.py self-test)
 add_test(NAME tree_sizes COMMAND ${PLGA_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/tree_stats.py --check)
 add_test(NAME tree_sizes_self_test COMMAND ${PLGA_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/tree_stats.py --self-test)
 add_test(NAME tree_no_history COMMAND ${PLGA_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_no_history.py ${PROJECT_SOURCE_DIR})
 add_test(NAME tree_no_history_self_test COMMAND ${PLGA_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_no_history.py --self-test ${PROJECT_SOURCE_DIR})
-set_tests_properties(docs_scenario_keys docs_scenario_keys_self_test
+set_tests_properties(docs_scenario_keys docs_scenario_keys_self_test docs_generated docs_generated_self_test
                      tree_sizes tree_sizes_self_test tree_no_history tree_no_history_self_test PROPERTIES LABELS fast)
