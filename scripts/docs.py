@@ -98,9 +98,10 @@ def region_headline(pub):
         p = paper["personalised" if personal else "generic"][s]
         active = (f"{mean(off, s, 'active-plga') or '-'} / {mean(ora, s, 'active-plga') or '-'} / "
                   f"{p['active-plga']:.2f}") if personal else ""
-        rows.append([s, triple(off, s), triple(ora, s), f"{p['plga']:.2f} / {p['lga']:.2f} / {p['gcbc']:.2f}", active])
-    return table(["scenario", "offline: PLGA / LGA / GCBC", "oracle: PLGA / LGA / GCBC", "paper: PLGA / LGA / GCBC",
-                  "active PLGA: offline / oracle / paper"], rows)
+        rows.append([s, mean(off, s, "floor"), triple(off, s), triple(ora, s),
+                     f"{p['plga']:.2f} / {p['lga']:.2f} / {p['gcbc']:.2f}", active])
+    return table(["scenario", "floor", "offline: PLGA / LGA / GCBC", "oracle: PLGA / LGA / GCBC",
+                  "paper: PLGA / LGA / GCBC", "active PLGA: offline / oracle / paper"], rows)
 
 
 def region_paper_sweep(pub):
@@ -151,11 +152,12 @@ def region_sweep_timing(pub):
         t = s["timing"]
         stages = " / ".join(num(t[k]["mean_s"]) for k in ("demos", "render", "lm", "train", "eval"))
         rows.append([f"`bench/{name}.yaml`", s["context"]["items"], f"{s['context']['wall_seconds']:.0f} s",
+                     "/".join(str(w) for w in s["context"]["workers"]),
                      f"{num(t['total']['mean_s'])} s ({stages})", t["policies_reused"], target])
         machines.add(origin(m, s))
-    return (table(["experiment", "items", "wall time", "per item (demos / render / LM / training / evaluation)",
+    return (table(["experiment", "items", "wall time", "workers", "per item (demos / render / LM / training / evaluation)",
                    "items that loaded a policy", "target"], rows)
-            + "".join(f"\n{m}." for m in sorted(machines)) + " Each run alone on the machine, 2 workers.\n")
+            + "".join(f"\n{m}." for m in sorted(machines)) + " Each run alone on the machine.\n")
 
 
 PERF = {  # benchmark: what it measures, its target
@@ -368,14 +370,7 @@ def cmd_check(root):
 
 
 def machine():
-    cpu = "unknown CPU"
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
+    from test_profile import cpu, family  # one reading of the CPU for every published file
     osname = "unknown OS"
     try:
         osname = re.search(r'PRETTY_NAME="([^"]+)"', Path("/etc/os-release").read_text()).group(1)
@@ -388,9 +383,7 @@ def machine():
     commit = m.group(1) if m else subprocess.run(["git", "-C", str(ROOT), "describe", "--always", "--dirty"],
                                                  capture_output=True, text=True).stdout.strip()
     date = subprocess.run(["date", "-u", "+%Y-%m-%d"], capture_output=True, text=True).stdout.strip()
-    flags = Path("/proc/cpuinfo").read_text() if Path("/proc/cpuinfo").exists() else ""
-    family = platform.machine() + ("-avx512" if " avx512f" in flags else "-avx2" if " avx2" in flags else "")
-    return {"cpu": cpu, "cores": os.cpu_count(), "family": family, "os": osname, "arch": platform.machine(),
+    return {"cpu": cpu(), "cores": os.cpu_count(), "family": family(), "os": osname, "arch": platform.machine(),
             "date": date, "commit": commit}
 
 
@@ -451,7 +444,7 @@ def cmd_self_test():
             print("self-test: check fails on an unedited copy:\n" + out.getvalue())
             return 1
         readme = (tmp / "README.md").read_text()
-        edited = re.sub(r"(<!-- generated: headline -->\n(?:.*\n){2}\| ripe \| )\d\.\d\d", r"\g<1>9.99", readme, 1)
+        edited = re.sub(r"(<!-- generated: headline -->\n(?:.*\n){2}\| ripe \| \d\.\d\d \| )\d\.\d\d", r"\g<1>9.99", readme, 1)
         if edited == readme:
             print("self-test: found no headline row for ripe to edit")
             return 1

@@ -1,10 +1,13 @@
 #pragma once
 // Shared test helpers: temporary directories, files, and paths of the source tree.
+#include <catch2/catch.hpp>
+
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
@@ -126,6 +129,15 @@ inline CliRun run_cli(const std::string& args, const std::string& env = "") {
 /// run_cli from the working directory `dir`: relative arguments are as a user in `dir` types them.
 inline CliRun run_cli_in(const std::filesystem::path& dir, const std::string& args, const std::string& env = "") {
   return run_cli(args, "cd '" + dir.string() + "' && " + env);
+}
+
+/// A refusal as the CLI gives it: exit status 2 and one line, "plga-bench: ...", never an internal error.
+inline void require_one_line(const CliRun& r) {
+  INFO(r.output);
+  REQUIRE(r.status == 2);
+  REQUIRE(std::count(r.output.begin(), r.output.end(), '\n') == 1);
+  REQUIRE_THAT(r.output, Catch::Matchers::StartsWith("plga-bench: "));
+  REQUIRE_THAT(r.output, !Catch::Matchers::Contains("internal error"));
 }
 
 }  // namespace plga::test

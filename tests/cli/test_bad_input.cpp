@@ -18,18 +18,10 @@ namespace fs = std::filesystem;
 namespace {
 
 using Run = plga::test::CliRun;
+using plga::test::require_one_line;
 using plga::test::run_cli;
 
 std::string ripe() { return plga::test::ripe_yaml().string(); }
-
-// one line on stderr, "plga-bench: ...", exit status 2
-void one_line(const Run& r) {
-  INFO(r.output);
-  REQUIRE(r.status == 2);
-  REQUIRE(std::count(r.output.begin(), r.output.end(), '\n') == 1);
-  REQUIRE_THAT(r.output, StartsWith("plga-bench: "));
-  REQUIRE_THAT(r.output, !Contains("internal error"));
-}
 
 }  // namespace
 
@@ -37,13 +29,13 @@ TEST_CASE("bad input: scenario files, flags and numbers end with one clear line 
   const auto dir = plga::test::temp_dir("bad");
   SECTION("missing scenario file") {
     const Run r = run_cli("demos /nonexistent.yaml --out " + (dir / "o").string());
-    one_line(r);
+    require_one_line(r);
     REQUIRE_THAT(r.output, Contains("YAML file '/nonexistent.yaml' cannot be read"));
   }
   SECTION("malformed YAML") {
     plga::test::write_file(dir / "broken.yaml", "name: ripe\nfamily: [pick\n");
     const Run r = run_cli("render " + (dir / "broken.yaml").string() + " --out " + (dir / "o").string());
-    one_line(r);
+    require_one_line(r);
     REQUIRE_THAT(r.output, Contains("broken.yaml:") && Contains("malformed YAML"));
   }
   SECTION("unknown texture in the scenario, and nothing written") {
@@ -51,7 +43,7 @@ TEST_CASE("bad input: scenario files, flags and numbers end with one clear line 
     text.replace(text.find("texture: green,"), 15, "texture: grene,");
     plga::test::write_file(dir / "typo.yaml", text);
     const Run r = run_cli("demos " + (dir / "typo.yaml").string() + " --out " + (dir / "typo-out").string());
-    one_line(r);
+    require_one_line(r);
     REQUIRE_THAT(r.output, Contains("typo.yaml:21:") && Contains("texture 'grene' is not in the catalog") &&
                                Contains("did you mean 'green'?"));
     REQUIRE_FALSE(fs::exists(dir / "typo-out"));
@@ -61,40 +53,40 @@ TEST_CASE("bad input: scenario files, flags and numbers end with one clear line 
     text.replace(text.find("slots: [3, 4]}"), 14, "slots: [5]}");
     plga::test::write_file(dir / "crowded.yaml", text);
     const Run r = run_cli("demos " + (dir / "crowded.yaml").string() + " --out " + (dir / "o").string());
-    one_line(r);
+    require_one_line(r);
     REQUIRE_THAT(r.output, Contains("impossible layout"));
   }
   SECTION("unwritable output directory") {
     plga::test::write_file(dir / "a-file", "x");
     const Run r = run_cli("demos " + ripe() + " --out " + (dir / "a-file" / "sub").string());
-    one_line(r);
+    require_one_line(r);
     REQUIRE_THAT(r.output, Contains("output directory '" + (dir / "a-file" / "sub").string() + "' cannot be created"));
   }
   SECTION("unknown option and bad seed") {
     const Run r = run_cli("render " + ripe() + " --sed 3 --out " + (dir / "o").string());
-    one_line(r);
+    require_one_line(r);
     REQUIRE_THAT(r.output, Contains("unknown option --sed (did you mean --seed?)"));
     const Run s = run_cli("render " + ripe() + " --seed -1 --out " + (dir / "o").string());
-    one_line(s);
+    require_one_line(s);
     REQUIRE_THAT(s.output, Contains("--seed must be a non-negative integer, got '-1'"));
   }
   SECTION("unknown command") {
     const Run r = run_cli("juggle");
-    one_line(r);
+    require_one_line(r);
     REQUIRE_THAT(r.output, Contains("unknown command 'juggle'"));
   }
   SECTION("numbers parsed whole and bounded where they enter, with one set of bounds") {
     const Run retries =
         run_cli("lm ask --backend openai --base-url http://127.0.0.1:9/v1 --retries 99999999999 --user hi");
-    one_line(retries);
+    require_one_line(retries);
     REQUIRE_THAT(retries.output, Contains("--retries must be in 0..100, got '99999999999'"));
     const Run timeout = run_cli("lm ask --backend openai --base-url http://127.0.0.1:9/v1 --timeout 1e9 --user hi");
-    one_line(timeout);
+    require_one_line(timeout);
     REQUIRE_THAT(timeout.output, Contains("--timeout must be in (0, 3600] s, got '1e9'"));
     for (const std::string bad : {"0.2abc", "nan", "-0.1", "2"}) {
       const Run t = run_cli("check " + dir.string() + " --write-reference " + (dir / "ref.json").string() +
                             " --tolerance " + bad);
-      one_line(t);
+      require_one_line(t);
       REQUIRE_THAT(t.output, Contains("--tolerance must be a number in [0, 1], got '" + bad + "'"));
     }
     REQUIRE_FALSE(fs::exists(dir / "ref.json"));
@@ -103,7 +95,7 @@ TEST_CASE("bad input: scenario files, flags and numbers end with one clear line 
         "name: huge\nscenario_dir: " + (plga::test::source_dir() / "scenarios").string() +
             "\nseeds: 1\ntrain: {batch: 2147483647}\nruns:\n  - {scenarios: [ripe], methods: [lga]}\n");
     const Run batch = run_cli("run " + x.string() + " --out " + (dir / "huge-out").string());
-    one_line(batch);
+    require_one_line(batch);
     REQUIRE_THAT(batch.output,
                  Contains("huge.yaml:4:8: field 'train'") && Contains("'batch' must be in 1..4096, got 2147483647"));
   }
@@ -121,7 +113,7 @@ TEST_CASE("bad input: a free object with no room names the file, context, seed, 
     text.insert(text.rfind(goal) + goal.size(), block);
     const auto file = plga::test::write_file(dir / "crowded.yaml", text);
     const Run r = run_cli("scenarios " + ripe() + " " + file.string() + " --seed 4 --out " + (dir / "o").string());
-    one_line(r);
+    require_one_line(r);
     REQUIRE_THAT(r.output, Contains("plga-bench: " + file.string() + ":") &&
                                Contains(": context 'dark red anywhere', seed 4, test state 0: no place found for the "
                                         "distractor (red block) in 200 draws that keeps it on the table and clear of "
@@ -135,13 +127,13 @@ TEST_CASE("bad input: a free object with no room names the file, context, seed, 
     text.insert(text.find(goal, text.find(far)) + goal.size(), block);
     const auto file = plga::test::write_file(dir / "crowded-train.yaml", text);
     const Run r = run_cli("demos " + file.string() + " --seed 7 --out " + (dir / "d").string());
-    one_line(r);
+    require_one_line(r);
     REQUIRE_THAT(r.output, Contains(": context 'ripe far', seed 7, train demonstration 1: no place found for the "
                                     "distractor (red block)"));
   }
   SECTION("two files of one name would share a contact sheet") {
     const Run r = run_cli("scenarios " + ripe() + " " + ripe() + " --out " + (dir / "o").string());
-    one_line(r);
+    require_one_line(r);
     REQUIRE_THAT(r.output, Contains("are both scenario 'ripe', and one contact sheet (images/scenarios/ripe.png) "
                                     "cannot show both"));
     REQUIRE_FALSE(fs::exists(dir / "o"));
@@ -154,25 +146,25 @@ TEST_CASE("bad input: what is not a regular, bounded UTF-8 file is refused befor
   SECTION("a directory given as a file") {
     fs::create_directories(dir / "scenario.yaml");
     const Run r = run_cli("demos " + (dir / "scenario.yaml").string() + out);
-    one_line(r);
+    require_one_line(r);
     REQUIRE_THAT(r.output,
                  Contains("YAML file '" + (dir / "scenario.yaml").string() + "' is a directory; give a file"));
   }
   SECTION("a device that never ends, and a FIFO nobody writes to") {
     for (const std::string device : {"/dev/zero", "/dev/null"}) {
       const Run r = run_cli("scenarios " + device + out);
-      one_line(r);
+      require_one_line(r);
       REQUIRE_THAT(r.output, Contains("YAML file '" + device + "' is not a regular file"));
     }
     REQUIRE(::mkfifo((dir / "fifo.yaml").c_str(), 0600) == 0);
     const Run f = run_cli("render " + (dir / "fifo.yaml").string() + out);
-    one_line(f);
+    require_one_line(f);
     REQUIRE_THAT(f.output, Contains("fifo.yaml' is not a regular file (a device, FIFO or socket)"));
   }
   SECTION("a file far larger than any scenario") {
     const auto big = plga::test::write_file(dir / "big.yaml", "name: big\n# " + std::string(2 << 20, 'x') + "\n");
     const Run r = run_cli("scenarios " + big.string() + out);
-    one_line(r);
+    require_one_line(r);
     REQUIRE_THAT(r.output, Contains("big.yaml' is 2097165 bytes; at most 1048576 are allowed"));
   }
   SECTION("text that is not UTF-8, in any field, and in a flag") {
@@ -182,10 +174,10 @@ TEST_CASE("bad input: what is not a regular, bounded UTF-8 file is refused befor
                  "(ato");
     plga::test::write_file(dir / "latin.yaml", text);
     const Run r = run_cli("demos " + (dir / "latin.yaml").string() + out);
-    one_line(r);
+    require_one_line(r);
     REQUIRE_THAT(r.output, Contains("latin.yaml:8:24: byte 0xC3 is not UTF-8; YAML files must be UTF-8 text"));
     const Run flag = run_cli("lm ask --backend oracle --user 'caf\xE9'");
-    one_line(flag);
+    require_one_line(flag);
     REQUIRE_THAT(flag.output, Contains("lm ask: argument 4 is not UTF-8 text"));
   }
   SECTION("names that would be paths are refused at load, nothing is written") {
@@ -193,7 +185,7 @@ TEST_CASE("bad input: what is not a regular, bounded UTF-8 file is refused befor
     text.replace(text.find("name: ripe"), 10, "name: ../../escape");
     plga::test::write_file(dir / "escape.yaml", text);
     const Run r = run_cli("demos " + (dir / "escape.yaml").string() + out);
-    one_line(r);
+    require_one_line(r);
     REQUIRE_THAT(r.output, Contains("field 'name': '../../escape' is no name"));
     REQUIRE_FALSE(fs::exists(dir / "o"));
   }
@@ -221,7 +213,7 @@ TEST_CASE("bad input: a scenario whose slots allow too many layouts is refused a
           "train:\n  - context: one\n    objects:\n" +
           objects + "test:\n  - context: one\n    objects:\n" + objects);
   const Run r = run_cli("scenarios " + file.string() + " --out " + (dir / "o").string());
-  one_line(r);
+  require_one_line(r);
   REQUIRE_THAT(
       r.output,
       Contains("crowded.yaml:9:5: field 'train[0]': context 'one': the objects' slots allow more than 100000 layouts"));
@@ -262,7 +254,7 @@ TEST_CASE("bad input: result directories that plga did not write are refused by 
        }) {
     INFO(c.experiment);
     const Run r = run_cli("merge " + shard("bad", c.experiment) + out);
-    one_line(r);
+    require_one_line(r);
     REQUIRE_THAT(r.output, Contains(c.message));
   }
   // a record whose head is right and whose tests are of the wrong type: the record reader names file and field
@@ -270,19 +262,19 @@ TEST_CASE("bad input: result directories that plga did not write are refused by 
   plga::test::write_file(dir / "forged" / "items" / "s.plga.s0.json",
                          R"({"scenario": "s", "method": "plga", "success_rate": 1, "tests": "all passed"})");
   const Run r = run_cli("merge " + forged + out);
-  one_line(r);
+  require_one_line(r);
   REQUIRE_THAT(r.output, Contains("s.plga.s0.json is not a file written by plga-bench run: has no array 'tests'"));
   plga::test::write_file(dir / "forged" / "items" / "s.plga.s0.json",
                          R"({"scenario": "s", "method": "plga", "success_rate": 1, "tests": [{"success": "yes"}]})");
   const Run test = run_cli("merge " + forged + out);
-  one_line(test);
+  require_one_line(test);
   REQUIRE_THAT(test.output,
                Contains("s.plga.s0.json is not a file written by plga-bench run: a test has no boolean 'success'"));
   plga::test::write_file(dir / "forged" / "items" / "s.plga.s0.json",
                          R"({"constants": {"straight": {}}, "scenario": "s", "method": "floor", "success_rate": 0, )"
                          R"("constant_order": ["straight"]})");
   const Run constants = run_cli("merge " + forged + out);
-  one_line(constants);
+  require_one_line(constants);
   REQUIRE_THAT(
       constants.output,
       Contains(
@@ -293,12 +285,12 @@ TEST_CASE("bad input: result directories that plga did not write are refused by 
   plga::test::write_file(dir / "ref.json", R"({"schema_version": 1, "experiment": "x", "tolerance": 0.1, )"
                                            R"("cells": [{"scenario": "s", "method": "plga", "success": 1, "n": 1}]})");
   const Run check = run_cli("check " + (dir / "merged").string() + " --against " + (dir / "ref.json").string());
-  one_line(check);
+  require_one_line(check);
   REQUIRE_THAT(check.output,
                Contains("check: " + (dir / "ref.json").string() + " or " + (dir / "merged" / "summary.json").string() +
                         " is not in the shape plga-bench writes"));
   const Run device = run_cli("check " + (dir / "merged").string() + " --against /dev/zero");
-  one_line(device);
+  require_one_line(device);
   REQUIRE_THAT(device.output, Contains("reference '/dev/zero' is not a regular file"));
 }
 
@@ -332,7 +324,7 @@ TEST_CASE("bad input: JSON nested 200 000 deep is refused where it enters, never
                                "\nseeds: 1\nexternal:\n  mine: {answers: answers}\n"
                                "runs:\n  - {scenarios: [ripe], methods: [mine]}\n");
     const Run r = run_cli("run " + x.string() + " --out " + (dir / "out").string());
-    one_line(r);
+    require_one_line(r);
     REQUIRE_THAT(r.output, Contains(answers.string() + ":1:") && Contains(limit));
     REQUIRE_FALSE(fs::exists(dir / "out" / "items"));
   }
@@ -340,7 +332,7 @@ TEST_CASE("bad input: JSON nested 200 000 deep is refused where it enters, never
     fs::create_directories(dir / "shard" / "items");
     const auto experiment = plga::test::write_file(dir / "shard" / "experiment.json", deep);
     const Run merge = run_cli("merge " + (dir / "shard").string() + " --out " + (dir / "merged").string());
-    one_line(merge);
+    require_one_line(merge);
     REQUIRE_THAT(merge.output, Contains("experiment '" + experiment.string() + "':1:65" + limit));
     plga::test::write_file(
         experiment,
@@ -352,20 +344,20 @@ TEST_CASE("bad input: JSON nested 200 000 deep is refused where it enters, never
         dir / "shard" / "items" / "s.plga.s0.json",
         R"({"scenario": "s", "method": "plga", "success_rate": 1, "tests": [], "extra": )" + deep + "}");
     const Run records = run_cli("merge " + (dir / "shard").string() + " --out " + (dir / "merged").string());
-    one_line(records);
+    require_one_line(records);
     REQUIRE_THAT(records.output, Contains("record '" + record.string() + "':1:") && Contains(limit));
     REQUIRE_FALSE(fs::exists(dir / "merged" / "items" / "s.plga.s0.json"));
 
     const auto reference = plga::test::write_file(dir / "ref.json", deep);
     plga::test::write_file(dir / "shard" / "summary.json", R"({"experiment": "x", "cells": []})");
     const Run ref = run_cli("check " + (dir / "shard").string() + " --against " + reference.string());
-    one_line(ref);
+    require_one_line(ref);
     REQUIRE_THAT(ref.output, Contains("reference '" + reference.string() + "':1:65" + limit));
     plga::test::write_file(reference, R"({"schema_version": 1, "experiment": "x", "tolerance": 0.1, )"
                                       R"("cells": [{"scenario": "s", "method": "plga", "success": 1, "n": 1}]})");
     const auto summary = plga::test::write_file(dir / "shard" / "summary.json", "{\"cells\": " + deep + "}");
     const Run sum = run_cli("check " + (dir / "shard").string() + " --against " + reference.string());
-    one_line(sum);
+    require_one_line(sum);
     REQUIRE_THAT(sum.output, Contains("summary '" + summary.string() + "':1:74" + limit));
   }
 }
@@ -378,7 +370,7 @@ TEST_CASE("bad input: damaged knowledge data is refused with how to repair it, n
     const std::string text = plga::test::read_file(dir / "data.noun");
     plga::test::write_file(dir / "data.noun", text.substr(0, text.find('\n', text.size() / 2) + 1));
     const Run r = run_cli("lm eval " + ripe(), "PLGA_WORDNET=" + dir.string());
-    one_line(r);
+    require_one_line(r);
     REQUIRE_THAT(r.output, Contains("WordNet file '" + (dir / "data.noun").string() + "' is damaged") &&
                                Contains("apt-get install --reinstall wordnet-base"));
   }
@@ -389,7 +381,7 @@ TEST_CASE("bad input: damaged knowledge data is refused with how to repair it, n
     plga::test::write_file(dir / "glove-100d.bin", forged);
     plga::test::write_file(dir / "glove-100d.bin.sha256", plga::sha256_hex(forged) + "\n");
     const Run r = run_cli("lm eval " + ripe(), "PLGA_DATA=" + dir.string());
-    one_line(r);
+    require_one_line(r);
     REQUIRE_THAT(r.output, Contains("are not a plga embeddings file: the word list is cut short") &&
                                Contains("plga-bench data prepare"));
   }
@@ -413,7 +405,7 @@ TEST_CASE("bad input: a symlink loop where a path is expected is refused by name
   };
   const std::string scenarios = "scenario_dir: " + (plga::test::source_dir() / "scenarios").string() + "\n";
   const auto refused = [&](const Run& r, const std::string& what, const fs::path& path) {
-    one_line(r);
+    require_one_line(r);
     REQUIRE_THAT(r.output, Contains(what + " '" + path.string() + looped));
   };
   SECTION("--out") {
@@ -440,7 +432,7 @@ TEST_CASE("bad input: a symlink loop where a path is expected is refused by name
   SECTION("the vectors and WordNet directories") {
     refused(run_cli("lm eval " + ripe(), "PLGA_DATA=" + a.string()), "embeddings", a / "glove-100d.bin");
     const Run r = run_cli("lm eval " + ripe(), "PLGA_WORDNET=" + a.string());
-    one_line(r);
+    require_one_line(r);
     REQUIRE_THAT(r.output, Contains("WordNet file '" + a.string() + "/") && Contains(looped));
   }
   SECTION("a merge input, and a run directory to check") {

@@ -19,16 +19,8 @@ namespace fs = std::filesystem;
 namespace {
 
 using Run = plga::test::CliRun;
+using plga::test::require_one_line;
 using plga::test::run_cli;
-
-// one line on stderr, "plga-bench: ...", exit status 2
-void one_line(const Run& r) {
-  INFO(r.output);
-  REQUIRE(r.status == 2);
-  REQUIRE(std::count(r.output.begin(), r.output.end(), '\n') == 1);
-  REQUIRE_THAT(r.output, StartsWith("plga-bench: "));
-  REQUIRE_THAT(r.output, !Contains("internal error"));
-}
 
 // a finished run of three ripe cells (gcbc 0.2, lga 0.6, plga 0.8) and the reference the CLI writes from it
 struct Gate {
@@ -114,11 +106,11 @@ TEST_CASE("check: a reference outside the rules of docs/results.md is refused, n
        }) {
     const auto [file, r] = g.check(c.reference);
     INFO(c.reference.dump());
-    one_line(r);
+    require_one_line(r);
     REQUIRE_THAT(r.output, StartsWith("plga-bench: check: " + file + ": " + c.message));
   }
   const auto [file, r] = g.check(g.with("/experiment", "paper"));
-  one_line(r);
+  require_one_line(r);
   REQUIRE_THAT(r.output, Contains("check: " + file + " is a reference for experiment 'paper', but " + g.run.string() +
                                   " ran 'tiny'"));
 }
@@ -162,7 +154,7 @@ TEST_CASE("check: --allow-unchecked goes with --against only") {
   Gate g;
   const Run r =
       run_cli("check " + g.run.string() + " --write-reference " + (g.dir / "x.json").string() + " --allow-unchecked");
-  one_line(r);
+  require_one_line(r);
   REQUIRE_THAT(r.output, Contains("check: --allow-unchecked goes with --against"));
   REQUIRE_FALSE(fs::exists(g.dir / "x.json"));
 }

@@ -32,6 +32,17 @@ fs::path tiny_experiment(const fs::path& dir, const std::string& name = "tiny", 
           "  - {scenarios: [favorite-food], methods: [active-plga], participants: [p01, p02]}\n");
 }
 
+// one item of ripe: the ceiling with the oracle model (quick, nothing to wait for), or, given a model, LGA
+// asking it
+fs::path one_item(const fs::path& dir, const std::string& name, const std::string& lm = "") {
+  return plga::test::write_file(
+      dir / (name + ".yaml"), "name: " + name + "\nscenario_dir: " + (plga::test::source_dir() / "scenarios").string() +
+                                  "\nlm: " + (lm.empty() ? "{backend: oracle}" : lm) +
+                                  "\nseeds: 1\nworkers: 1\ntrain: {epochs: 20}\nruns:\n"
+                                  "  - {scenarios: [ripe], methods: [" +
+                                  (lm.empty() ? "ceiling" : "lga") + "]}\n");
+}
+
 // the files that must be byte-identical however the items were scheduled
 const std::vector<std::string> kDeterministic = {"records.jsonl",
                                                  "summary.csv",
@@ -160,10 +171,7 @@ TEST_CASE("run: an item that trains on an earlier item's inputs loads its policy
 
 TEST_CASE("run: PLGA_POLICY_CACHE shares trained networks across runs, and must name a directory") {
   const fs::path dir = plga::test::temp_dir("run-policy-cache");
-  const fs::path file = plga::test::write_file(
-      dir / "x.yaml", "name: shared\nscenario_dir: " + (plga::test::source_dir() / "scenarios").string() +
-                          "\nlm: {backend: oracle}\nseeds: 1\nworkers: 1\ntrain: {epochs: 20}\n"
-                          "runs:\n  - {scenarios: [ripe], methods: [ceiling]}\n");
+  const fs::path file = one_item(dir, "shared");
   const std::string cache = "PLGA_POLICY_CACHE=" + (dir / "policies").string();
   const auto first = run_cli("run " + file.string() + " --out " + (dir / "first").string(), cache);
   const auto second = run_cli("run " + file.string() + " --out " + (dir / "second").string(), cache);
@@ -188,10 +196,7 @@ TEST_CASE("run: PLGA_POLICY_CACHE shares trained networks across runs, and must 
 
 TEST_CASE("run: a record or run log nested too deep to be ours is run again, never a crash") {
   const fs::path dir = plga::test::temp_dir("run-deep-record");
-  const fs::path file = plga::test::write_file(
-      dir / "x.yaml", "name: deep\nscenario_dir: " + (plga::test::source_dir() / "scenarios").string() +
-                          "\nlm: {backend: oracle}\nseeds: 1\nworkers: 1\ntrain: {epochs: 20}\n"
-                          "runs:\n  - {scenarios: [ripe], methods: [ceiling]}\n");
+  const fs::path file = one_item(dir, "deep");
   const fs::path out = dir / "out";
   REQUIRE(run_cli("run " + file.string() + " --out " + out.string()).status == 0);
   const std::string record = read_file(out / "items" / "ripe.ceiling.s0.json");
@@ -435,16 +440,6 @@ TEST_CASE("bench/bounds.yaml (oracle LM): floors stay at chance, ceilings high, 
 }
 
 namespace {
-// one item of ripe: the ceiling with the oracle model (quick, nothing to wait for), or, given a model, LGA
-// asking it
-fs::path one_item(const fs::path& dir, const std::string& name, const std::string& lm = "") {
-  return plga::test::write_file(
-      dir / (name + ".yaml"), "name: " + name + "\nscenario_dir: " + (plga::test::source_dir() / "scenarios").string() +
-                                  "\nlm: " + (lm.empty() ? "{backend: oracle}" : lm) +
-                                  "\nseeds: 1\nworkers: 1\ntrain: {epochs: 20}\nruns:\n"
-                                  "  - {scenarios: [ripe], methods: [" +
-                                  (lm.empty() ? "ceiling" : "lga") + "]}\n");
-}
 
 std::vector<std::string> listing(const fs::path& dir) {
   std::vector<std::string> names;
