@@ -1,5 +1,8 @@
 #include "lm/language_model.hpp"
 
+#include <cstdint>
+#include <limits>
+
 #include "core/hash.hpp"
 
 namespace plga::lm {
@@ -44,15 +47,30 @@ nlohmann::json to_json(const Reply& r) {
           {"cache_key", r.cache_key}};
 }
 
+namespace {
+
+// a count read back: an integer within int's range (a float such as 1e300 would overflow the conversion)
+int count_in(const nlohmann::json& j, const char* key, int otherwise) {
+  if (!j.contains(key)) return otherwise;
+  const nlohmann::json& v = j.at(key);
+  if (!v.is_number_integer() || v.get<std::int64_t>() < std::numeric_limits<int>::min() ||
+      v.get<std::int64_t>() > std::numeric_limits<int>::max() ||
+      (v.is_number_unsigned() && v.get<std::uint64_t>() > std::uint64_t(std::numeric_limits<int>::max())))
+    throw nlohmann::json::type_error::create(302, std::string(key) + " is not a count", &v);
+  return v.get<int>();
+}
+
+}  // namespace
+
 Reply reply_from_json(const nlohmann::json& j) {
   Reply r;
   r.text = j.at("text").get<std::string>();
-  r.usage.prompt_tokens = j.at("usage").value("prompt_tokens", 0);
-  r.usage.completion_tokens = j.at("usage").value("completion_tokens", 0);
+  r.usage.prompt_tokens = count_in(j.at("usage"), "prompt_tokens", 0);
+  r.usage.completion_tokens = count_in(j.at("usage"), "completion_tokens", 0);
   r.model = j.value("model", "");
   r.system_fingerprint = j.value("system_fingerprint", "");
   r.latency_ms = j.value("latency_ms", 0.0);
-  r.attempts = j.value("attempts", 1);
+  r.attempts = count_in(j, "attempts", 1);
   r.from_cache = j.value("from_cache", false);
   r.cache_key = j.value("cache_key", "");
   return r;
